@@ -1,0 +1,2 @@
+//! The `octoslam` command-line program.
+fn main() {}

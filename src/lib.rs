@@ -1,0 +1,19 @@
+//! # octoslam
+//!
+//! OctoSLAM (Fossel et al., 2013) in Rust: a vehicle moving in 6 DoF with a 2D laser scanner, an
+//! IMU (roll, pitch) and an altitude sensor is tracked in (x, y, yaw) by Gauss–Newton registration
+//! against a 3D occupancy octree that is byte-for-byte OctoMap 1.9.7.
+//!
+//! Modules:
+//! - [`math`]: the pose and vector types used everywhere.
+//! - [`octree`]: the OctoMap-exact occupancy octree and its file formats.
+//! - [`scan`]: sensor inputs (laser scans, attitude, altitude, motion priors).
+//! - [`error`]: the crate's error type.
+#![deny(missing_docs)]
+
+pub mod error;
+pub mod math;
+pub mod octree;
+pub mod scan;
+
+pub use error::{Error, Result};
