@@ -1,1 +1,15 @@
-//! The OctoMap 1.9.7-exact occupancy octree (see `octomap-1.9.7.md` in the spec).
+//! The OctoMap 1.9.7-exact occupancy octree.
+//!
+//! Entry points: [`OcTree`] (updates, queries, ray casting, scan insertion, iterators, statistics),
+//! [`KeySpace`] (coordinate ↔ key arithmetic), [`OccupancyParams`] (the five log-odds parameters),
+//! and the file formats in [`io`] (`.bt`, `.ot`, `.graph`, ASCII point clouds).
+//!
+//! Semantics follow OctoMap's `OccupancyOcTreeBase` / `OcTreeBaseImpl` bit for bit (see the
+//! crate's differential tests against liboctomap); the storage is our own arena of 8-child blocks,
+//! so no pointer-per-node layout leaks into the API.
+
+pub mod key;
+pub mod params;
+
+pub use key::{KeySpace, OcTreeKey, Point3f, TREE_DEPTH, TREE_MAX_VAL};
+pub use params::{logodds, probability, OccupancyParams};

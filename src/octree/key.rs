@@ -1,0 +1,289 @@
+//! Keys: discrete cell addresses and their conversion to and from metric coordinates
+//! (OctoMap 1.9.7 `OcTreeKey.h` / `OcTreeBaseImpl`; spec `octomap-1.9.7.md` §1).
+//!
+//! Entry points: [`OcTreeKey`], [`KeySpace`] (`coord_to_key_checked`, `key_to_coord`, …),
+//! [`adjust_key_at_depth`], [`compute_child_idx`], [`compute_child_key`], [`compute_index_key`].
+
+use crate::error::{Error, Result};
+
+/// Depth of every tree: 16 levels below the root.
+pub const TREE_DEPTH: u8 = 16;
+/// Key of the map origin on each axis (`tree_max_val`).
+pub const TREE_MAX_VAL: u32 = 32768;
+
+/// A point in OctoMap's single precision (`octomath::Vector3`): x, y, z in metres.
+pub type Point3f = [f32; 3];
+
+/// The address of a cell: one 16-bit key per axis; key 32768 holds the cell `[0, res)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
+pub struct OcTreeKey(pub [u16; 3]);
+
+impl OcTreeKey {
+    /// A key from its three components.
+    pub const fn new(x: u16, y: u16, z: u16) -> Self {
+        OcTreeKey([x, y, z])
+    }
+    /// The root's key (32768, 32768, 32768).
+    pub const ROOT: OcTreeKey = OcTreeKey([32768, 32768, 32768]);
+}
+
+impl std::ops::Index<usize> for OcTreeKey {
+    type Output = u16;
+    fn index(&self, i: usize) -> &u16 {
+        &self.0[i]
+    }
+}
+
+impl std::ops::IndexMut<usize> for OcTreeKey {
+    fn index_mut(&mut self, i: usize) -> &mut u16 {
+        &mut self.0[i]
+    }
+}
+
+/// The resolution-dependent key arithmetic of one tree (`resolution`, `resolution_factor`,
+/// `sizeLookupTable`), all in f64 exactly as OctoMap computes them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KeySpace {
+    resolution: f64,
+    resolution_factor: f64,
+    size_lookup: [f64; 17],
+}
+
+impl KeySpace {
+    /// Key arithmetic for cells of edge `resolution` (m).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] if `resolution` is not finite and > 0.
+    pub fn new(resolution: f64) -> Result<Self> {
+        if !(resolution.is_finite() && resolution > 0.0) {
+            return Err(Error::invalid(format!("resolution must be finite and > 0, got {resolution}")));
+        }
+        let mut size_lookup = [0.0; 17];
+        for (d, s) in size_lookup.iter_mut().enumerate() {
+            *s = resolution * (1u32 << (16 - d)) as f64;
+        }
+        Ok(KeySpace { resolution, resolution_factor: 1.0 / resolution, size_lookup })
+    }
+
+    /// Edge of a depth-16 cell (m).
+    pub fn resolution(&self) -> f64 {
+        self.resolution
+    }
+
+    /// Edge of a node at `depth` (0 = root … 16 = leaf), `sizeLookupTable[depth]` (m).
+    pub fn node_size(&self, depth: u8) -> f64 {
+        self.size_lookup[depth.min(16) as usize]
+    }
+
+    /// `floor(c / res)` as OctoMap computes it (multiplication by `1/res` in f64), widened to i64
+    /// so that huge values cannot wrap. NaN stays NaN-derived garbage: callers check finiteness.
+    fn cell_index(&self, c: f64) -> i64 {
+        (self.resolution_factor * c).floor() as i64
+    }
+
+    /// `coordToKeyChecked(double)`: the key of coordinate `c` (m) on one axis.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for NaN/inf, [`Error::OutOfBounds`] outside `[-32768·res, 32768·res)`.
+    pub fn coord_to_key_checked(&self, c: f64) -> Result<u16> {
+        if !c.is_finite() {
+            return Err(Error::NonFinite(format!("coordinate {c}")));
+        }
+        let s = self.cell_index(c) + TREE_MAX_VAL as i64;
+        if (0..65536).contains(&s) {
+            Ok(s as u16)
+        } else {
+            Err(Error::OutOfBounds(format!("coordinate {c} m at resolution {}", self.resolution)))
+        }
+    }
+
+    /// `coordToKeyChecked(point3d)`: checks x, y, z in that order.
+    ///
+    /// # Errors
+    /// As [`KeySpace::coord_to_key_checked`] for the first failing axis.
+    pub fn point_to_key_checked(&self, p: Point3f) -> Result<OcTreeKey> {
+        Ok(OcTreeKey([
+            self.coord_to_key_checked(p[0] as f64)?,
+            self.coord_to_key_checked(p[1] as f64)?,
+            self.coord_to_key_checked(p[2] as f64)?,
+        ]))
+    }
+
+    /// `coordToKey(double)` (unchecked): wraps to 16 bits like OctoMap's. Non-finite input gives
+    /// the key OctoMap's x86-64 build gives (`(int)NaN == INT_MIN` → 32768 after wrapping).
+    pub fn coord_to_key(&self, c: f64) -> u16 {
+        self.cpp_int_floor(c).wrapping_add(TREE_MAX_VAL as i32) as u16
+    }
+
+    /// `coordToKey(point3d)` (unchecked, wrapping).
+    pub fn point_to_key(&self, p: Point3f) -> OcTreeKey {
+        OcTreeKey([
+            self.coord_to_key(p[0] as f64),
+            self.coord_to_key(p[1] as f64),
+            self.coord_to_key(p[2] as f64),
+        ])
+    }
+
+    /// `(int)floor(rf * c)` with x86-64's cvttsd2si semantics (INT_MIN for NaN and overflow).
+    fn cpp_int_floor(&self, c: f64) -> i32 {
+        let f = (self.resolution_factor * c).floor();
+        if f.is_nan() || f >= 2147483648.0 || f < -2147483648.0 {
+            i32::MIN
+        } else {
+            f as i32
+        }
+    }
+
+    /// `coordToKey(double, depth)`: the center key of the depth-`depth` node containing `c`.
+    pub fn coord_to_key_at_depth(&self, c: f64, depth: u8) -> u16 {
+        let kv = self.cpp_int_floor(c);
+        if depth >= 16 {
+            return kv.wrapping_add(TREE_MAX_VAL as i32) as u16;
+        }
+        let diff = 16 - depth as u32;
+        let centered = ((kv >> diff) << diff).wrapping_add(1 << (diff - 1));
+        centered.wrapping_add(TREE_MAX_VAL as i32) as u16
+    }
+
+    /// `keyToCoord(key)`: center of the depth-16 cell `key` on one axis (m, f64).
+    pub fn key_to_coord(&self, key: u16) -> f64 {
+        ((key as i32 - TREE_MAX_VAL as i32) as f64 + 0.5) * self.resolution
+    }
+
+    /// `keyToCoord(key, depth)`: center of the depth-`depth` node with (center) key `key`.
+    pub fn key_to_coord_at_depth(&self, key: u16, depth: u8) -> f64 {
+        match depth {
+            0 => 0.0,
+            d if d >= 16 => self.key_to_coord(key),
+            d => {
+                let cells = (1u32 << (16 - d as u32)) as f64;
+                ((((key as f64) - TREE_MAX_VAL as f64) / cells).floor() + 0.5)
+                    * self.size_lookup[d as usize]
+            }
+        }
+    }
+
+    /// Center of the depth-16 cell `key` as an f32 point (`keyToCoord(OcTreeKey)`).
+    pub fn key_to_point(&self, key: OcTreeKey) -> Point3f {
+        [
+            self.key_to_coord(key[0]) as f32,
+            self.key_to_coord(key[1]) as f32,
+            self.key_to_coord(key[2]) as f32,
+        ]
+    }
+
+    /// Center of the node at `depth` with center key `key`, as an f32 point.
+    pub fn key_to_point_at_depth(&self, key: OcTreeKey, depth: u8) -> Point3f {
+        [
+            self.key_to_coord_at_depth(key[0], depth) as f32,
+            self.key_to_coord_at_depth(key[1], depth) as f32,
+            self.key_to_coord_at_depth(key[2], depth) as f32,
+        ]
+    }
+}
+
+/// `adjustKeyAtDepth`: the center key of the depth-`depth` node that contains depth-16 key `key`
+/// (clear the low `16 - depth` bits, set bit `15 - depth`). Depth 16 (or more) returns `key`.
+pub fn adjust_key_at_depth(key: OcTreeKey, depth: u8) -> OcTreeKey {
+    if depth >= 16 {
+        return key;
+    }
+    let diff = 16 - depth as u32;
+    let adjust = |k: u16| -> u16 {
+        let v = ((k as i32 - TREE_MAX_VAL as i32) >> diff << diff) + (1 << (diff - 1));
+        (v + TREE_MAX_VAL as i32) as u16
+    };
+    OcTreeKey([adjust(key[0]), adjust(key[1]), adjust(key[2])])
+}
+
+/// `computeIndexKey(level, key)`: clear the low `level` bits of every component.
+pub fn compute_index_key(level: u8, key: OcTreeKey) -> OcTreeKey {
+    if level == 0 {
+        return key;
+    }
+    let mask = (0xFFFFu32 << level) as u16;
+    OcTreeKey([key[0] & mask, key[1] & mask, key[2] & mask])
+}
+
+/// `computeChildIdx(key, bit)`: which of the 8 children (bit0 = x, bit1 = y, bit2 = z) holds
+/// `key` when descending through the level that tests `bit` (15 at the root).
+#[inline]
+pub fn compute_child_idx(key: OcTreeKey, bit: u32) -> usize {
+    (((key[0] >> bit) & 1) | (((key[1] >> bit) & 1) << 1) | (((key[2] >> bit) & 1) << 2)) as usize
+}
+
+/// `computeChildKey(pos, center_offset_key, parent_key)`: center key of child `pos` of the node
+/// with center key `parent`, where `center_offset = 32768 >> child_depth`.
+#[inline]
+pub fn compute_child_key(pos: usize, center_offset: u16, parent: OcTreeKey) -> OcTreeKey {
+    let mut child = parent;
+    for axis in 0..3 {
+        child[axis] = if pos & (1 << axis) != 0 {
+            parent[axis].wrapping_add(center_offset)
+        } else {
+            parent[axis].wrapping_sub(center_offset).wrapping_sub((center_offset == 0) as u16)
+        };
+    }
+    child
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spec_examples_at_0_1() {
+        let ks = KeySpace::new(0.1).unwrap();
+        let k = |c: f32| ks.coord_to_key_checked(c as f64).ok();
+        assert_eq!(k(0.0), Some(32768));
+        assert_eq!(k(-0.0), Some(32768));
+        assert_eq!(k(-1e-7), Some(32767));
+        assert_eq!(k(0.3), Some(32771));
+        assert_eq!(k(0.7), Some(32774));
+        assert_eq!(k(-0.1), Some(32766));
+        assert_eq!(k(3276.7), Some(65534));
+        assert_eq!(k(-3276.8), None);
+        assert!(ks.coord_to_key_checked(f64::NAN).is_err());
+        assert!(ks.coord_to_key_checked(f64::INFINITY).is_err());
+    }
+
+    #[test]
+    fn spec_examples_at_0_05() {
+        let ks = KeySpace::new(0.05).unwrap();
+        let k = |c: f32| ks.coord_to_key_checked(c as f64).unwrap();
+        assert_eq!([k(0.05), k(0.15), k(0.35), k(-0.05)], [32769, 32771, 32774, 32766]);
+        assert_eq!(ks.key_to_coord(32768), 0.025);
+    }
+
+    #[test]
+    fn bad_resolutions_are_errors() {
+        for r in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+            assert!(KeySpace::new(r).is_err());
+        }
+    }
+
+    #[test]
+    fn child_keys_and_adjust() {
+        let d1 = compute_child_key(0, 32768 >> 1, OcTreeKey::ROOT);
+        assert_eq!(d1, OcTreeKey([16384; 3]));
+        let d1 = compute_child_key(7, 32768 >> 1, OcTreeKey::ROOT);
+        assert_eq!(d1, OcTreeKey([49152; 3]));
+        let k15 = OcTreeKey([101, 101, 101]);
+        assert_eq!(compute_child_key(0, 0, k15), OcTreeKey([100; 3]));
+        assert_eq!(compute_child_key(7, 0, k15), k15);
+        assert_eq!(adjust_key_at_depth(OcTreeKey([100, 101, 32768]), 15).0, [101, 101, 32769]);
+        assert_eq!(compute_index_key(1, OcTreeKey([101, 100, 7])).0, [100, 100, 6]);
+    }
+
+    #[test]
+    fn depth_keys_match_adjust() {
+        let ks = KeySpace::new(0.1).unwrap();
+        for c in [-3.7f64, -0.05, 0.0, 0.04, 12.3] {
+            let k = ks.coord_to_key_checked(c).unwrap();
+            for d in 1..=16u8 {
+                let a = adjust_key_at_depth(OcTreeKey([k; 3]), d)[0];
+                assert_eq!(ks.coord_to_key_at_depth(c, d), a, "c={c} d={d}");
+            }
+        }
+    }
+}
