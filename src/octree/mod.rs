@@ -8,8 +8,24 @@
 //! crate's differential tests against liboctomap); the storage is our own arena of 8-child blocks,
 //! so no pointer-per-node layout leaks into the API.
 
+pub mod insert;
+pub mod io;
+pub mod iter;
 pub mod key;
 pub mod params;
+mod prune;
+pub mod ray;
+pub mod search;
+mod stats;
+pub(crate) mod storage;
+mod tree;
+mod update;
 
 pub use key::{KeySpace, OcTreeKey, Point3f, TREE_DEPTH, TREE_MAX_VAL};
 pub use params::{logodds, probability, OccupancyParams};
+pub use insert::{InsertOptions, KeyUpdate};
+pub use iter::{Iter, NodeInfo};
+pub use ray::{RayCast, RayStop};
+pub use search::Found;
+pub use stats::{OCTOMAP_NODE_SIZEOF, OCTOMAP_TREE_SIZEOF};
+pub use tree::{BoundingBox, OcTree};

@@ -1,0 +1,208 @@
+//! Ray traversal: OctoMap's `computeRayKeys` (3-D DDA of Amanatides & Woo, with OctoMap's exact
+//! f32/f64 mix, tie rule, exclusive end cell and overshoot guard) and `castRay` (spec §5).
+//!
+//! Entry points: [`OcTree::compute_ray_keys`], [`OcTree::cast_ray`], [`RayCast`].
+
+use super::key::{KeySpace, OcTreeKey, Point3f};
+use super::tree::OcTree;
+use crate::{Error, Result};
+
+/// Why [`OcTree::cast_ray`] stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RayStop {
+    /// An occupied cell was reached (`hit == true`).
+    Occupied,
+    /// An unknown cell was reached while `ignore_unknown` was false.
+    Unknown,
+    /// The next cell center lies beyond `max_range`.
+    MaxRange,
+    /// The ray reached the border of the addressable map.
+    MapBorder,
+}
+
+/// Result of [`OcTree::cast_ray`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RayCast {
+    /// OctoMap's return value: true iff an occupied cell was hit.
+    pub hit: bool,
+    /// OctoMap's `end`: center (f32) of the cell where the ray stopped.
+    pub end: Point3f,
+    /// Why the ray stopped.
+    pub stop: RayStop,
+}
+
+/// DDA state for one axis set.
+struct Dda {
+    step: [i32; 3],
+    t_max: [f64; 3],
+    t_delta: [f64; 3],
+}
+
+impl Dda {
+    /// `half_cell_f32`: computeRayKeys rounds the half-cell offset to f32, castRay does not.
+    fn new(keys: &KeySpace, origin: Point3f, dir: Point3f, start: OcTreeKey, half_cell_f32: bool) -> Self {
+        let res = keys.resolution();
+        let mut d = Dda { step: [0; 3], t_max: [f64::MAX; 3], t_delta: [f64::MAX; 3] };
+        for i in 0..3 {
+            d.step[i] = if dir[i] > 0.0 {
+                1
+            } else if dir[i] < 0.0 {
+                -1
+            } else {
+                0
+            };
+            if d.step[i] != 0 {
+                let half = f64::from(d.step[i]) * res * 0.5;
+                let half = if half_cell_f32 { f64::from(half as f32) } else { half };
+                let border = keys.key_to_coord(start[i]) + half;
+                d.t_max[i] = (border - f64::from(origin[i])) / f64::from(dir[i]);
+                d.t_delta[i] = res / f64::from(dir[i].abs());
+            }
+        }
+        d
+    }
+
+    /// OctoMap's argmin with ties going to the higher axis.
+    #[inline]
+    fn next_dim(&self) -> usize {
+        let t = &self.t_max;
+        if t[0] < t[1] {
+            if t[0] < t[2] {
+                0
+            } else {
+                2
+            }
+        } else if t[1] < t[2] {
+            1
+        } else {
+            2
+        }
+    }
+
+    #[inline]
+    fn min_t(&self) -> f64 {
+        self.t_max[0].min(self.t_max[1]).min(self.t_max[2])
+    }
+}
+
+/// f32 `a - b` per component.
+#[inline]
+pub(crate) fn sub(a: Point3f, b: Point3f) -> Point3f {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// OctoMap `Vector3::norm()`: squares summed in f32 (left to right), sqrt in f64.
+#[inline]
+pub(crate) fn norm(v: Point3f) -> f64 {
+    f64::from(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
+/// OctoMap `Vector3::normalized()`: divide by `(f32) norm()` when the norm is > 0.
+#[inline]
+pub(crate) fn normalized(v: Point3f) -> Point3f {
+    let len = norm(v);
+    if len > 0.0 {
+        let l = len as f32;
+        [v[0] / l, v[1] / l, v[2] / l]
+    } else {
+        v
+    }
+}
+
+impl OcTree {
+    /// OctoMap `computeRayKeys(origin, end)`: the keys of every cell the segment traverses,
+    /// origin cell included, end cell excluded, appended to `ray` after clearing it. Same cell →
+    /// empty ray.
+    ///
+    /// # Errors
+    /// An endpoint that is non-finite or outside the map (`ray` is left empty).
+    pub fn compute_ray_keys(&self, origin: Point3f, end: Point3f, ray: &mut Vec<OcTreeKey>) -> Result<()> {
+        ray.clear();
+        let ko = self.keys.point_to_key_checked(origin)?;
+        let ke = self.keys.point_to_key_checked(end)?;
+        trace_ray(&self.keys, origin, end, ko, ke, |k| ray.push(k));
+        Ok(())
+    }
+
+    /// OctoMap `castRay(origin, direction, end, ignoreUnknown, maxRange)`: walks cell by cell
+    /// from the origin's cell until an occupied cell (hit), unknown space (unless
+    /// `ignore_unknown`), `max_range` (m; ≤ 0 = unlimited) or the map border.
+    ///
+    /// # Errors
+    /// Non-finite/out-of-bounds origin, non-finite or zero direction.
+    pub fn cast_ray(&self, origin: Point3f, direction: Point3f, ignore_unknown: bool, max_range: f64) -> Result<RayCast> {
+        let mut key = self.keys.point_to_key_checked(origin)?;
+        if direction.iter().any(|c| !c.is_finite()) {
+            return Err(Error::NonFinite(format!("castRay direction {direction:?}")));
+        }
+        let here = |key| RayCast { hit: false, end: self.keys.key_to_point(key), stop: RayStop::Unknown };
+        match self.search(key, 0) {
+            Some(n) if self.params.is_occupied(n.value) => {
+                return Ok(RayCast { hit: true, stop: RayStop::Occupied, ..here(key) });
+            }
+            None if !ignore_unknown => return Ok(here(key)),
+            _ => {}
+        }
+        let dir = normalized(direction);
+        let mut dda = Dda::new(&self.keys, origin, dir, key, false);
+        if dda.step == [0; 3] {
+            return Err(Error::invalid("castRay direction is (0, 0, 0)"));
+        }
+        let limited = max_range > 0.0;
+        let max_range_sq = max_range * max_range;
+        loop {
+            let dim = dda.next_dim();
+            let s = dda.step[dim];
+            if (s < 0 && key[dim] == 0) || (s > 0 && key[dim] == 65535) {
+                return Ok(RayCast { stop: RayStop::MapBorder, ..here(key) });
+            }
+            key[dim] = key[dim].wrapping_add(s as u16);
+            dda.t_max[dim] += dda.t_delta[dim];
+            let end = self.keys.key_to_point(key);
+            if limited && dist_sq(end, origin) > max_range_sq {
+                return Ok(RayCast { hit: false, end, stop: RayStop::MaxRange });
+            }
+            match self.search(key, 0) {
+                Some(n) if self.params.is_occupied(n.value) => {
+                    return Ok(RayCast { hit: true, end, stop: RayStop::Occupied });
+                }
+                None if !ignore_unknown => return Ok(RayCast { hit: false, end, stop: RayStop::Unknown }),
+                _ => {}
+            }
+        }
+    }
+}
+
+/// castRay's distance test: f32 differences squared in f32, summed in f64.
+fn dist_sq(a: Point3f, b: Point3f) -> f64 {
+    (0..3).map(|j| f64::from((a[j] - b[j]) * (a[j] - b[j]))).fold(0.0, |acc, x| acc + x)
+}
+
+/// computeRayKeys' loop on already checked keys; calls `emit` for each key of the ray.
+pub(crate) fn trace_ray(
+    keys: &KeySpace,
+    origin: Point3f,
+    end: Point3f,
+    ko: OcTreeKey,
+    ke: OcTreeKey,
+    mut emit: impl FnMut(OcTreeKey),
+) {
+    if ko == ke {
+        return;
+    }
+    emit(ko);
+    let v = sub(end, origin);
+    let length = norm(v) as f32;
+    let dir = [v[0] / length, v[1] / length, v[2] / length];
+    let mut dda = Dda::new(keys, origin, dir, ko, true);
+    let mut cur = ko;
+    loop {
+        let dim = dda.next_dim();
+        cur[dim] = cur[dim].wrapping_add(dda.step[dim] as u16);
+        dda.t_max[dim] += dda.t_delta[dim];
+        if cur == ke || dda.min_t() > f64::from(length) {
+            return;
+        }
+        emit(cur);
+    }
+}

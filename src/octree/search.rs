@@ -1,0 +1,54 @@
+//! Point and key lookup: OctoMap's `search(key, depth)` (spec §8.1).
+
+use super::key::{adjust_key_at_depth, compute_child_idx, OcTreeKey, Point3f};
+use super::storage::NodeRef;
+use super::tree::OcTree;
+use crate::Result;
+
+/// A node found by [`OcTree::search`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Found {
+    /// The node's log-odds.
+    pub value: f32,
+    /// The node's depth (16 = leaf resolution; smaller for a pruned leaf or a depth-limited query).
+    pub depth: u8,
+}
+
+impl OcTree {
+    /// OctoMap `search(key, depth)`: the node at `depth` (0 = 16) on the key's path, a pruned
+    /// leaf covering it, or `None` for unknown space.
+    pub fn search(&self, key: OcTreeKey, depth: u8) -> Option<Found> {
+        self.search_node(key, depth).map(|n| Found { value: self.store.value(n), depth: n.depth })
+    }
+
+    /// [`OcTree::search`] by point (m, map frame).
+    ///
+    /// # Errors
+    /// NaN/inf or out-of-bounds coordinates.
+    pub fn search_point(&self, point: Point3f, depth: u8) -> Result<Option<Found>> {
+        let key = self.keys.point_to_key_checked(point)?;
+        Ok(self.search(key, depth))
+    }
+
+    /// True when the node covering `key` exists and is occupied (log-odds ≥ threshold).
+    pub fn is_occupied(&self, key: OcTreeKey) -> Option<bool> {
+        self.search(key, 0).map(|f| self.params.is_occupied(f.value))
+    }
+
+    pub(crate) fn search_node(&self, key: OcTreeKey, depth: u8) -> Option<NodeRef> {
+        if !self.store.has_root {
+            return None;
+        }
+        let depth = if depth == 0 || depth > 16 { 16 } else { depth };
+        let key = if depth < 16 { adjust_key_at_depth(key, depth) } else { key };
+        let mut node = NodeRef::ROOT;
+        for bit in (16 - depth as u32..16).rev() {
+            match self.store.child(node, compute_child_idx(key, bit)) {
+                Some(c) => node = c,
+                None if !self.store.has_children(node) => return Some(node),
+                None => return None,
+            }
+        }
+        Some(node)
+    }
+}

@@ -1,0 +1,141 @@
+//! Statistics: metric extent, volume, node and leaf counts, OctoMap's `memoryUsage` formula beside
+//! the bytes we really hold (spec §8.3).
+
+use super::storage::NodeRef;
+use super::tree::OcTree;
+
+/// OctoMap's `sizeof(OcTreeBaseImpl<OcTreeNode, AbstractOccupancyOcTree>)` on Debian x86-64,
+/// the constant term of its `memoryUsage()`.
+pub const OCTOMAP_TREE_SIZEOF: usize = 320;
+/// OctoMap's `sizeof(OcTreeNode)` on 64-bit (pointer + float + padding).
+pub const OCTOMAP_NODE_SIZEOF: usize = 16;
+
+impl OcTree {
+    /// Metric bounding box of all leaves, `(min, max)` in m, as OctoMap's cached `calcMinMax`
+    /// computes it (`min = center - size/2`, `max = min + size`); `([0; 3], [0; 3])` when empty.
+    pub fn metric_bounds(&self) -> ([f64; 3], [f64; 3]) {
+        if self.is_empty() {
+            return ([0.0; 3], [0.0; 3]);
+        }
+        let mut lo = [f64::MAX; 3];
+        let mut hi = [-f64::MAX; 3];
+        for leaf in self.iter_leafs(0) {
+            let size = leaf.size(&self.keys);
+            let half = size / 2.0;
+            let c = leaf.center(&self.keys);
+            for i in 0..3 {
+                let x = c[i] - half;
+                if x < lo[i] {
+                    lo[i] = x;
+                }
+                let x = x + size;
+                if x > hi[i] {
+                    hi[i] = x;
+                }
+            }
+        }
+        (lo, hi)
+    }
+
+    /// OctoMap `getMetricMin` (m).
+    pub fn metric_min(&self) -> [f64; 3] {
+        self.metric_bounds().0
+    }
+
+    /// OctoMap `getMetricMax` (m).
+    pub fn metric_max(&self) -> [f64; 3] {
+        self.metric_bounds().1
+    }
+
+    /// OctoMap `getMetricSize`: `max - min` per axis (m).
+    pub fn metric_size(&self) -> [f64; 3] {
+        let (lo, hi) = self.metric_bounds();
+        [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]]
+    }
+
+    /// OctoMap `volume()`: product of the metric size (m³).
+    pub fn volume(&self) -> f64 {
+        let s = self.metric_size();
+        s[0] * s[1] * s[2]
+    }
+
+    /// OctoMap `calcNumNodes()`: nodes counted by traversal (equals [`OcTree::size`]).
+    pub fn calc_num_nodes(&self) -> usize {
+        if self.is_empty() {
+            return 0;
+        }
+        1 + self.count_below(NodeRef::ROOT, &mut |_| true)
+    }
+
+    /// OctoMap `getNumLeafNodes()`: nodes without children.
+    pub fn num_leaf_nodes(&self) -> usize {
+        self.iter_leafs(0).count()
+    }
+
+    /// Leaves per depth (index = depth 0..=16).
+    pub fn leaf_depth_histogram(&self) -> [usize; 17] {
+        let mut h = [0; 17];
+        for leaf in self.iter_leafs(0) {
+            h[leaf.depth as usize] += 1;
+        }
+        h
+    }
+
+    /// `(occupied, free)` leaf counts under the tree's occupancy threshold.
+    pub fn occupied_free_leafs(&self) -> (usize, usize) {
+        let occ = self.iter_leafs(0).filter(|l| self.params.is_occupied(l.value)).count();
+        (occ, self.num_leaf_nodes() - occ)
+    }
+
+    fn count_below(&self, n: NodeRef, f: &mut impl FnMut(NodeRef) -> bool) -> usize {
+        let mut c = 0;
+        for i in 0..8 {
+            if let Some(ch) = self.store.child(n, i) {
+                c += usize::from(f(ch)) + self.count_below(ch, f);
+            }
+        }
+        c
+    }
+
+    /// OctoMap `memoryUsage()` on Debian x86-64: `320 + 16·size + 64·(size − leafs)` bytes —
+    /// what OctoMap *would* use for this tree (its tools print this figure).
+    pub fn memory_usage(&self) -> usize {
+        let n = self.size();
+        let inner = n - self.num_leaf_nodes().min(n);
+        OCTOMAP_TREE_SIZEOF + OCTOMAP_NODE_SIZEOF * n + 8 * OCTOMAP_NODE_SIZEOF / 2 * inner
+    }
+
+    /// OctoMap `memoryUsageNode()`.
+    pub fn memory_usage_node(&self) -> usize {
+        OCTOMAP_NODE_SIZEOF
+    }
+
+    /// OctoMap `memoryFullGrid()`: bytes of a dense f32 grid over the metric size (0 if empty).
+    /// Uses the const-path extent (`center ± size/2`), as OctoMap's const method does.
+    pub fn memory_full_grid(&self) -> u64 {
+        if self.is_empty() {
+            return 0;
+        }
+        let mut lo = [f64::MAX; 3];
+        let mut hi = [-f64::MAX; 3];
+        for leaf in self.iter_leafs(0) {
+            let half = leaf.size(&self.keys) / 2.0;
+            let c = leaf.center(&self.keys);
+            for i in 0..3 {
+                lo[i] = lo[i].min(c[i] - half);
+                hi[i] = hi[i].max(c[i] + half);
+            }
+        }
+        let r = self.resolution();
+        let cells = ((hi[0] - lo[0]) / r) * ((hi[1] - lo[1]) / r) * ((hi[2] - lo[2]) / r);
+        (cells * 4.0) as u64
+    }
+
+    /// Bytes this tree really holds: the struct, the node arenas (allocated capacity) and the
+    /// change-detection map's entries.
+    pub fn heap_bytes(&self) -> usize {
+        std::mem::size_of::<OcTree>()
+            + self.store.heap_bytes()
+            + self.changed.capacity() * (std::mem::size_of::<super::OcTreeKey>() + 1)
+    }
+}

@@ -1,0 +1,317 @@
+//! Node storage: an arena of 8-child blocks instead of OctoMap's pointer-per-node layout.
+//!
+//! A node that has children owns one *block* holding its eight child slots (value + existence
+//! bit). Blocks whose children sit at depth 16 can never have grandchildren, so they live in a
+//! separate, smaller arena ([`LeafBlock`]: values and mask only); all other blocks are
+//! [`InnerBlock`]s that also hold, per child, the index of that child's own block.
+//!
+//! OctoMap semantics carried over exactly: a node "has children" iff at least one child exists
+//! (we free a block the moment its mask becomes empty, which is OctoMap's all-NULL array);
+//! new nodes start at log-odds 0; `expand` copies the parent's value into eight children; `prune`
+//! merges eight childless children with bit-equal (`==`) values.
+//!
+//! Entry points: [`Storage`], [`NodeRef`].
+
+/// "No block" marker for child-block indices.
+pub(crate) const NONE: u32 = u32::MAX;
+
+/// Eight children at depth < 16: values, existence mask and each child's own block index.
+#[derive(Clone, Debug)]
+pub(crate) struct InnerBlock {
+    pub value: [f32; 8],
+    pub child: [u32; 8],
+    pub mask: u8,
+}
+
+/// Eight children at depth 16 (always leaves): values and existence mask.
+#[derive(Clone, Debug)]
+pub(crate) struct LeafBlock {
+    pub value: [f32; 8],
+    pub mask: u8,
+}
+
+/// One node: the root (`depth == 0`) or slot `slot` of block `block` at `depth` 1..=16.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct NodeRef {
+    pub depth: u8,
+    pub slot: u8,
+    pub block: u32,
+}
+
+impl NodeRef {
+    /// The root node.
+    pub const ROOT: NodeRef = NodeRef { depth: 0, slot: 0, block: 0 };
+}
+
+/// The arena. `has_root == false` is OctoMap's `root == NULL`.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Storage {
+    pub has_root: bool,
+    pub root_value: f32,
+    pub root_children: u32,
+    pub inner: Vec<InnerBlock>,
+    pub leaf: Vec<LeafBlock>,
+    inner_free: Vec<u32>,
+    leaf_free: Vec<u32>,
+    /// OctoMap's `tree_size`: number of existing nodes, root included.
+    pub size: usize,
+}
+
+impl Storage {
+    /// An empty tree (no root).
+    pub fn new() -> Self {
+        Storage { root_children: NONE, ..Default::default() }
+    }
+
+    /// Drops every node (OctoMap `clear()`), keeping the arenas' capacity.
+    pub fn clear(&mut self) {
+        self.has_root = false;
+        self.root_value = 0.0;
+        self.root_children = NONE;
+        self.inner.clear();
+        self.leaf.clear();
+        self.inner_free.clear();
+        self.leaf_free.clear();
+        self.size = 0;
+    }
+
+    /// Creates the root with value 0 (no children).
+    pub fn create_root(&mut self) {
+        self.has_root = true;
+        self.root_value = 0.0;
+        self.root_children = NONE;
+        self.size = 1;
+    }
+
+    /// The node's log-odds value.
+    #[inline]
+    pub fn value(&self, n: NodeRef) -> f32 {
+        match n.depth {
+            0 => self.root_value,
+            16 => self.leaf[n.block as usize].value[n.slot as usize],
+            _ => self.inner[n.block as usize].value[n.slot as usize],
+        }
+    }
+
+    /// Sets the node's log-odds value.
+    #[inline]
+    pub fn set_value(&mut self, n: NodeRef, v: f32) {
+        match n.depth {
+            0 => self.root_value = v,
+            16 => self.leaf[n.block as usize].value[n.slot as usize] = v,
+            _ => self.inner[n.block as usize].value[n.slot as usize] = v,
+        }
+    }
+
+    /// The block holding the node's children, or [`NONE`].
+    #[inline]
+    pub fn children(&self, n: NodeRef) -> u32 {
+        match n.depth {
+            0 => self.root_children,
+            16 => NONE,
+            _ => self.inner[n.block as usize].child[n.slot as usize],
+        }
+    }
+
+    #[inline]
+    fn set_children(&mut self, n: NodeRef, b: u32) {
+        match n.depth {
+            0 => self.root_children = b,
+            16 => unreachable!("depth-16 nodes have no children"),
+            _ => self.inner[n.block as usize].child[n.slot as usize] = b,
+        }
+    }
+
+    /// OctoMap `nodeHasChildren`.
+    #[inline]
+    pub fn has_children(&self, n: NodeRef) -> bool {
+        self.children(n) != NONE
+    }
+
+    /// Existence mask of the children of a node whose block is `b` (children at `child_depth`).
+    #[inline]
+    pub fn mask(&self, b: u32, child_depth: u8) -> u8 {
+        if child_depth == 16 {
+            self.leaf[b as usize].mask
+        } else {
+            self.inner[b as usize].mask
+        }
+    }
+
+    /// Child `i` of `n` if it exists.
+    #[inline]
+    pub fn child(&self, n: NodeRef, i: usize) -> Option<NodeRef> {
+        let b = self.children(n);
+        if b == NONE || self.mask(b, n.depth + 1) & (1 << i) == 0 {
+            return None;
+        }
+        Some(NodeRef { depth: n.depth + 1, slot: i as u8, block: b })
+    }
+
+    fn alloc_block(&mut self, child_depth: u8, mask: u8, value: f32) -> u32 {
+        if child_depth == 16 {
+            let blk = LeafBlock { value: [value; 8], mask };
+            match self.leaf_free.pop() {
+                Some(b) => {
+                    self.leaf[b as usize] = blk;
+                    b
+                }
+                None => push_index(&mut self.leaf, blk),
+            }
+        } else {
+            let blk = InnerBlock { value: [value; 8], child: [NONE; 8], mask };
+            match self.inner_free.pop() {
+                Some(b) => {
+                    self.inner[b as usize] = blk;
+                    b
+                }
+                None => push_index(&mut self.inner, blk),
+            }
+        }
+    }
+
+    fn free_block(&mut self, b: u32, child_depth: u8) {
+        if child_depth == 16 {
+            self.leaf[b as usize].mask = 0;
+            self.leaf_free.push(b);
+        } else {
+            self.inner[b as usize].mask = 0;
+            self.inner_free.push(b);
+        }
+    }
+
+    /// OctoMap `createNodeChild`: a new child `i` with value 0 (the node may be childless).
+    pub fn create_child(&mut self, n: NodeRef, i: usize) -> NodeRef {
+        let cd = n.depth + 1;
+        let mut b = self.children(n);
+        if b == NONE {
+            b = self.alloc_block(cd, 0, 0.0);
+            self.set_children(n, b);
+        }
+        if cd == 16 {
+            let blk = &mut self.leaf[b as usize];
+            blk.mask |= 1 << i;
+            blk.value[i] = 0.0;
+        } else {
+            let blk = &mut self.inner[b as usize];
+            blk.mask |= 1 << i;
+            blk.value[i] = 0.0;
+            blk.child[i] = NONE;
+        }
+        self.size += 1;
+        NodeRef { depth: cd, slot: i as u8, block: b }
+    }
+
+    /// OctoMap `expandNode`: eight children copying the (childless) node's value.
+    pub fn expand_node(&mut self, n: NodeRef) {
+        debug_assert!(!self.has_children(n) && n.depth < 16);
+        let b = self.alloc_block(n.depth + 1, 0xFF, self.value(n));
+        self.set_children(n, b);
+        self.size += 8;
+    }
+
+    /// OctoMap `isNodeCollapsible` + `pruneNode`: merges eight equal childless children.
+    pub fn prune_node(&mut self, n: NodeRef) -> bool {
+        let b = self.children(n);
+        if b == NONE {
+            return false;
+        }
+        let cd = n.depth + 1;
+        let v0 = if cd == 16 {
+            let blk = &self.leaf[b as usize];
+            if blk.mask != 0xFF || blk.value.iter().any(|&v| v != blk.value[0]) {
+                return false;
+            }
+            blk.value[0]
+        } else {
+            let blk = &self.inner[b as usize];
+            let equal = blk.value.iter().all(|&v| v == blk.value[0]);
+            if blk.mask != 0xFF || !equal || blk.child.iter().any(|&c| c != NONE) {
+                return false;
+            }
+            blk.value[0]
+        };
+        self.set_value(n, v0);
+        self.free_block(b, cd);
+        self.set_children(n, NONE);
+        self.size -= 8;
+        true
+    }
+
+    /// OctoMap `getMaxChildLogOdds` (−FLT_MAX for a childless node).
+    #[inline]
+    pub fn max_child_value(&self, n: NodeRef) -> f32 {
+        let b = self.children(n);
+        if b == NONE {
+            return f32::MIN;
+        }
+        let (vals, mask) = if n.depth + 1 == 16 {
+            let blk = &self.leaf[b as usize];
+            (&blk.value, blk.mask)
+        } else {
+            let blk = &self.inner[b as usize];
+            (&blk.value, blk.mask)
+        };
+        let mut m = f32::MIN;
+        for (i, &v) in vals.iter().enumerate() {
+            if mask & (1 << i) != 0 && v > m {
+                m = v;
+            }
+        }
+        m
+    }
+
+    /// Deletes child `i` of `n` with everything below it; frees `n`'s block when it empties.
+    pub fn delete_child(&mut self, n: NodeRef, i: usize) {
+        let Some(c) = self.child(n, i) else { return };
+        self.delete_descendants(c);
+        let b = c.block;
+        let cd = c.depth;
+        let mask = if cd == 16 {
+            let blk = &mut self.leaf[b as usize];
+            blk.mask &= !(1 << i);
+            blk.mask
+        } else {
+            let blk = &mut self.inner[b as usize];
+            blk.mask &= !(1 << i);
+            blk.mask
+        };
+        self.size -= 1;
+        if mask == 0 {
+            self.free_block(b, cd);
+            self.set_children(n, NONE);
+        }
+    }
+
+    /// Deletes all descendants of `n` (not `n` itself).
+    pub fn delete_descendants(&mut self, n: NodeRef) {
+        let b = self.children(n);
+        if b == NONE {
+            return;
+        }
+        let cd = n.depth + 1;
+        let mask = self.mask(b, cd);
+        for i in 0..8 {
+            if mask & (1 << i) != 0 {
+                self.delete_descendants(NodeRef { depth: cd, slot: i as u8, block: b });
+                self.size -= 1;
+            }
+        }
+        self.free_block(b, cd);
+        self.set_children(n, NONE);
+    }
+
+    /// Bytes held by the arenas (capacity, i.e. what is really allocated).
+    pub fn heap_bytes(&self) -> usize {
+        self.inner.capacity() * std::mem::size_of::<InnerBlock>()
+            + self.leaf.capacity() * std::mem::size_of::<LeafBlock>()
+            + (self.inner_free.capacity() + self.leaf_free.capacity()) * 4
+    }
+}
+
+fn push_index<T>(v: &mut Vec<T>, item: T) -> u32 {
+    let i = v.len();
+    assert!(i < NONE as usize, "octree arena exceeds 2^32 - 1 blocks");
+    v.push(item);
+    i as u32
+}
