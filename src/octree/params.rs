@@ -147,13 +147,13 @@ mod tests {
 
     #[test]
     fn hit_sequence_clamps() {
-        let p = OccupancyParams::default();
+        let mut p = OccupancyParams::default();
         let mut v = 0.0f32;
         for _ in 0..5 {
             v = p.add_clamped(v, p.prob_hit_log);
         }
         assert_eq!(v, p.clamping_thres_max);
         assert!(p.set_prob_hit(1.0).is_err());
-        assert!(p.clone().set_prob_miss(f64::NAN).is_err());
+        assert!(p.set_prob_miss(f64::NAN).is_err());
     }
 }
