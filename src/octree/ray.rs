@@ -206,3 +206,51 @@ pub(crate) fn trace_ray(
         emit(cur);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rel(keys: &[OcTreeKey]) -> Vec<[i32; 3]> {
+        keys.iter().map(|k| std::array::from_fn(|i| i32::from(k[i]) - 32768)).collect()
+    }
+
+    #[test]
+    fn spec_ray_vectors() {
+        let t = OcTree::new(0.1).unwrap();
+        let mut ray = Vec::new();
+        t.compute_ray_keys([0.05, 0.05, 0.05], [0.55, 0.25, 0.05], &mut ray).unwrap();
+        assert_eq!(rel(&ray), [[0, 0, 0], [1, 0, 0], [1, 1, 0], [2, 1, 0], [3, 1, 0], [4, 1, 0], [4, 2, 0]]);
+        t.compute_ray_keys([0.0, 0.0, 0.0], [0.3, 0.3, 0.0], &mut ray).unwrap();
+        assert_eq!(rel(&ray), [[0, 0, 0], [0, 1, 0], [1, 1, 0], [1, 2, 0], [2, 2, 0], [2, 3, 0]]);
+        t.compute_ray_keys([0.55, -0.25, 0.12], [-0.31, 0.44, -0.2], &mut ray).unwrap();
+        let expect = [
+            [5, -3, 1], [4, -3, 1], [4, -3, 0], [4, -2, 0], [3, -2, 0], [3, -1, 0], [2, -1, 0],
+            [2, 0, 0], [2, 0, -1], [1, 0, -1], [1, 1, -1], [0, 1, -1], [-1, 1, -1], [-1, 2, -1],
+            [-1, 2, -2], [-2, 2, -2], [-2, 3, -2], [-3, 3, -2], [-3, 4, -2],
+        ];
+        assert_eq!(rel(&ray), expect);
+        assert!(t.compute_ray_keys([f32::NAN, 0.0, 0.0], [1.0, 0.0, 0.0], &mut ray).is_err());
+        assert!(ray.is_empty());
+        assert!(t.compute_ray_keys([0.0; 3], [1e6, 0.0, 0.0], &mut ray).is_err());
+    }
+
+    #[test]
+    fn spec_cast_ray_example() {
+        let mut t = OcTree::new(0.1).unwrap();
+        for x in 0..9 {
+            t.integrate_point([x as f32 * 0.1 + 0.05, 0.05, 0.05], false, false).unwrap();
+        }
+        t.integrate_point([0.95, 0.05, 0.05], true, false).unwrap();
+        let o = [0.05, 0.05, 0.05];
+        let r = t.cast_ray(o, [1.0, 0.0, 0.0], false, -1.0).unwrap();
+        assert!(r.hit);
+        assert_eq!(r.end, [0.95, 0.05, 0.05]);
+        let r = t.cast_ray(o, [1.0, 0.0, 0.0], false, 0.5).unwrap();
+        assert_eq!((r.hit, r.stop, r.end), (false, RayStop::MaxRange, [0.65, 0.05, 0.05]));
+        let r = t.cast_ray(o, [0.0, 1.0, 0.0], false, -1.0).unwrap();
+        assert_eq!((r.hit, r.stop, r.end), (false, RayStop::Unknown, [0.05, 0.15, 0.05]));
+        assert!(t.cast_ray(o, [0.0; 3], true, -1.0).is_err());
+        assert!(t.cast_ray(o, [f32::NAN, 0.0, 0.0], true, -1.0).is_err());
+    }
+}

@@ -175,3 +175,45 @@ fn cpp_min(a: f32, b: f32) -> f32 {
         a
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pruning_counts_of_octomap_test_pruning() {
+        let mut t = OcTree::new(0.1).unwrap();
+        t.integrate_point([0.05, 0.05, 0.05], true, false).unwrap();
+        assert_eq!(t.size(), 17);
+        t.integrate_point([0.05, 0.05, 0.15], true, false).unwrap();
+        assert_eq!(t.size(), 18);
+        // fill the other siblings of the depth-15 node holding (0.05,0.05,0.05)
+        let k = t.key_space().point_to_key_checked([0.05, 0.05, 0.05]).unwrap();
+        let base = OcTreeKey([k[0] & !1, k[1] & !1, k[2] & !1]);
+        for i in 0..8u16 {
+            let key = OcTreeKey([base[0] + (i & 1), base[1] + ((i >> 1) & 1), base[2] + ((i >> 2) & 1)]);
+            if t.search(key, 0).is_none() {
+                t.integrate(key, true, false);
+            }
+        }
+        // eight equal hit leaves at depth 16 collapse into their parent
+        let found = t.search(base, 0).unwrap();
+        assert_eq!(found.depth, 15);
+        assert_eq!(t.size(), t.calc_num_nodes());
+    }
+
+    #[test]
+    fn early_abort_and_clamping() {
+        let mut t = OcTree::new(0.05).unwrap();
+        let k = OcTreeKey::ROOT;
+        let seq: Vec<f32> = (0..6).map(|_| t.integrate(k, true, false)).collect();
+        assert_eq!(seq[4], t.params().clamping_thres_max);
+        assert_eq!(seq[5], t.params().clamping_thres_max);
+        assert_eq!(t.set_node_value(k, 100.0, false).unwrap(), t.params().clamping_thres_max);
+        assert!(t.set_node_value(k, f32::NAN, false).is_err());
+        t.enable_change_detection(true);
+        let k2 = OcTreeKey([1, 2, 3]);
+        t.integrate(k2, false, false);
+        assert_eq!(t.changed_keys().get(&k2), Some(&true));
+    }
+}
