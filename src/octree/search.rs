@@ -12,13 +12,19 @@ pub struct Found {
     pub value: f32,
     /// The node's depth (16 = leaf resolution; smaller for a pruned leaf or a depth-limited query).
     pub depth: u8,
+    /// Whether the node has children (false for leaves and pruned nodes).
+    pub has_children: bool,
 }
 
 impl OcTree {
     /// OctoMap `search(key, depth)`: the node at `depth` (0 = 16) on the key's path, a pruned
     /// leaf covering it, or `None` for unknown space.
     pub fn search(&self, key: OcTreeKey, depth: u8) -> Option<Found> {
-        self.search_node(key, depth).map(|n| Found { value: self.store.value(n), depth: n.depth })
+        self.search_node(key, depth).map(|n| Found {
+            value: self.store.value(n),
+            depth: n.depth,
+            has_children: self.store.has_children(n),
+        })
     }
 
     /// [`OcTree::search`] by point (m, map frame).
