@@ -8,6 +8,8 @@
 //! Entry points: [`OcTree::insert_point_cloud`], [`OcTree::compute_update`],
 //! [`OcTree::insert_point_cloud_rays`], [`OcTree::insert_ray`], [`InsertOptions`].
 
+use super::batch::{morton, unmorton, BatchItem};
+use super::keyset::{radix_sort48, ScanKeySets, Set};
 use super::key::{OcTreeKey, Point3f};
 use super::ray::{normalized, norm, sub, trace_ray};
 use super::tree::OcTree;
@@ -31,38 +33,57 @@ impl Default for InsertOptions {
     }
 }
 
+/// What [`OcTree::insert_point_cloud`] did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct InsertStats {
+    /// Distinct free cells updated (misses).
+    pub free: usize,
+    /// Distinct endpoint cells updated (hits).
+    pub occupied: usize,
+    /// Points skipped because a coordinate was NaN or infinite.
+    pub skipped_non_finite: usize,
+}
+
 /// The two disjoint key sets of one scan (OctoMap's `free_cells` / `occupied_cells`).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct KeyUpdate {
-    /// Cells traversed by a ray and not an endpoint (sorted, distinct).
+    /// Cells traversed by a ray and not an endpoint (distinct, in Morton order).
     pub free: Vec<OcTreeKey>,
-    /// Endpoint cells (sorted, distinct).
+    /// Endpoint cells (distinct, in Morton order).
     pub occupied: Vec<OcTreeKey>,
     /// Points skipped because a coordinate was NaN or infinite.
     pub skipped_non_finite: usize,
 }
 
-#[inline]
-fn pack(k: OcTreeKey) -> u64 {
-    // z-major so the sorted order walks the tree roughly along paths; any order is valid.
-    (u64::from(k[2]) << 32) | (u64::from(k[1]) << 16) | u64::from(k[0])
+
+fn sort_dedup(codes: &mut Vec<u64>) {
+    codes.sort_unstable();
+    codes.dedup();
 }
 
-fn sort_dedup(keys: &mut Vec<OcTreeKey>) {
-    keys.sort_unstable_by_key(|&k| pack(k));
-    keys.dedup();
-}
-
-/// Removes from sorted `free` every key present in sorted `occupied` ("occupied wins").
-fn remove_occupied(free: &mut Vec<OcTreeKey>, occupied: &[OcTreeKey]) {
+/// Removes from sorted `free` every code present in sorted `occupied` ("occupied wins").
+fn remove_occupied(free: &mut Vec<u64>, occupied: &[u64]) {
     let mut j = 0;
-    free.retain(|&k| {
-        let pk = pack(k);
-        while j < occupied.len() && pack(occupied[j]) < pk {
+    free.retain(|&c| {
+        while j < occupied.len() && occupied[j] < c {
             j += 1;
         }
-        !(j < occupied.len() && occupied[j] == k)
+        !(j < occupied.len() && occupied[j] == c)
     });
+}
+
+/// Raw (unsorted, repeated) Morton codes of one scan.
+#[derive(Default)]
+struct RawCodes {
+    free: Vec<u64>,
+    occupied: Vec<u64>,
+}
+
+/// computeUpdate's cut end point: `origin + normalized(p - origin) * (f32) max_range`.
+fn cut_at_range(origin: Point3f, p: Point3f, max_range: f64) -> Point3f {
+    let d = normalized(sub(p, origin));
+    let r = max_range as f32;
+    [origin[0] + d[0] * r, origin[1] + d[1] * r, origin[2] + d[2] * r]
 }
 
 fn is_finite(p: &Point3f) -> bool {
@@ -75,12 +96,22 @@ impl OcTree {
     /// and counted (OctoMap drops them too, except that its discretized path maps them to the
     /// origin cell through an undefined cast — we do not copy that).
     pub fn compute_update(&self, points: &[Point3f], origin: Point3f, opts: &InsertOptions) -> KeyUpdate {
-        let mut up = KeyUpdate::default();
+        let (codes, skipped) = self.compute_codes(points, origin, opts);
+        KeyUpdate {
+            free: codes.free.iter().map(|&c| unmorton(c)).collect(),
+            occupied: codes.occupied.iter().map(|&c| unmorton(c)).collect(),
+            skipped_non_finite: skipped,
+        }
+    }
+
+    /// The two sets as sorted Morton codes, and the number of non-finite points skipped.
+    fn compute_codes(&self, points: &[Point3f], origin: Point3f, opts: &InsertOptions) -> (RawCodes, usize) {
         let finite: Vec<Point3f>;
         let mut cloud: &[Point3f] = points;
+        let mut skipped = 0;
         if points.iter().any(|p| !is_finite(p)) {
             finite = points.iter().copied().filter(is_finite).collect();
-            up.skipped_non_finite = points.len() - finite.len();
+            skipped = points.len() - finite.len();
             cloud = &finite;
         }
         let discrete: Vec<Point3f>;
@@ -88,13 +119,71 @@ impl OcTree {
             discrete = self.discretize(cloud);
             cloud = &discrete;
         }
-        for &p in cloud {
-            self.collect_point(p, origin, opts.max_range, &mut up);
+        let mut raw = RawCodes::default();
+        if self.bbx.is_some() {
+            for &p in cloud {
+                self.collect_point(p, origin, opts.max_range, &mut raw);
+            }
+            sort_dedup(&mut raw.occupied);
+            sort_dedup(&mut raw.free);
+            remove_occupied(&mut raw.free, &raw.occupied);
+        } else {
+            raw = self.collect_with_bitmaps(cloud, origin, opts.max_range);
         }
-        sort_dedup(&mut up.occupied);
-        sort_dedup(&mut up.free);
-        remove_occupied(&mut up.free, &up.occupied);
-        up
+        (raw, skipped)
+    }
+
+    /// The no-bounding-box path: endpoints first (occupied wins), then every ray, each key
+    /// de-duplicated by a bitmap over the scan's key box.
+    fn collect_with_bitmaps(&self, cloud: &[Point3f], origin: Point3f, max_range: f64) -> RawCodes {
+        let ko = self.keys.point_to_key_checked(origin).ok();
+        let mut rays: Vec<(Point3f, OcTreeKey)> = Vec::with_capacity(cloud.len());
+        let mut ends: Vec<OcTreeKey> = Vec::with_capacity(cloud.len());
+        let (mut lo, mut hi) = ko.map_or(([u16::MAX; 3], [0; 3]), |k| (k.0, k.0));
+        let mut grow = |k: OcTreeKey| {
+            for i in 0..3 {
+                lo[i] = lo[i].min(k[i]);
+                hi[i] = hi[i].max(k[i]);
+            }
+        };
+        for &p in cloud {
+            let in_range = max_range < 0.0 || norm(sub(p, origin)) <= max_range;
+            let end = if in_range { p } else { cut_at_range(origin, p, max_range) };
+            if in_range {
+                if let Ok(k) = self.keys.point_to_key_checked(p) {
+                    ends.push(k);
+                    grow(k);
+                }
+            }
+            if let (Some(_), Ok(ke)) = (ko, self.keys.point_to_key_checked(end)) {
+                rays.push((end, ke));
+                grow(ke);
+            }
+        }
+        let mut raw = RawCodes::default();
+        if lo[0] > hi[0] {
+            return raw;
+        }
+        let pad = |v: u16, d: i32| (i32::from(v) + d).clamp(0, 65535) as u16;
+        let (lo, hi) = (OcTreeKey(lo.map(|v| pad(v, -1))), OcTreeKey(hi.map(|v| pad(v, 1))));
+        let mut sets = ScanKeySets::new(lo, hi);
+        for k in ends {
+            if sets.insert(Set::Occupied, k) {
+                raw.occupied.push(morton(k));
+            }
+        }
+        if let Some(ko) = ko {
+            for (end, ke) in rays {
+                trace_ray(&self.keys, origin, end, ko, ke, |k| {
+                    if sets.insert_free_unless_occupied(k) {
+                        raw.free.push(morton(k));
+                    }
+                });
+            }
+        }
+        radix_sort48(&mut raw.occupied);
+        radix_sort48(&mut raw.free);
+        raw
     }
 
     /// `computeDiscreteUpdate`'s cloud: centers of the distinct (unchecked) endpoint keys, in
@@ -109,59 +198,77 @@ impl OcTree {
             .collect()
     }
 
-    fn collect_point(&self, p: Point3f, origin: Point3f, max_range: f64, up: &mut KeyUpdate) {
+    fn collect_point(&self, p: Point3f, origin: Point3f, max_range: f64, up: &mut RawCodes) {
         let in_range = max_range < 0.0 || norm(sub(p, origin)) <= max_range;
         if let Some(bbx) = self.bbx {
             if !(bbx.contains_point(p) && in_range) {
                 return;
             }
             if let Ok(k) = self.keys.point_to_key_checked(p) {
-                up.occupied.push(k);
+                up.occupied.push(morton(k));
             }
             let mut ray = Vec::new();
             if self.compute_ray_keys(origin, p, &mut ray).is_ok() {
                 let inside = ray.iter().rev().take_while(|&&k| bbx.contains_key(k));
-                up.free.extend(inside);
+                up.free.extend(inside.map(|&k| morton(k)));
             }
             return;
         }
         if in_range {
             self.push_ray(origin, p, &mut up.free);
             if let Ok(k) = self.keys.point_to_key_checked(p) {
-                up.occupied.push(k);
+                up.occupied.push(morton(k));
             }
         } else {
-            let d = normalized(sub(p, origin));
-            let r = max_range as f32;
-            let end = [origin[0] + d[0] * r, origin[1] + d[1] * r, origin[2] + d[2] * r];
-            self.push_ray(origin, end, &mut up.free);
+            self.push_ray(origin, cut_at_range(origin, p, max_range), &mut up.free);
         }
     }
 
     /// Appends computeRayKeys(origin, end) to `out`; nothing if either end is invalid.
-    fn push_ray(&self, origin: Point3f, end: Point3f, out: &mut Vec<OcTreeKey>) {
+    fn push_ray(&self, origin: Point3f, end: Point3f, out: &mut Vec<u64>) {
         let (Ok(ko), Ok(ke)) = (self.keys.point_to_key_checked(origin), self.keys.point_to_key_checked(end)) else {
             return;
         };
-        trace_ray(&self.keys, origin, end, ko, ke, |k| out.push(k));
+        trace_ray(&self.keys, origin, end, ko, ke, |k| out.push(morton(k)));
     }
 
     /// OctoMap `insertPointCloud(scan, sensor_origin, maxrange, lazy_eval, discretize)`: every
     /// free cell gets one miss, every endpoint cell one hit. Returns the key sets used.
-    pub fn insert_point_cloud(&mut self, points: &[Point3f], origin: Point3f, opts: &InsertOptions) -> KeyUpdate {
-        let up = self.compute_update(points, origin, opts);
-        self.apply_update(&up, opts.lazy);
-        up
+    pub fn insert_point_cloud(&mut self, points: &[Point3f], origin: Point3f, opts: &InsertOptions) -> InsertStats {
+        let (codes, skipped) = self.compute_codes(points, origin, opts);
+        let stats = InsertStats { free: codes.free.len(), occupied: codes.occupied.len(), skipped_non_finite: skipped };
+        let items = self.merge_items(&codes.free, &codes.occupied);
+        self.update_batch(&items, opts.lazy);
+        stats
     }
 
-    /// Applies a [`KeyUpdate`]: a miss per free key, then a hit per occupied key.
+    /// Free codes (miss) and occupied codes (hit), both sorted, merged into one sorted batch.
+    fn merge_items(&self, free: &[u64], occupied: &[u64]) -> Vec<BatchItem> {
+        let (hit, miss) = (self.params.prob_hit_log, self.params.prob_miss_log);
+        let mut items = Vec::with_capacity(free.len() + occupied.len());
+        let (mut i, mut j) = (0, 0);
+        while i < free.len() || j < occupied.len() {
+            if j == occupied.len() || (i < free.len() && free[i] < occupied[j]) {
+                items.push(BatchItem { code: free[i], delta: miss });
+                i += 1;
+            } else {
+                items.push(BatchItem { code: occupied[j], delta: hit });
+                j += 1;
+            }
+        }
+        items
+    }
+
+    /// Applies a [`KeyUpdate`]: a miss per free key and a hit per occupied key, in one
+    /// Morton-ordered batch (the sets are disjoint, so this equals OctoMap's two loops).
     pub fn apply_update(&mut self, up: &KeyUpdate, lazy: bool) {
-        for &k in &up.free {
-            self.integrate(k, false, lazy);
-        }
-        for &k in &up.occupied {
-            self.integrate(k, true, lazy);
-        }
+        let mut free: Vec<u64> = up.free.iter().map(|&k| morton(k)).collect();
+        let mut occupied: Vec<u64> = up.occupied.iter().map(|&k| morton(k)).collect();
+        sort_dedup(&mut free);
+        sort_dedup(&mut occupied);
+        remove_occupied(&mut free, &occupied);
+        let items = self.merge_items(&free, &occupied);
+        self.update_batch(&items, lazy);
     }
 
     /// OctoMap `insertPointCloudRays`: per point, a miss for every ray cell and a hit for the
@@ -210,5 +317,40 @@ impl OcTree {
         let k = self.keys.point_to_key_checked(end)?;
         self.integrate(k, true, lazy);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The batched traversal must equal OctoMap's key-by-key loops on every tree.
+    #[test]
+    fn batch_equals_key_by_key() {
+        let mut r = rand::rngs::StdRng::seed_from_u64(3);
+        for case in 0..300 {
+            let res = [0.1, 0.05, 0.2][case % 3];
+            let mut a = OcTree::new(res).unwrap();
+            a.enable_change_detection(true);
+            let mut b = a.clone();
+            for _ in 0..r.random_range(1..5) {
+                let origin: Point3f = std::array::from_fn(|_| r.random_range(-0.5..0.5));
+                let cloud: Vec<Point3f> =
+                    (0..r.random_range(1..80)).map(|_| std::array::from_fn(|_| r.random_range(-2.0..2.0))).collect();
+                let opts = InsertOptions { max_range: [-1.0, 1.5][case % 2], lazy: case % 7 == 0, discretize: case % 5 == 0 };
+                let up = a.compute_update(&cloud, origin, &opts);
+                let stats = a.insert_point_cloud(&cloud, origin, &opts);
+                assert_eq!((stats.free, stats.occupied), (up.free.len(), up.occupied.len()));
+                for &k in &up.free {
+                    b.integrate(k, false, opts.lazy);
+                }
+                for &k in &up.occupied {
+                    b.integrate(k, true, opts.lazy);
+                }
+                assert!(a == b, "case {case}");
+                assert_eq!(a.changed_keys(), b.changed_keys(), "case {case}");
+            }
+        }
     }
 }

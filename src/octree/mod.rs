@@ -8,10 +8,12 @@
 //! crate's differential tests against liboctomap); the storage is our own arena of 8-child blocks,
 //! so no pointer-per-node layout leaks into the API.
 
+pub mod batch;
 pub mod insert;
 pub mod io;
 pub mod iter;
 pub mod key;
+mod keyset;
 pub mod params;
 mod prune;
 pub mod ray;
@@ -23,7 +25,7 @@ mod update;
 
 pub use key::{KeySpace, OcTreeKey, Point3f, TREE_DEPTH, TREE_MAX_VAL};
 pub use params::{logodds, probability, OccupancyParams};
-pub use insert::{InsertOptions, KeyUpdate};
+pub use insert::{InsertOptions, InsertStats, KeyUpdate};
 pub use iter::{Iter, NodeInfo};
 pub use ray::{RayCast, RayStop};
 pub use search::Found;

@@ -118,7 +118,7 @@ impl OcTree {
         after
     }
 
-    fn track_change(&mut self, key: OcTreeKey, is_new: bool, before: f32, after: f32) {
+    pub(crate) fn track_change(&mut self, key: OcTreeKey, is_new: bool, before: f32, after: f32) {
         if is_new {
             self.changed.entry(key).or_insert(true);
         } else if self.params.is_occupied(before) != self.params.is_occupied(after) {

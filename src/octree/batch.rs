@@ -1,0 +1,147 @@
+//! Batched updates: many distinct keys applied in one depth-first traversal.
+//!
+//! OctoMap applies the keys of a scan one by one (a search for the early abort, then a descent
+//! from the root with prune-or-max on every level). Because the keys of one scan are distinct,
+//! the final tree does not depend on their order (spec §6.2), and a node's prune-or-max only
+//! needs to run after the last key below it. Sorting the keys by Morton code (the path of child
+//! indices from the root) makes every subtree's keys contiguous, so one traversal visits each
+//! touched node once and runs its prune-or-max once, after its whole subtree: the same tree
+//! with far fewer node visits. The early abort at the clamping bounds is decided on the node a
+//! search would stop at, exactly as `updateNode` does.
+
+use super::key::OcTreeKey;
+use super::storage::NodeRef;
+use super::tree::OcTree;
+
+/// One update of a batch: a key's Morton code and its log-odds change.
+#[derive(Clone, Copy, Debug)]
+pub struct BatchItem {
+    /// [`morton`] of the depth-16 key: child-index path from the root, 3 bits per level.
+    pub code: u64,
+    /// Log-odds to add (clamped), as `updateNode(key, delta)`.
+    pub delta: f32,
+}
+
+/// The Morton code of a key: child index at the root in the top 3 of 48 bits.
+#[inline]
+pub fn morton(k: OcTreeKey) -> u64 {
+    spread(k[0]) | (spread(k[1]) << 1) | (spread(k[2]) << 2)
+}
+
+/// Spreads 16 bits so that bit i lands at bit 3i (two lookups in a 256-entry table).
+#[inline]
+fn spread(v: u16) -> u64 {
+    SPREAD8[usize::from(v & 0xFF)] | (SPREAD8[usize::from(v >> 8)] << 24)
+}
+
+/// `SPREAD8[b]`: the 8 bits of `b` at bit positions 0, 3, 6, …, 21.
+static SPREAD8: [u64; 256] = {
+    let mut t = [0u64; 256];
+    let mut b = 0;
+    while b < 256 {
+        let mut i = 0;
+        while i < 8 {
+            t[b] |= (((b >> i) & 1) as u64) << (3 * i);
+            i += 1;
+        }
+        b += 1;
+    }
+    t
+};
+
+/// The key of a Morton code (inverse of [`morton`]).
+#[inline]
+pub fn unmorton(code: u64) -> OcTreeKey {
+    let mut k = [0u16; 3];
+    for (axis, out) in k.iter_mut().enumerate() {
+        let mut v = 0u16;
+        for i in 0..16 {
+            v |= (((code >> (3 * i + axis)) & 1) as u16) << i;
+        }
+        *out = v;
+    }
+    OcTreeKey(k)
+}
+
+impl OcTree {
+    /// Applies `items` (sorted by `code`, distinct keys) as if each were `updateNode(key, delta,
+    /// lazy)`, in one traversal. The result equals any sequential order of those calls.
+    pub fn update_batch(&mut self, items: &[BatchItem], lazy: bool) {
+        if items.is_empty() {
+            return;
+        }
+        debug_assert!(items.windows(2).all(|w| w[0].code < w[1].code), "batch must be sorted and distinct");
+        let mut root_is_new = false;
+        if !self.store.has_root {
+            self.store.create_root();
+            root_is_new = true;
+        }
+        self.batch_recurs(NodeRef::ROOT, root_is_new, items, lazy);
+    }
+
+    /// True when `updateNode(_, delta)` would stop early on a node of log-odds `v`.
+    #[inline]
+    fn aborts(&self, v: f32, delta: f32) -> bool {
+        (delta >= 0.0 && v >= self.params.clamping_thres_max) || (delta <= 0.0 && v <= self.params.clamping_thres_min)
+    }
+
+    fn batch_recurs(&mut self, node: NodeRef, is_new: bool, items: &[BatchItem], lazy: bool) {
+        if node.depth == 16 {
+            let it = items[0];
+            let v = self.store.value(node);
+            if is_new || !self.aborts(v, it.delta) {
+                let after = self.params.add_clamped(v, it.delta);
+                self.store.set_value(node, after);
+                if self.change_detection {
+                    self.track_change(unmorton(it.code), is_new, v, after);
+                }
+            }
+            return;
+        }
+        if !is_new && !self.store.has_children(node) {
+            // A search for any of these keys stops here (a pruned leaf).
+            let v = self.store.value(node);
+            if items.iter().all(|it| self.aborts(v, it.delta)) {
+                return;
+            }
+            self.store.expand_node(node);
+        }
+        let shift = 3 * (15 - u32::from(node.depth));
+        let mut start = 0;
+        while start < items.len() {
+            let idx = ((items[start].code >> shift) & 7) as usize;
+            let mut end = start + 1;
+            while end < items.len() && ((items[end].code >> shift) & 7) as usize == idx {
+                end += 1;
+            }
+            let (child, child_new) = match self.store.child(node, idx) {
+                Some(c) => (c, false),
+                None => (self.store.create_child(node, idx), true),
+            };
+            self.batch_recurs(child, child_new, &items[start..end], lazy);
+            start = end;
+        }
+        if !lazy && !self.store.prune_node(node) {
+            let m = self.store.max_child_value(node);
+            self.store.set_value(node, m);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn morton_orders_by_child_path() {
+        let k = OcTreeKey([0x8000, 0, 0]);
+        assert_eq!(morton(k) >> 45, 1); // root-level child index 1 = +x
+        let k = OcTreeKey([0, 0x8000, 0x8000]);
+        assert_eq!(morton(k) >> 45, 6);
+        assert_eq!(morton(OcTreeKey([1, 0, 0])), 1);
+        assert_eq!(morton(OcTreeKey([0, 0, 1])), 4);
+        for k in [[0, 0, 0], [65535, 1, 32768], [12345, 54321, 7]] {
+            assert_eq!(unmorton(morton(OcTreeKey(k))), OcTreeKey(k));
+        }
+    }
+}
