@@ -8,10 +8,14 @@
 //! - [`math`]: the pose and vector types used everywhere.
 //! - [`octree`]: the OctoMap-exact occupancy octree and its file formats.
 //! - [`scan`]: sensor inputs (laser scans, attitude, altitude, motion priors).
+//! - [`matching`]: Gauss–Newton scan-to-map registration on any interpolated map.
+//! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
 //! - [`error`]: the crate's error type.
 #![deny(missing_docs)]
 
 pub mod error;
+pub mod grid2d;
+pub mod matching;
 pub mod math;
 pub mod octree;
 pub mod scan;

@@ -1,0 +1,223 @@
+//! Gauss–Newton on one level (spec `slam.md` §3, paper: ΔT = H⁻¹ Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [1 − M]).
+//!
+//! Entry points: [`normal_equations`] (H, Σ Jᵀe at a pose), [`solve_step`] (ΔT with hector's
+//! singularity skip and clamps), [`refine_on_level`] (the iteration loop, optionally with
+//! step halving), [`LevelOutcome`].
+
+use super::covariance::hessian_eigenvalues;
+use super::{InterpolatedMap, MatcherConfig, PlanarPose, StabilizedScan};
+use crate::math::{Mat3, Vec3};
+
+/// H is treated as singular when λ_min ≤ this × λ_max (numerical garbage, not mere weakness).
+const SINGULAR_RATIO: f64 = 1e-12;
+
+/// The normal equations at one pose and level.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct NormalEquations {
+    /// H = Σ Jᵢᵀ Jᵢ (3×3 over x, y, ψ; units 1/m², 1/m, 1).
+    pub hessian: Mat3,
+    /// Σ Jᵢᵀ eᵢ with eᵢ = 1 − M(T ⊗ dᵢ).
+    pub gradient: Vec3,
+    /// Σ eᵢ² over the sampled endpoints.
+    pub sum_squared_residual: f64,
+    /// Endpoints the map could sample.
+    pub points_sampled: usize,
+    /// Sampled endpoints with a non-zero map gradient (the ones that constrain T).
+    pub points_informative: usize,
+    /// All endpoints of the scan.
+    pub points_total: usize,
+}
+
+impl NormalEquations {
+    /// The GN cost Σ eᵢ², counting an endpoint the map cannot sample as e = 1 (hector reads 0
+    /// outside its map).
+    pub fn cost(&self) -> f64 {
+        self.sum_squared_residual + (self.points_total - self.points_sampled) as f64
+    }
+}
+
+/// Accumulates H and Σ Jᵀe over all endpoints at `pose` on `level`; endpoints the map cannot
+/// sample are skipped.
+pub fn normal_equations<M: InterpolatedMap + ?Sized>(
+    map: &M,
+    scan: &StabilizedScan<'_>,
+    pose: &PlanarPose,
+    level: usize,
+) -> NormalEquations {
+    let mut eq = NormalEquations {
+        points_total: scan.points_in_stabilized.len(),
+        ..Default::default()
+    };
+    for d in scan.points_in_stabilized {
+        let Some(m) = map.sample(&pose.transform(d, scan.z), level) else {
+            continue;
+        };
+        let e = 1.0 - m.value;
+        // Jᵢ = ∇Mᵀ · ∂(T ⊗ dᵢ)/∂T  (1×3)
+        let j = (m.gradient.transpose() * pose.jacobian(d)).transpose();
+        eq.hessian += j * j.transpose();
+        eq.gradient += j * e;
+        eq.sum_squared_residual += e * e;
+        eq.points_sampled += 1;
+        if m.gradient.x != 0.0 || m.gradient.y != 0.0 {
+            eq.points_informative += 1;
+        }
+    }
+    eq
+}
+
+/// ΔT = H⁻¹ Σ Jᵀe, with |Δψ| clamped to `max_rotation_step` and |Δ(x, y)| to
+/// `max_translation_step`; `None` if H is singular (the step is skipped, as in hector).
+pub fn solve_step(eq: &NormalEquations, config: &MatcherConfig) -> Option<Vec3> {
+    let eig = hessian_eigenvalues(&eq.hessian);
+    if !(eig.x > SINGULAR_RATIO * eig.z && eig.z.is_finite()) {
+        return None;
+    }
+    let mut step = eq.hessian.cholesky()?.solve(&eq.gradient);
+    if !step.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    step.z = step
+        .z
+        .clamp(-config.max_rotation_step, config.max_rotation_step);
+    if let Some(max) = config.max_translation_step {
+        let norm = step.xy().norm();
+        if norm > max {
+            let scale = max / norm;
+            step.x *= scale;
+            step.y *= scale;
+        }
+    }
+    Some(step)
+}
+
+/// How many times a step that does not lower the cost is halved (with `backtracking`).
+const MAX_HALVINGS: usize = 5;
+
+/// The result of [`refine_on_level`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LevelOutcome {
+    /// The refined pose.
+    pub pose: PlanarPose,
+    /// GN steps applied.
+    pub steps: usize,
+    /// The normal equations at `pose` (for the covariance after the finest level).
+    pub equations: NormalEquations,
+}
+
+/// Runs up to `fine_iterations` (level 0) or `coarse_iterations` GN steps from `start` on
+/// `level`. Stops early on a singular H, when a step is within both convergence tolerances,
+/// or (with `backtracking`) when no halving of the step lowers the cost.
+pub fn refine_on_level<M: InterpolatedMap + ?Sized>(
+    map: &M,
+    scan: &StabilizedScan<'_>,
+    start: PlanarPose,
+    level: usize,
+    config: &MatcherConfig,
+) -> LevelOutcome {
+    let iterations = if level == 0 {
+        config.fine_iterations
+    } else {
+        config.coarse_iterations
+    };
+    let mut now = LevelOutcome {
+        pose: start,
+        steps: 0,
+        equations: normal_equations(map, scan, &start, level),
+    };
+    while now.steps < iterations {
+        let Some(mut step) = solve_step(&now.equations, config) else {
+            break;
+        };
+        let mut next = apply(&now.pose, &step);
+        let mut next_eq = normal_equations(map, scan, &next, level);
+        if config.backtracking {
+            let cost = now.equations.cost();
+            let mut halvings = 0;
+            while next_eq.cost() >= cost && halvings < MAX_HALVINGS {
+                step *= 0.5;
+                next = apply(&now.pose, &step);
+                next_eq = normal_equations(map, scan, &next, level);
+                halvings += 1;
+            }
+            if next_eq.cost() >= cost {
+                break; // no descent along the GN direction: at the optimum
+            }
+        }
+        now = LevelOutcome {
+            pose: next,
+            steps: now.steps + 1,
+            equations: next_eq,
+        };
+        if step.xy().norm() <= config.convergence_translation
+            && step.z.abs() <= config.convergence_rotation
+        {
+            break;
+        }
+    }
+    now
+}
+
+fn apply(pose: &PlanarPose, step: &Vec3) -> PlanarPose {
+    PlanarPose::new(pose.x + step.x, pose.y + step.y, pose.yaw + step.z)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::matching::MapSample;
+    use crate::math::Vec2;
+
+    /// A map with M = a plane in x only: M = 0.5 + 0.1·x (no information in y or ψ).
+    struct Ramp;
+    impl InterpolatedMap for Ramp {
+        fn levels(&self) -> usize {
+            1
+        }
+        fn sample(&self, p: &Vec3, _level: usize) -> Option<MapSample> {
+            Some(MapSample {
+                value: 0.5 + 0.1 * p.x,
+                gradient: Vec2::new(0.1, 0.0),
+                spacing: 1.0,
+            })
+        }
+    }
+
+    #[test]
+    fn singular_hessian_skips_the_step() {
+        let pts = [Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+        let scan = StabilizedScan {
+            points_in_stabilized: &pts,
+            z: 0.0,
+        };
+        let eq = normal_equations(&Ramp, &scan, &PlanarPose::default(), 0);
+        assert_eq!((eq.points_sampled, eq.points_informative), (2, 2));
+        assert_eq!(eq.hessian[(1, 1)], 0.0);
+        assert!(solve_step(&eq, &MatcherConfig::default()).is_none());
+        let out = refine_on_level(
+            &Ramp,
+            &scan,
+            PlanarPose::new(1.0, 2.0, 0.3),
+            0,
+            &MatcherConfig::default(),
+        );
+        assert_eq!((out.pose, out.steps), (PlanarPose::new(1.0, 2.0, 0.3), 0));
+    }
+
+    #[test]
+    fn steps_are_clamped() {
+        let eq = NormalEquations {
+            hessian: Mat3::identity(),
+            gradient: Vec3::new(3.0, 4.0, -1.0),
+            ..Default::default()
+        };
+        let config = MatcherConfig {
+            max_translation_step: Some(0.5),
+            ..Default::default()
+        };
+        let step = solve_step(&eq, &config).unwrap();
+        assert!((step - Vec3::new(0.3, 0.4, -0.2)).norm() < 1e-12);
+        let free = solve_step(&eq, &MatcherConfig::default()).unwrap();
+        assert!((free - Vec3::new(3.0, 4.0, -0.2)).norm() < 1e-12);
+    }
+}
