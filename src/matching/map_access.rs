@@ -9,6 +9,13 @@
 //! `(ix, iy)` covers `[ix·s, (ix+1)·s) × [iy·s, (iy+1)·s)` in the map frame and its value
 //! belongs to its centre. OctoMap's keys obey this at every depth (key 32768 ↔ `[0, res)`).
 //!
+//! Implementing the trait: a 2D grid forwards to [`sample_lattice`]. The octree maps level k to
+//! depth 16 − k (inner nodes hold the max of their children, unknown = 0.5); for the paper's
+//! unknown-space heuristic it picks, per endpoint, `used = max(k, 16 − depth of the deepest
+//! existing node containing the endpoint)` and calls [`sample_lattice`] (or [`bilinear_sample`])
+//! at `used`, so [`MapSample::spacing`] reports the widened `s` (its `lattice_levels()` then
+//! covers all 17 depths while `levels()` stays the L levels matched).
+//!
 //! The gradient uses the spec's weights — `∂M/∂x` weighted by `fy`, `∂M/∂y` by `fx` — the exact
 //! derivatives of the bilinear interpolant; hector_slam's code swaps them (its #16/#36/#69).
 
@@ -32,7 +39,8 @@ pub trait InterpolatedMap {
     fn levels(&self) -> usize;
 
     /// M and ∇M at `point_in_map` (map frame, m) on `level`; `None` if the point cannot be
-    /// sampled (non-finite, outside a fixed map's or the octree's extent, level out of range).
+    /// sampled (non-finite, beyond the octree's addressable extent, level out of range). Cells
+    /// outside the stored part of a map read as unknown (0.5), so such points add nothing to H.
     /// Maps without height (the 2D grid) ignore `point_in_map.z`.
     fn sample(&self, point_in_map: &Vec3, level: usize) -> Option<MapSample>;
 }
