@@ -119,6 +119,17 @@ impl LogOddsGrid {
         self.cells.iter_mut().for_each(|c| c.stamp = 0);
     }
 
+    /// Whether [`grow_to_contain`](Self::grow_to_contain) would succeed (no allocation).
+    ///
+    /// # Errors
+    /// As [`grow_to_contain`](Self::grow_to_contain).
+    pub fn check_room(&self, lo: (i64, i64), hi: (i64, i64), max_side: usize) -> Result<()> {
+        let w = self.window;
+        grow_axis(w.min_x, w.width, (lo.0, hi.0), max_side)?;
+        grow_axis(w.min_y, w.height, (lo.1, hi.1), max_side)?;
+        Ok(())
+    }
+
     /// Grows the window (keeping all cells) so that it contains the inclusive cell box
     /// `lo..=hi`, with some spare room on the sides that grow.
     ///

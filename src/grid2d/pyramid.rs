@@ -110,17 +110,27 @@ impl GridPyramid {
 
     /// Grows every level to hold the scan's rays; all or nothing.
     fn grow_levels(&mut self, origin: &Vec2, hits: &[Vec2], clear: &[Vec2]) -> Result<()> {
-        let mut grown = self.levels.clone();
-        for (k, grid) in grown.iter_mut().enumerate() {
-            let first = grid.cell_of(origin);
-            let (mut lo, mut hi) = (first, first);
-            for c in hits.iter().chain(clear).map(|p| grid.cell_of(p)) {
-                lo = (lo.0.min(c.0), lo.1.min(c.1));
-                hi = (hi.0.max(c.0), hi.1.max(c.1));
-            }
-            grid.grow_to_contain(lo, hi, self.config.map_max_size >> k)?;
+        let boxes: Vec<_> = self
+            .levels
+            .iter()
+            .map(|grid| {
+                let first = grid.cell_of(origin);
+                let (mut lo, mut hi) = (first, first);
+                for c in hits.iter().chain(clear).map(|p| grid.cell_of(p)) {
+                    lo = (lo.0.min(c.0), lo.1.min(c.1));
+                    hi = (hi.0.max(c.0), hi.1.max(c.1));
+                }
+                (lo, hi)
+            })
+            .collect();
+        let max_side = |k: usize| self.config.map_max_size >> k;
+        for (k, (grid, (lo, hi))) in self.levels.iter().zip(&boxes).enumerate() {
+            grid.check_room(*lo, *hi, max_side(k))?;
         }
-        self.levels = grown;
+        for (k, (lo, hi)) in boxes.into_iter().enumerate() {
+            let side = max_side(k);
+            self.levels[k].grow_to_contain(lo, hi, side)?;
+        }
         Ok(())
     }
 
