@@ -10,6 +10,7 @@
 //! - [`scan`]: sensor inputs (laser scans, attitude, altitude, motion priors).
 //! - [`matching`]: Gauss–Newton scan-to-map registration on any interpolated map.
 //! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
+//! - [`sim`]: the simulator: worlds, a quadrotor trajectory, laser/IMU/altimeter models.
 //! - [`error`]: the crate's error type.
 #![deny(missing_docs)]
 
@@ -19,5 +20,6 @@ pub mod matching;
 pub mod math;
 pub mod octree;
 pub mod scan;
+pub mod sim;
 
 pub use error::{Error, Result};
