@@ -9,7 +9,14 @@
 
 pub mod geometry;
 mod index;
+mod pilot;
+mod planner;
+mod profile;
+mod seeding;
+mod trajectory;
+mod wobble;
 mod world;
 pub mod worlds;
 
+pub use trajectory::{tilt_for_acceleration, Trajectory, TrajectoryConfig, VehicleState, GRAVITY};
 pub use world::World;
