@@ -7,8 +7,12 @@
 //! [`Trajectory::generate`]; the sensor models [`SensorModel`], [`ImuModel`],
 //! [`AltimeterModel`]; the primitives in [`geometry`].
 
+mod altimeter;
+mod flight;
 pub mod geometry;
+mod imu;
 mod index;
+mod laser;
 mod pilot;
 mod planner;
 mod profile;
@@ -18,5 +22,9 @@ mod wobble;
 mod world;
 pub mod worlds;
 
+pub use altimeter::AltimeterModel;
+pub use flight::{simulate, simulate_in, Flight, SimConfig};
+pub use imu::ImuModel;
+pub use laser::{LaserModel, RangeNoise, SensorModel};
 pub use trajectory::{tilt_for_acceleration, Trajectory, TrajectoryConfig, VehicleState, GRAVITY};
 pub use world::World;
