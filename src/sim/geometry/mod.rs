@@ -138,7 +138,7 @@ impl Primitive {
     pub fn validate(&self) -> Result<()> {
         match self {
             Primitive::Rect(s) => s.validate(),
-            Primitive::InclinedWall(s) => s.rect().validate(),
+            Primitive::InclinedWall(s) => s.validate(),
             Primitive::Aabb(s) => s.validate(),
             Primitive::Obb(s) => s.validate(),
             Primitive::Cylinder(s) => s.validate(),

@@ -118,16 +118,11 @@ impl Rect {
 /// for a room whose walls run counter-clockwise, a positive lean overhangs the room.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct InclinedWall {
-    /// Start of the bottom edge (m).
-    pub base_a: Vec2,
-    /// End of the bottom edge (m).
-    pub base_b: Vec2,
-    /// Height of the bottom edge (m).
-    pub z0: f64,
-    /// Vertical rise of the wall (m).
-    pub height: f64,
-    /// Angle from vertical (rad), positive towards the left of `base_a → base_b`.
-    pub lean: f64,
+    base_a: Vec2,
+    base_b: Vec2,
+    z0: f64,
+    height: f64,
+    lean: f64,
     rect: Rect,
 }
 
@@ -162,6 +157,37 @@ impl InclinedWall {
     /// The wall as a rectangle.
     pub fn rect(&self) -> &Rect {
         &self.rect
+    }
+
+    /// Start and end of the bottom edge (m).
+    pub fn base(&self) -> (Vec2, Vec2) {
+        (self.base_a, self.base_b)
+    }
+
+    /// Height of the bottom edge (m).
+    pub fn z0(&self) -> f64 {
+        self.z0
+    }
+
+    /// Vertical rise (m).
+    pub fn height(&self) -> f64 {
+        self.height
+    }
+
+    /// Angle from vertical (rad), positive towards the left of the base edge's direction.
+    pub fn lean(&self) -> f64 {
+        self.lean
+    }
+
+    /// Checks the lean (|lean| < 80°) and the rectangle.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] or [`Error::NonFinite`].
+    pub fn validate(&self) -> Result<()> {
+        if self.lean.is_nan() || self.lean.abs() >= 80f64.to_radians() {
+            return Err(Error::invalid(format!("wall lean {} rad", self.lean)));
+        }
+        self.rect.validate()
     }
 
     /// Horizontal offset of the wall at height `z`, towards the left of `base_a → base_b`,
