@@ -150,7 +150,9 @@ impl<'a> Pilot<'a> {
             let d = self.explorer.next(self.rng) - from;
             let len = d.norm();
             if len < 0.05 {
+                // Stuck (no clear candidate and nowhere to go back to): hover, always for a while.
                 self.hover();
+                self.rest_at += 0.5;
                 continue;
             }
             let v = self.rng.random_range(self.cfg.speed.0..=self.cfg.speed.1);
@@ -278,7 +280,7 @@ mod tests {
         let n = 6000;
         for k in 0..=n {
             let s = traj.state(k as f64 * 0.01);
-            min_d = min_d.min(world.clearance(&s.position, 1.0));
+            min_d = min_d.min(world.distance(&s.position));
             z = (z.0.min(s.position.z), z.1.max(s.position.z));
             v_max = v_max.max(s.velocity.norm());
             v_sum += s.velocity.xy().norm();
