@@ -297,7 +297,11 @@ mod tests {
             let world = World::by_name(name).unwrap();
             for seed in [1, 2, 3] {
                 let (d, z, v_max, v_mean, tilt, turned) = fly_and_measure(&world, seed);
-                let msg = format!("{name} seed {seed}: d {d:.3} z {z:.2?} v {v_max:.2}/{v_mean:.2} tilt {:.1}° yaw {turned:.1}", tilt.to_degrees());
+                let tilt_deg = tilt.to_degrees();
+                let msg = format!(
+                    "{name} seed {seed}: d {d:.3} z {z:.2?} v {v_max:.2}/{v_mean:.2} \
+                     tilt {tilt_deg:.1}° yaw {turned:.1}"
+                );
                 assert!(d >= 0.3, "{msg}");
                 assert!(z.0 >= 0.5 && z.1 <= 2.5, "{msg}");
                 assert!(v_max <= 1.3 && (0.15..=1.0).contains(&v_mean), "{msg}");
