@@ -18,6 +18,9 @@ pub mod grid2d;
 pub mod matching;
 pub mod math;
 pub mod octree;
+/// The real C++ OctoMap 1.9.7 (liboctomap) beside our octree, for differential tests and benchmarks.
+#[cfg(feature = "octomap-reference")]
+pub mod reference;
 pub mod scan;
 
 pub use error::{Error, Result};
