@@ -2,7 +2,9 @@
 //! golden files in tests/data (see tests/data/README.md).
 #![cfg(feature = "octomap-reference")]
 
-use octoslam::reference::{graph_read, graph_write, RefGraph, RefOcTree, RefScanNode};
+use octoslam::reference::{
+    graph_read, graph_write, pose_inv, pose_transform, RefGraph, RefOcTree, RefScanNode,
+};
 
 const TINY_BT: &[u8] = include_bytes!("data/tiny.bt");
 const TINY_OT: &[u8] = include_bytes!("data/tiny.ot");
@@ -226,4 +228,67 @@ fn graph_bytes_round_trip() {
     let bytes = graph_write(&graph);
     assert_eq!(bytes.len(), 4 + (4 + 28 + 64 + 4) + 4);
     assert_eq!(graph_read(&bytes), Ok(graph));
+}
+
+/// A fixture from tests/data (copies of OctoMap sample data and Debian 1.9.7 golden outputs).
+fn data(name: &str) -> Vec<u8> {
+    let path = format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+#[test]
+fn geb079_round_trip_and_stats() {
+    let file = data("geb079.bt");
+    let mut t = RefOcTree::read_binary(&file, 0.1).expect("geb079.bt reads");
+    assert_eq!(
+        (t.resolution(), t.size(), t.num_leaf_nodes()),
+        (0.08, 532_566, 428_144)
+    );
+    assert_eq!(t.memory_usage(), 15_204_384);
+    assert_eq!(t.write_binary_const(), file);
+    assert_eq!(t.write_binary(), file);
+    assert_eq!(t.write_ot().len(), 2_662_965);
+    let root = t.tree_nodes(0)[0];
+    assert_eq!(
+        root.value, 3.511_030_7,
+        "readBinary leaves the root at clamp max"
+    );
+    t.expand();
+    assert_eq!(t.size(), 1_342_038);
+}
+
+#[test]
+fn prune_early_break_golden() {
+    let input = data("prune_earlybreak_input.ot");
+    let mut t = RefOcTree::read_ot(&input).expect("input reads");
+    assert_eq!(t.size(), 23);
+    assert_eq!(t.write_binary(), data("prune_earlybreak_writeBinary.bt"));
+    assert_eq!(t.size(), 23);
+    assert_eq!(t.write_ot(), data("prune_earlybreak_after.ot"));
+}
+
+#[test]
+fn spherical_scan_graph_reproduces_graph2tree() {
+    let file = data("spherical_scan.graph");
+    let graph = graph_read(&file).expect("graph reads");
+    assert_eq!(graph.nodes.len(), 1);
+    assert_eq!(graph.nodes[0].points.len(), 10_201);
+    assert_eq!(graph_write(&graph), file);
+    // graph2tree's per-node arithmetic (spec §10.3), then its two outputs before the ML step.
+    let mut t = RefOcTree::new(0.1);
+    for node in &graph.nodes {
+        let (trans, rot) = node.pose;
+        let inv = pose_inv(trans, rot);
+        let sensor = pose_transform(inv.0, inv.1, trans);
+        t.insert_point_cloud_pose(&node.points, sensor, node.pose, -1.0, false, false);
+    }
+    assert_eq!(
+        (t.size(), t.num_leaf_nodes(), t.memory_usage()),
+        (6_296, 4_926, 188_736)
+    );
+    assert_eq!(t.write_ot(), data("spherical_scan_res0.1.bt.ot"));
+    t.to_max_likelihood();
+    t.prune();
+    assert_eq!(t.write_ot(), data("spherical_scan_res0.1.bt_ml.ot"));
+    assert_eq!(t.write_binary(), data("spherical_scan_res0.1.bt"));
 }

@@ -15,10 +15,29 @@ using octoslam_ref::non_null;
 
 namespace {
 
-/// A binary-mode input stream over a copy of the caller's bytes.
+/// Zero bytes appended after the caller's data: enough for every pending recursive node read of
+/// a truncated payload (each finds "no children" in the zeros), capped for huge inputs.
+size_t padding_for(size_t len) {
+  const size_t cap = size_t(16) << 20;
+  return (len > cap / 8 ? cap : 8 * len) + 64;
+}
+
+/// A binary-mode input stream over a copy of the caller's bytes plus zero padding.
+///
+/// OctoMap's recursive readers (`readBinaryNode`, `readNodesRecurs`) do not check the stream:
+/// past the end they would branch on uninitialised chars. With the padding they read zeros
+/// instead, terminate deterministically, and `overran` reports the truncation.
 std::istringstream input_stream(const uint8_t* data, size_t len) {
-  return std::istringstream(std::string(reinterpret_cast<const char*>(data), len),
-                            std::ios_base::in | std::ios_base::binary);
+  std::string bytes(reinterpret_cast<const char*>(data), len);
+  bytes.append(padding_for(len), '\0');
+  return std::istringstream(std::move(bytes), std::ios_base::in | std::ios_base::binary);
+}
+
+/// True when the reader consumed padding (or failed there): the input was truncated.
+bool overran(std::istream& s, size_t len) {
+  s.clear();
+  const std::streamoff pos = s.tellg();
+  return pos < 0 || static_cast<uint64_t>(pos) > len;
 }
 
 /// Reports `msg` to the error sink and returns INVALID.
@@ -73,7 +92,9 @@ octoslam_ref_status octoslam_ref_tree_read_binary(const uint8_t* data, size_t le
     if (!non_null({out}) || (len > 0 && data == nullptr)) return OCTOSLAM_REF_STATUS_NULL_ARG;
     std::istringstream s = input_stream(data, len);
     std::unique_ptr<OcTree> t(new OcTree(resolution_hint));
-    if (!t->readBinary(s)) return fail(err_sink, err_ctx, "OcTree::readBinary returned false");
+    const bool ok = t->readBinary(s);
+    if (overran(s, len)) return fail(err_sink, err_ctx, "truncated .bt data (read past the end)");
+    if (!ok) return fail(err_sink, err_ctx, "OcTree::readBinary returned false");
     *out = new octoslam_ref_tree(std::move(t));
     return OCTOSLAM_REF_STATUS_OK;
   });
@@ -85,6 +106,7 @@ octoslam_ref_status octoslam_ref_tree_read_ot(const uint8_t* data, size_t len, o
     if (!non_null({out}) || (len > 0 && data == nullptr)) return OCTOSLAM_REF_STATUS_NULL_ARG;
     std::istringstream s = input_stream(data, len);
     std::unique_ptr<octomap::AbstractOcTree> read(octomap::AbstractOcTree::read(s));
+    if (overran(s, len)) return fail(err_sink, err_ctx, "truncated .ot data (read past the end)");
     if (!read) return fail(err_sink, err_ctx, "AbstractOcTree::read returned NULL");
     OcTree* as_octree = dynamic_cast<OcTree*>(read.get());
     if (as_octree == nullptr) {

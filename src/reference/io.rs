@@ -75,8 +75,13 @@ impl RefOcTree {
     /// `OcTree(resolution_hint)` then `readBinary(stream over bytes)`.
     ///
     /// # Errors
-    /// When `readBinary` returns false (bad header, node count mismatch, …); OctoMap's reason is
-    /// on stderr.
+    /// When `readBinary` returns false (bad header, node count mismatch, …; OctoMap's reason is
+    /// on stderr), or when the data is truncated. OctoMap's recursive reader does not check the
+    /// stream and would branch on uninitialised bytes past the end; the shim appends zero padding
+    /// (so it reads "no children" instead and stops deterministically) and reports any read past
+    /// the real end as an error. One divergence follows: a header whose `data` line ends at EOF
+    /// without its newline is an error here. Deeply nested hostile payloads still recurse once
+    /// per level in OctoMap (stack use grows with the file length).
     pub fn read_binary(bytes: &[u8], resolution_hint: f64) -> Result<RefOcTree, String> {
         read_tree(|out, sink, ctx| {
             // SAFETY: the byte slice is valid for the call; out and the error sink are ours.
@@ -96,8 +101,8 @@ impl RefOcTree {
     /// `AbstractOcTree::read(stream over bytes)` (the `.ot` factory).
     ///
     /// # Errors
-    /// When the read fails, or the tree read is not an `OcTree` (the message names its type,
-    /// e.g. `ColorOcTree`).
+    /// When the read fails, the data is truncated (handled as in [`RefOcTree::read_binary`]),
+    /// or the tree read is not an `OcTree` (the message names its type, e.g. `ColorOcTree`).
     pub fn read_ot(bytes: &[u8]) -> Result<RefOcTree, String> {
         read_tree(|out, sink, ctx| {
             // SAFETY: the byte slice is valid for the call; out and the error sink are ours.
@@ -161,6 +166,24 @@ mod tests {
     fn garbage_is_an_error_not_a_crash() {
         assert!(RefOcTree::read_binary(b"not an octree", 0.1).is_err());
         assert!(RefOcTree::read_ot(b"").is_err());
+    }
+
+    #[test]
+    fn every_truncation_is_an_error() {
+        let mut t = RefOcTree::new(0.1);
+        t.update_node_point([0.05, 0.05, 0.05], true, false);
+        t.update_node_point([-0.05, 0.05, 0.05], false, false);
+        let (bt, ot) = (t.write_binary_const(), t.write_ot());
+        for cut in 0..bt.len() {
+            assert!(
+                RefOcTree::read_binary(&bt[..cut], 0.1).is_err(),
+                ".bt cut at {cut}"
+            );
+        }
+        for cut in 0..ot.len() {
+            assert!(RefOcTree::read_ot(&ot[..cut]).is_err(), ".ot cut at {cut}");
+        }
+        assert!(RefOcTree::read_binary(&bt, 0.1).is_ok() && RefOcTree::read_ot(&ot).is_ok());
     }
 
     #[test]
