@@ -30,6 +30,12 @@ mod reference {
     /// libraries it needs, so `--as-needed` linkers keep them).
     pub fn build() {
         let octomap = probe_octomap();
+        if octomap.version != "1.9.7" {
+            println!(
+                "cargo:warning=liboctomap is {}, not 1.9.7: differential results may differ (e.g. BBX)",
+                octomap.version
+            );
+        }
         let mut cc = cc::Build::new();
         cc.cpp(true)
             .std("c++14")
@@ -56,6 +62,14 @@ mod reference {
 
     /// pkg-config `octomap`, without letting it print link lines before the shim's.
     fn probe_octomap() -> pkg_config::Library {
+        for var in [
+            "PKG_CONFIG",
+            "PKG_CONFIG_PATH",
+            "PKG_CONFIG_LIBDIR",
+            "PKG_CONFIG_SYSROOT_DIR",
+        ] {
+            println!("cargo:rerun-if-env-changed={var}");
+        }
         match pkg_config::Config::new()
             .cargo_metadata(false)
             .probe("octomap")
