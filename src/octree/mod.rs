@@ -13,6 +13,7 @@ pub mod io;
 pub mod iter;
 pub mod key;
 pub mod params;
+pub mod pose;
 mod prune;
 pub mod ray;
 pub mod search;
