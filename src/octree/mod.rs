@@ -15,6 +15,7 @@ pub mod iter;
 pub mod key;
 mod keyset;
 pub mod params;
+pub mod pose;
 mod prune;
 pub mod ray;
 pub mod search;
