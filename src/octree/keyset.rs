@@ -75,10 +75,11 @@ impl ScanKeySets {
     pub fn insert_free_unless_occupied(&mut self, k: OcTreeKey) -> bool {
         match self.locate(k) {
             Some((w, m)) => {
-                if self.words[w] & m != 0 || self.words[w + 1] & m != 0 {
+                let (occ, free) = (w + Set::Occupied as usize, w + Set::Free as usize);
+                if self.words[occ] & m != 0 || self.words[free] & m != 0 {
                     return false;
                 }
-                self.words[w + 1] |= m;
+                self.words[free] |= m;
                 true
             }
             None => {

@@ -1,2 +1,47 @@
-//! The `octoslam` command-line program.
-fn main() {}
+//! `octoslam`: the command-line program.
+//!
+//! Subcommands mirroring Debian's octomap-tools (same arguments, same output files):
+//! `graph2tree`, `convert` (= `convert_octree`), `compare` (= `compare_octrees`), plus `info`.
+
+mod compare;
+mod convert;
+mod graph2tree;
+mod info;
+mod tree_file;
+
+use clap::{Parser, Subcommand};
+
+/// OctoSLAM and OctoMap-compatible octree tools.
+#[derive(Parser)]
+#[command(name = "octoslam", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Insert a ScanGraph into an octree (OctoMap's `graph2tree`, same options and files).
+    Graph2tree(graph2tree::Args),
+    /// Convert between .bt and .ot (OctoMap's `convert_octree`).
+    Convert(convert::Args),
+    /// Print the KL divergence between two .ot trees (OctoMap's `compare_octrees`).
+    Compare(compare::Args),
+    /// Print a tree's statistics.
+    Info(info::Args),
+}
+
+fn main() {
+    let argv = graph2tree::rewrite_single_dash_options(std::env::args().collect());
+    let cli = Cli::parse_from(argv);
+    let result = match cli.command {
+        Command::Graph2tree(a) => graph2tree::run(&a),
+        Command::Convert(a) => convert::run(&a),
+        Command::Compare(a) => compare::run(&a),
+        Command::Info(a) => info::run(&a),
+    };
+    if let Err(e) = result {
+        eprintln!("octoslam: error: {e}");
+        std::process::exit(1);
+    }
+}
