@@ -60,3 +60,85 @@ fn geb079_round_trip_and_stats() {
     assert_eq!(t.size(), 1_342_038);
     assert_eq!(t.calc_num_nodes(), 1_342_038);
 }
+
+/// OctoMap's `unit_tests` sphere: 360 × 360 endpoints 2 m around (0.01, 0.01, 0.02), made with
+/// `rotate_IP` as Debian's build computes it.
+fn unit_test_sphere() -> Vec<[f32; 3]> {
+    use octoslam::octree::pose::Vector3;
+    let origin = [0.01f32, 0.01, 0.02];
+    let mut on_surface = [2.01f32, 0.01, 0.01];
+    let deg = 1.0 * 0.017_453_292_519_943_295_75;
+    let mut out = Vec::with_capacity(360 * 360);
+    for _ in 0..360 {
+        for _ in 0..360 {
+            out.push(origin.add(on_surface));
+            on_surface.rotate_ip_as_debian(0.0, 0.0, deg);
+        }
+        on_surface.rotate_ip_as_debian(0.0, deg, 0.0);
+    }
+    out
+}
+
+#[test]
+fn unit_tests_insert_scan_golden() {
+    let mut t = OcTree::new(0.05).unwrap();
+    t.insert_point_cloud(&unit_test_sphere(), [0.01, 0.01, 0.02], &Default::default());
+    assert_eq!(t.size(), 53_959);
+    assert!(t.write_ot() == data("insertscan.ot"), "insertscan.ot");
+    assert!(t.write_bt_const() == data("insertscan_const.bt"), "insertscan_const.bt");
+}
+
+#[test]
+fn unit_tests_insert_ray_golden() {
+    let mut t = OcTree::new(0.05).unwrap();
+    for p in unit_test_sphere() {
+        t.insert_ray([0.01, 0.01, 0.02], p, -1.0, false).unwrap();
+    }
+    assert_eq!(t.size(), 59_271);
+    assert!(t.write_bt() == data("sphere_rays.bt"), "sphere_rays.bt");
+    assert_eq!(t.size(), 50_615);
+}
+
+/// `test_raycasting`'s 500 × 500-beam sphere around (0.01, 0.01, 0.02).
+fn raycasting_sphere(beams: usize) -> (Vec<[f32; 3]>, f64) {
+    use octoslam::octree::pose::Vector3;
+    let origin = [0.01f32, 0.01, 0.02];
+    let mut on_surface = [2.01f32, 0.01, 0.01];
+    let angle = 2.0 * std::f64::consts::PI / beams as f64;
+    let mut out = Vec::with_capacity(beams * beams);
+    for _ in 0..beams {
+        for _ in 0..beams {
+            out.push(origin.add(on_surface));
+            on_surface.rotate_ip_as_debian(0.0, 0.0, angle);
+        }
+        on_surface.rotate_ip_as_debian(0.0, angle, 0.0);
+    }
+    (out, angle)
+}
+
+#[test]
+fn test_raycasting_sphere_golden_and_cast_rays() {
+    use octoslam::octree::pose::Vector3;
+    let origin = [0.01f32, 0.01, 0.02];
+    let (cloud, angle) = raycasting_sphere(500);
+    let mut t = OcTree::new(0.05).unwrap();
+    t.insert_point_cloud(&cloud, origin, &Default::default());
+    assert!(t.write_bt() == data("sphere500.bt"), "sphere500.bt");
+    assert_eq!(t.size(), 54_800);
+    let (mut hits, mut dist) = (0usize, 0.0f64);
+    let mut direction = [1.0f32, 0.0, 0.0];
+    for _ in 0..500 {
+        for _ in 0..500 {
+            let c = t.cast_ray(origin, direction, false, 3.0).unwrap();
+            if c.hit {
+                hits += 1;
+                dist += c.end.sub(origin).norm();
+            }
+            direction.rotate_ip_as_debian(0.0, 0.0, angle);
+        }
+        direction.rotate_ip_as_debian(0.0, angle, 0.0);
+    }
+    assert_eq!(hits, 250_000, "test_raycasting expects every ray to hit");
+    let mean = dist / hits as f64;
+    assert!((mean - 2.0).abs() < 0.05, "mean obstacle distance {mean}");
+}

@@ -1,5 +1,8 @@
 // octomap_ref.cpp — lifecycle, parameters, node updates, queries and statistics of the
 // liboctomap reference shim (see octomap_ref.h for the conventions every function follows).
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <memory>
 #include <string>
 
@@ -196,6 +199,16 @@ octoslam_ref_status octoslam_ref_tree_eq(const octoslam_ref_tree* a, const octos
     *out = (*a->tree == *b->tree) ? 1 : 0;
     return OCTOSLAM_REF_STATUS_OK;
   });
+}
+
+/* Points file descriptor 2 at /dev/null: Debian's liboctomap prints a debug line to stderr for
+   every .bt read/write and a warning per out-of-bounds ray, which floods test logs. */
+int octoslam_ref_silence_stderr(void) {
+  int fd = open("/dev/null", O_WRONLY);
+  if (fd < 0) return 1;
+  int rc = dup2(fd, 2) < 0 ? 1 : 0;
+  close(fd);
+  return rc;
 }
 
 }  // extern "C"

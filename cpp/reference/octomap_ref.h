@@ -310,6 +310,9 @@ octoslam_ref_status octoslam_ref_graph_write(const octoslam_ref_graph* graph, oc
 octoslam_ref_status octoslam_ref_pointcloud_read_ascii(const char* text, size_t len, octoslam_ref_sink sink,
                                                        void* ctx);
 
+/* Redirects the process's stderr (fd 2) to /dev/null; 0 on success. */
+int octoslam_ref_silence_stderr(void);
+
 #ifdef __cplusplus
 }
 #endif

@@ -137,6 +137,7 @@ pub(crate) const FORMAT_BINARY_CONST: c_int = 1;
 pub(crate) const FORMAT_OT: c_int = 2;
 
 extern "C" {
+    pub(crate) fn octoslam_ref_silence_stderr() -> i32;
     pub(crate) fn octoslam_ref_last_error(sink: Sink, ctx: *mut c_void) -> Status;
     pub(crate) fn octoslam_ref_tree_new(resolution: f64) -> *mut Tree;
     pub(crate) fn octoslam_ref_tree_free(tree: *mut Tree);

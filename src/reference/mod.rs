@@ -32,6 +32,15 @@ pub use graph::{
     graph_read, graph_write, pointcloud_read_ascii, RefGraph, RefScanEdge, RefScanNode,
 };
 pub use io::NodeRecord;
+
+/// Points the whole process's stderr (fd 2) at `/dev/null`, silencing liboctomap's debug and
+/// warning lines (one per `.bt` read/write, one per out-of-bounds ray). Test harnesses that
+/// capture output are unaffected; with `--nocapture`, panic messages go to stdout's summary.
+/// Returns false if the redirection failed.
+pub fn silence_octomap_stderr() -> bool {
+    // SAFETY: no arguments; the C function only calls open/dup2/close.
+    unsafe { ffi::octoslam_ref_silence_stderr() == 0 }
+}
 pub use math::{
     pose_inv, pose_mul, pose_transform, quat_mul, quat_rotate, quaternion_from_rpy, rotate_ip,
 };
