@@ -8,10 +8,12 @@
 //! - [`math`]: the pose and vector types used everywhere.
 //! - [`octree`]: the OctoMap-exact occupancy octree and its file formats.
 //! - [`scan`]: sensor inputs (laser scans, attitude, altitude, motion priors).
+//! - [`io`]: CARMEN logs, TUM trajectories, ROS 1 bags (read and write), stamp interpolation.
 //! - [`error`]: the crate's error type.
 #![deny(missing_docs)]
 
 pub mod error;
+pub mod io;
 pub mod math;
 pub mod octree;
 pub mod scan;
