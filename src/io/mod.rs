@@ -10,15 +10,22 @@
 //! - [`BagWriter`] and [`write_sensor_log`]: ROS bag format 2.0 output.
 //! - [`ros_msg`]: the ROS message structs with hand-written, bounds-checked (de)serialization.
 
+mod carmen;
+mod carmen_line;
 mod interpolate;
 mod msg_defs;
 mod ros_convert;
 pub mod ros_msg;
 mod ros_wire;
 mod stamped_pose;
+mod tum;
 
+pub use carmen::{
+    read_carmen, read_carmen_file, CarmenLog, CarmenOptions, CarmenScan, OdometrySource,
+};
 pub use interpolate::{altitude_at, attitude_at, pose_at};
 pub use msg_defs::MsgDef;
 pub use ros_convert::{iso3_to_pose, pose_to_iso3};
 pub use ros_wire::{RosTime, WireReader, WireWriter};
 pub use stamped_pose::StampedPose;
+pub use tum::{read_tum, read_tum_file, write_tum, write_tum_file};
