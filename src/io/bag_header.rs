@@ -1,13 +1,21 @@
-//! A check of a bag's header before the `rosbag` crate maps it: the magic line, a well-formed
-//! bag header record and an `index_pos` inside the file. (The crate slices the file at
-//! `index_pos` without checking it, and an unindexed bag — a recording that was not closed —
-//! has `index_pos = 0`.)
+//! A check of a bag's structure before the `rosbag` crate maps it: the magic line, a well-formed
+//! bag header record, an `index_pos` inside the file, and records in the chunk section whose
+//! lengths fit the file and whose compressed chunks announce a plausible uncompressed size. (The
+//! crate slices the file at `index_pos` without checking it — an unindexed bag, a recording that
+//! was not closed, has `index_pos = 0` — and allocates a compressed chunk's announced size before
+//! decompressing it.)
 //!
 //! Entry point: [`check_bag_header`].
 
 use crate::{Error, Result};
-use std::io::Read;
+use std::io::{BufReader, Read, Seek, SeekFrom};
 use std::path::Path;
+
+/// Largest record header accepted in the chunk section (real ones are < 200 bytes).
+const MAX_RECORD_HEADER: u32 = 1 << 20;
+/// A compressed chunk may announce at most this size, or 1000 × its compressed length if larger
+/// (rosbag's chunks are 768 KiB uncompressed by default).
+const MAX_CHUNK_SIZE: u64 = 64 << 20;
 
 const MAGIC: &[u8] = b"#ROSBAG V2.0\n";
 
@@ -16,20 +24,71 @@ fn u32_at(buf: &[u8], pos: usize) -> Option<u32> {
     Some(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
 }
 
-/// The `index_pos` field of a header record's fields, if present and 8 bytes long.
-fn index_pos(mut fields: &[u8]) -> Option<u64> {
+/// The value of field `name` in a record header, if present.
+fn field<'a>(mut fields: &'a [u8], name: &[u8]) -> Option<&'a [u8]> {
     while !fields.is_empty() {
         let n = u32_at(fields, 0)? as usize;
         let f = fields.get(4..4usize.checked_add(n)?)?;
         fields = &fields[4 + n..];
-        if let Some(v) = f.strip_prefix(b"index_pos=".as_slice()) {
-            return Some(u64::from_le_bytes(v.try_into().ok()?));
+        if let Some(v) = f
+            .strip_prefix(name)
+            .and_then(|v| v.strip_prefix(b"=".as_slice()))
+        {
+            return Some(v);
         }
     }
     None
 }
 
-/// Checks that `path` is an indexed ROS bag 2.0 whose index lies inside the file.
+fn index_pos(fields: &[u8]) -> Option<u64> {
+    Some(u64::from_le_bytes(
+        field(fields, b"index_pos")?.try_into().ok()?,
+    ))
+}
+
+fn read_u32(r: &mut impl Read) -> std::io::Result<u32> {
+    let mut b = [0u8; 4];
+    r.read_exact(&mut b)?;
+    Ok(u32::from_le_bytes(b))
+}
+
+/// Walks the records in `[start, end)` and checks their lengths and chunk sizes.
+fn check_chunk_section(
+    file: std::fs::File,
+    start: u64,
+    end: u64,
+) -> std::result::Result<(), String> {
+    let mut r = BufReader::new(file);
+    r.seek(SeekFrom::Start(start)).map_err(|e| e.to_string())?;
+    let mut pos = start;
+    while pos < end {
+        let short = || format!("record at {pos} runs past the chunk section");
+        let hlen = read_u32(&mut r).map_err(|_| short())?;
+        if hlen > MAX_RECORD_HEADER || pos + 8 + hlen as u64 > end {
+            return Err(short());
+        }
+        let mut header = vec![0u8; hlen as usize];
+        r.read_exact(&mut header).map_err(|_| short())?;
+        let dlen = read_u32(&mut r).map_err(|_| short())? as u64;
+        if pos + 8 + hlen as u64 + dlen > end {
+            return Err(short());
+        }
+        let compressed = field(&header, b"compression").is_some_and(|c| c != b"none");
+        let size =
+            field(&header, b"size").and_then(|v| Some(u32::from_le_bytes(v.try_into().ok()?)));
+        if let (true, Some(size)) = (compressed, size) {
+            if size as u64 > MAX_CHUNK_SIZE.max(dlen * 1000) {
+                return Err(format!("chunk at {pos} announces {size} bytes from {dlen}"));
+            }
+        }
+        r.seek_relative(dlen as i64).map_err(|e| e.to_string())?;
+        pos += 8 + hlen as u64 + dlen;
+    }
+    Ok(())
+}
+
+/// Checks that `path` is an indexed ROS bag 2.0 whose index lies inside the file and whose
+/// chunk section is made of records that fit it, with plausible chunk sizes.
 ///
 /// # Errors
 /// [`Error::Io`] when the file cannot be read; [`Error::Format`] otherwise.
@@ -60,5 +119,5 @@ pub(crate) fn check_bag_header(path: &Path) -> Result<()> {
             "index_pos {index_pos} outside the file ({len} bytes)"
         )));
     }
-    Ok(())
+    check_chunk_section(std::fs::File::open(path)?, first_record, index_pos).map_err(|e| err(&e))
 }

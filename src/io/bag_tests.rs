@@ -8,10 +8,30 @@ use crate::scan::{Altitude, AltitudeKind, Attitude, LaserScan};
 use crate::Error;
 use std::io::Cursor;
 
-fn tmp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("octoslam-io-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+/// A file in the temp dir, removed when dropped.
+struct Tmp(std::path::PathBuf);
+
+impl std::ops::Deref for Tmp {
+    type Target = std::path::Path;
+    fn deref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl AsRef<std::path::Path> for Tmp {
+    fn as_ref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl Drop for Tmp {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+    }
+}
+
+fn tmp(name: &str) -> Tmp {
+    Tmp(std::env::temp_dir().join(format!("octoslam-io-{}-{name}", std::process::id())))
 }
 
 pub(crate) fn sample_log(n: usize) -> SensorLog {
@@ -56,7 +76,7 @@ pub(crate) fn sample_log(n: usize) -> SensorLog {
         altitudes: (0..2 * n).map(alt).collect(),
         odometry: (0..n).map(pose).collect(),
         ground_truth: (0..n).map(pose).collect(),
-        base_from_laser: Some(iso3_from_xyz_rpy(0.1, 0.0, 0.2, 3.14159, 0.0, 0.0)),
+        base_from_laser: Some(iso3_from_xyz_rpy(0.1, 0.0, 0.2, 3.0, 0.0, 0.0)),
         laser_frame: "laser".into(),
         notes: vec![],
     }
@@ -270,4 +290,22 @@ fn malformed_bags_fail_cleanly() {
         read_sensor_log(&[tmp("missing.bag")], &BagTopics::default()),
         Err(Error::Io(_))
     ));
+}
+
+#[test]
+fn compressed_chunk_announcing_a_huge_size_is_rejected_before_allocation() {
+    let mut chunk_header = Vec::new();
+    super::field(&mut chunk_header, "op", &[0x05]);
+    super::field(&mut chunk_header, "compression", b"bz2");
+    super::field(&mut chunk_header, "size", &u32::MAX.to_le_bytes());
+    let mut chunk = Vec::new();
+    super::record(&mut chunk, &chunk_header, b"BZh91AY&SY").unwrap();
+    let index_pos = (13 + 4104 + chunk.len()) as u64;
+    let mut bytes = b"#ROSBAG V2.0\n".to_vec();
+    bytes.extend(super::bag_header_record(index_pos, 0, 1).unwrap());
+    bytes.extend(chunk);
+    let path = tmp("bomb.bag");
+    std::fs::write(&path, &bytes).unwrap();
+    let e = read_sensor_log(&[&path], &BagTopics::default()).unwrap_err();
+    assert!(e.to_string().contains("announces"), "{e}");
 }
