@@ -15,6 +15,7 @@ use bag_lines::{rust_lines, source_lines, AnyMsg, Lines};
 use octoslam::io::ros_msg::*;
 use octoslam::io::*;
 use octoslam::math::iso3_from_xyz_rpy;
+use octoslam::scan::Attitude;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -38,7 +39,9 @@ fn tools() -> PathBuf {
 
 /// A fresh directory under cargo's per-target temp dir (overwritten by the next run).
 fn tmp_dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join("io_bags").join(name);
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("io_bags")
+        .join(name);
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
@@ -79,98 +82,104 @@ fn rosbag_info(bag: &Path) -> String {
     run_py(&["/usr/bin/rosbag", "info", bag.to_str().unwrap()])
 }
 
-/// Messages for our writer: all six types, several chunks, out of stamp order, and /scan on two
-/// connections (two callerids).
-fn our_messages() -> Vec<(String, String, RosTime, AnyMsg)> {
-    let t0 = 1_700_000_000;
-    let h = |seq: u32, ms: u32, frame: &str| Header {
+/// (topic, callerid, record time, message).
+type Written = Vec<(String, String, RosTime, AnyMsg)>;
+
+/// A header `ms` milliseconds after our bags' start time.
+fn hdr(seq: u32, ms: u32, frame: &str) -> Header {
+    let stamp = RosTime {
+        sec: 1_700_000_000 + ms / 1000,
+        nsec: (ms % 1000) * 1_000_000,
+    };
+    Header {
         seq,
-        stamp: RosTime {
-            sec: t0 + ms / 1000,
-            nsec: (ms % 1000) * 1_000_000,
-        },
+        stamp,
         frame_id: frame.into(),
-    };
-    let mut out = Vec::new();
-    let tf = TransformStampedMsg {
-        header: h(0, 0, "base_link"),
-        child_frame_id: "laser".into(),
-        transform: iso3_to_pose(&iso3_from_xyz_rpy(
-            0.1,
-            0.0,
-            0.2,
-            std::f64::consts::PI,
-            0.0,
-            0.3,
-        )),
-    };
-    out.push((
-        "/tf_static".into(),
-        String::new(),
-        AnyMsg::Tf(TfMessageMsg {
-            transforms: vec![tf],
-        }),
-    ));
+    }
+}
+
+fn push(out: &mut Written, topic: &str, caller: &str, m: AnyMsg) {
+    out.push((topic.into(), caller.into(), m.stamp(), m));
+}
+
+/// 300 scans of 1081 beams (several chunks), newest first (out of stamp order), alternating
+/// between two publishers (two connections on /scan).
+fn our_scans(out: &mut Written) {
     for i in (0..300u32).rev() {
         let mut s = LaserScanMsg {
-            header: h(i, 25 * i, "laser"),
+            header: hdr(i, 25 * i, "laser"),
             angle_min: -2.35,
             angle_increment: 0.0043,
             range_max: 30.0,
             ..Default::default()
         };
-        s.ranges = (0..1081)
-            .map(|k| {
-                if k == 5 {
-                    f32::INFINITY
-                } else {
-                    0.5 + ((k + i) % 97) as f32 * 0.1
-                }
-            })
-            .collect();
+        let range = |k: u32| {
+            if k == 5 {
+                f32::INFINITY
+            } else {
+                0.5 + ((k + i) % 97) as f32 * 0.1
+            }
+        };
+        s.ranges = (0..1081).map(range).collect();
         s.intensities = if i % 3 == 0 { vec![7.0; 1081] } else { vec![] };
         let caller = if i % 2 == 0 { "/driver_a" } else { "/driver_b" };
-        out.push(("/scan".into(), caller.into(), AnyMsg::Scan(s)));
+        push(out, "/scan", caller, AnyMsg::Scan(s));
     }
+}
+
+/// Messages for our writer: all six types.
+fn our_messages() -> Written {
+    let mut out = Vec::new();
+    let laser = iso3_from_xyz_rpy(0.1, 0.0, 0.2, std::f64::consts::PI, 0.0, 0.3);
+    let tf = TransformStampedMsg {
+        header: hdr(0, 0, "base_link"),
+        child_frame_id: "laser".into(),
+        transform: iso3_to_pose(&laser),
+    };
+    push(
+        &mut out,
+        "/tf_static",
+        "",
+        AnyMsg::Tf(TfMessageMsg {
+            transforms: vec![tf],
+        }),
+    );
+    our_scans(&mut out);
     for i in 0..100u32 {
-        let a = octoslam::scan::Attitude {
+        let roll = 0.01 * i as f64;
+        let a = Attitude {
             stamp: 0.0,
-            roll: 0.01 * i as f64,
+            roll,
             pitch: -0.1,
             yaw: Some(0.2),
             yaw_rate: Some(0.3),
         };
-        out.push((
-            "/imu/data".into(),
-            String::new(),
-            AnyMsg::Imu(ImuMsg::from_attitude(&a, h(i, 10 * i + 3, "imu"))),
-        ));
+        let imu = ImuMsg::from_attitude(&a, hdr(i, 10 * i + 3, "imu"));
+        push(&mut out, "/imu/data", "", AnyMsg::Imu(imu));
+        let range = 0.3 + 0.01 * i as f32;
+        let header = hdr(i, 10 * i + 5, "sonar");
         let r = RangeMsg {
-            header: h(i, 10 * i + 5, "sonar"),
+            header,
             min_range: 0.02,
             max_range: 3.0,
-            range: 0.3 + 0.01 * i as f32,
+            range,
             ..Default::default()
         };
-        out.push(("/altitude".into(), String::new(), AnyMsg::Range(r)));
+        push(&mut out, "/altitude", "", AnyMsg::Range(r));
     }
     for i in 0..50u32 {
-        let p = StampedPose::new(
-            0.0,
-            iso3_from_xyz_rpy(i as f64 * 0.1, 1.0, 0.0, 0.0, 0.0, 0.05 * i as f64),
-        );
-        let mut o = OdometryMsg::from_stamped_pose(&p, h(i, 100 * i + 7, "odom"), "base_link");
+        let pose = iso3_from_xyz_rpy(i as f64 * 0.1, 1.0, 0.0, 0.0, 0.0, 0.05 * i as f64);
+        let p = StampedPose::new(0.0, pose);
+        let mut o = OdometryMsg::from_stamped_pose(&p, hdr(i, 100 * i + 7, "odom"), "base_link");
         o.linear_velocity[0] = 0.4;
-        out.push(("/odom".into(), String::new(), AnyMsg::Odom(o)));
+        push(&mut out, "/odom", "", AnyMsg::Odom(o));
         let g = PoseStampedMsg {
-            header: h(i, 100 * i + 9, "map"),
-            pose: iso3_to_pose(&p.pose),
+            header: hdr(i, 100 * i + 9, "map"),
+            pose: iso3_to_pose(&pose),
         };
-        out.push(("/ground_truth".into(), String::new(), AnyMsg::Pose(g)));
+        push(&mut out, "/ground_truth", "", AnyMsg::Pose(g));
     }
-    out.into_iter()
-        .map(|(topic, caller, m)| (topic, caller, m.stamp(), m))
-        .collect()
+    out
 }
 
 #[test]

@@ -67,30 +67,16 @@ pub fn read_bag_messages(path: &Path, wanted: &dyn Fn(&str) -> bool) -> Result<V
         }
     }
     let mut out = Vec::new();
-    let mut pending: Vec<(u32, RosTime, Vec<u8>)> = Vec::new();
+    let mut pending = Vec::new();
     for rec in bag.chunk_records() {
-        let ChunkRecord::Chunk(chunk) = rec.map_err(|e| bag_err(path, e))? else {
-            continue;
-        };
-        for msg in chunk.messages() {
-            match msg.map_err(|e| bag_err(path, e))? {
-                MessageRecord::Connection(c) => {
-                    conns.insert(c.id, conn_info(c.topic, c.tp, &c.md5sum));
-                }
-                MessageRecord::MessageData(m) => {
-                    let time = RosTime {
-                        sec: (m.time / 1_000_000_000) as u32,
-                        nsec: (m.time % 1_000_000_000) as u32,
-                    };
-                    match conns.get(&m.conn_id) {
-                        Some(c) if wanted(&c.topic) => out.push(bag_message(c, time, m.data)),
-                        Some(_) => {}
-                        None => pending.push((m.conn_id, time, m.data.to_vec())),
-                    }
-                }
+        if let ChunkRecord::Chunk(chunk) = rec.map_err(|e| bag_err(path, e))? {
+            for msg in chunk.messages() {
+                let msg = msg.map_err(|e| bag_err(path, e))?;
+                take_record(msg, &mut conns, wanted, &mut out, &mut pending);
             }
         }
     }
+    // Messages that came before their connection record (not written by rosbag, but legal).
     for (id, time, data) in pending {
         let c = conns
             .get(&id)
@@ -100,6 +86,34 @@ pub fn read_bag_messages(path: &Path, wanted: &dyn Fn(&str) -> bool) -> Result<V
         }
     }
     Ok(out)
+}
+
+/// Files one record of a chunk: a connection into `conns`, a wanted message into `out`, a
+/// message of a not yet known connection into `pending`.
+fn take_record(
+    rec: MessageRecord<'_>,
+    conns: &mut HashMap<u32, ConnInfo>,
+    wanted: &dyn Fn(&str) -> bool,
+    out: &mut Vec<BagMessage>,
+    pending: &mut Vec<(u32, RosTime, Vec<u8>)>,
+) {
+    match rec {
+        MessageRecord::Connection(c) => {
+            conns.insert(c.id, conn_info(c.topic, c.tp, &c.md5sum));
+        }
+        MessageRecord::MessageData(m) => {
+            let (sec, nsec) = (m.time / 1_000_000_000, m.time % 1_000_000_000);
+            let time = RosTime {
+                sec: sec as u32,
+                nsec: nsec as u32,
+            };
+            match conns.get(&m.conn_id) {
+                Some(c) if wanted(&c.topic) => out.push(bag_message(c, time, m.data)),
+                Some(_) => {}
+                None => pending.push((m.conn_id, time, m.data.to_vec())),
+            }
+        }
+    }
 }
 
 fn conn_info(topic: &str, msg_type: &str, md5: &[u8; 16]) -> ConnInfo {
@@ -226,49 +240,58 @@ struct Accumulator {
 }
 
 impl Accumulator {
+    fn skip(&mut self, what: &'static str) {
+        *self.skipped.entry(what).or_default() += 1;
+    }
+
+    fn stamp(&mut self, stamp: RosTime, m: &BagMessage) -> f64 {
+        stamp_or_record(stamp, m, &mut self.zero_stamps)
+    }
+
     fn add(&mut self, stream: Stream, m: &BagMessage) -> Result<()> {
-        let zero = &mut self.zero_stamps;
-        let mut skip = |what: &'static str| *self.skipped.entry(what).or_default() += 1;
         match stream {
             Stream::Scan => {
                 let msg: LaserScanMsg = decode(m)?;
                 let Ok(mut scan) = msg.to_scan() else {
-                    skip("LaserScan with non-finite limits");
+                    self.skip("LaserScan with non-finite limits");
                     return Ok(());
                 };
-                scan.stamp = stamp_or_record(msg.header.stamp, m, zero);
+                scan.stamp = self.stamp(msg.header.stamp, m);
                 *self.scan_frames.entry(msg.header.frame_id).or_default() += 1;
                 self.log.scans.push(scan);
             }
             Stream::Imu => {
                 let msg: ImuMsg = decode(m)?;
-                match msg.to_attitude() {
-                    Some(mut a) => {
-                        a.stamp = stamp_or_record(msg.header.stamp, m, zero);
-                        self.log.attitudes.push(a);
-                    }
-                    None => skip("Imu without orientation"),
-                }
+                let Some(mut a) = msg.to_attitude() else {
+                    self.skip("Imu without orientation");
+                    return Ok(());
+                };
+                a.stamp = self.stamp(msg.header.stamp, m);
+                self.log.attitudes.push(a);
             }
             Stream::Altitude => {
                 let msg: RangeMsg = decode(m)?;
-                match msg.to_altitude() {
-                    Some(mut a) => {
-                        a.stamp = stamp_or_record(msg.header.stamp, m, zero);
-                        self.log.altitudes.push(a);
-                    }
-                    None => skip("Range outside [min_range, max_range] or not finite"),
-                }
+                let Some(mut a) = msg.to_altitude() else {
+                    self.skip("Range outside [min_range, max_range] or not finite");
+                    return Ok(());
+                };
+                a.stamp = self.stamp(msg.header.stamp, m);
+                self.log.altitudes.push(a);
             }
-            Stream::Odometry | Stream::GroundTruth => match decode_pose(m, zero)? {
-                Some(p) if stream == Stream::Odometry => self.log.odometry.push(p),
-                Some(p) => self.log.ground_truth.push(p),
-                None => skip("pose with an invalid quaternion"),
-            },
+            Stream::Odometry | Stream::GroundTruth => self.add_pose(stream, m)?,
             Stream::Tf | Stream::TfStatic => {
                 let msg: TfMessageMsg = decode(m)?;
                 self.tf.add(&msg, stream == Stream::TfStatic);
             }
+        }
+        Ok(())
+    }
+
+    fn add_pose(&mut self, stream: Stream, m: &BagMessage) -> Result<()> {
+        match decode_pose(m, &mut self.zero_stamps)? {
+            Some(p) if stream == Stream::Odometry => self.log.odometry.push(p),
+            Some(p) => self.log.ground_truth.push(p),
+            None => self.skip("pose with an invalid quaternion"),
         }
         Ok(())
     }
@@ -292,13 +315,19 @@ impl Accumulator {
             .max_by_key(|(_, n)| **n)
             .map(|(f, _)| f.clone());
         log.laser_frame = frame.unwrap_or_default();
+        log.base_from_laser = self.tf.lookup(&topics.base_frame, &log.laser_frame);
+        self.add_notes(topics);
+        Ok(self.log)
+    }
+
+    fn add_notes(&mut self, topics: &BagTopics) {
+        let log = &mut self.log;
         if self.scan_frames.len() > 1 {
             log.notes.push(format!(
                 "scans carry several frame ids: {:?}",
                 self.scan_frames
             ));
         }
-        log.base_from_laser = self.tf.lookup(&topics.base_frame, &log.laser_frame);
         if log.base_from_laser.is_none() {
             log.notes.push(format!(
                 "no transform {} → {} in /tf_static or /tf: base_from_laser unknown",
@@ -320,11 +349,10 @@ impl Accumulator {
             log.notes.push(format!("skipped {n} messages: {what}"));
         }
         if self.zero_stamps > 0 {
+            let n = self.zero_stamps;
             log.notes.push(format!(
-                "{} messages with zero header stamp used the record time",
-                self.zero_stamps
+                "{n} messages with zero header stamp used the record time"
             ));
         }
-        Ok(self.log)
     }
 }

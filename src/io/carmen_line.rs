@@ -148,13 +148,7 @@ fn flaser(f: &mut Fields<'_>) -> Result<Line> {
 /// laser_x laser_y laser_theta robot_x robot_y robot_theta tv rv fwd_safety side_safety
 /// turn_axis ipc_ts host logger_ts`; `RAWLASER1` is the same without the poses and velocities.
 fn robotlaser1(f: &mut Fields<'_>, with_poses: bool) -> Result<Line> {
-    f.word("laser_type")?;
-    let angle_min = f.f64("start_angle")?;
-    f.f64("fov")?;
-    let angle_increment = f.f64("angular_resolution")?;
-    let max_range = f.f64("max_range")?;
-    f.f64("accuracy")?;
-    f.word("remission_mode")?;
+    let (angle_min, angle_increment, max_range) = laser_config(f)?;
     let n = f.count("num_readings")?;
     let ranges = f.f32s(n, "range")?;
     let n_rem = f.count("num_remissions")?;
@@ -173,12 +167,8 @@ fn robotlaser1(f: &mut Fields<'_>, with_poses: bool) -> Result<Line> {
             f.f64(what)?;
         }
     }
-    let stamp = f.f64("ipc_timestamp")?;
-    if !(angle_min.is_finite() && angle_increment.is_finite()) {
-        return Err(Error::format("non-finite start angle or resolution"));
-    }
     let scan = LaserScan {
-        stamp,
+        stamp: f.f64("ipc_timestamp")?,
         angle_min,
         angle_increment,
         range_min: 0.0,
@@ -192,6 +182,22 @@ fn robotlaser1(f: &mut Fields<'_>, with_poses: bool) -> Result<Line> {
         pose,
         odom,
     }))
+}
+
+/// `type start_angle fov res max_range accuracy remission_mode` → (start angle, resolution,
+/// max range).
+fn laser_config(f: &mut Fields<'_>) -> Result<(f64, f64, f64)> {
+    f.word("laser_type")?;
+    let angle_min = f.f64("start_angle")?;
+    f.f64("fov")?;
+    let angle_increment = f.f64("angular_resolution")?;
+    let max_range = f.f64("max_range")?;
+    f.f64("accuracy")?;
+    f.word("remission_mode")?;
+    if !(angle_min.is_finite() && angle_increment.is_finite()) {
+        return Err(Error::format("non-finite start angle or resolution"));
+    }
+    Ok((angle_min, angle_increment, max_range))
 }
 
 #[cfg(test)]

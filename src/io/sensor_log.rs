@@ -94,18 +94,11 @@ pub fn write_sensor_log<W: Write + Seek>(out: W, log: &SensorLog, topics: &BagTo
     let base = topics.base_frame.as_str();
     if let Some(base_from_laser) = &log.base_from_laser {
         let stamp = log.scans.first().map_or(0.0, |s| s.stamp);
-        let tf = TransformStampedMsg {
-            header: header(0, stamp, base)?,
-            child_frame_id: laser_frame.to_owned(),
-            transform: iso3_to_pose(base_from_laser),
-        };
-        let h = tf.header.stamp;
-        bag.write(
-            "/tf_static",
-            h,
-            &TfMessageMsg {
-                transforms: vec![tf],
-            },
+        write_tf_static(
+            &mut bag,
+            base_from_laser,
+            header(0, stamp, base)?,
+            laser_frame,
         )?;
     }
     for (i, s) in log.scans.iter().enumerate() {
@@ -137,6 +130,27 @@ pub fn write_sensor_log<W: Write + Seek>(out: W, log: &SensorLog, topics: &BagTo
         }
     }
     bag.finish()
+}
+
+fn write_tf_static<W: Write + Seek>(
+    bag: &mut BagWriter<W>,
+    base_from_laser: &Iso3,
+    header: Header,
+    laser_frame: &str,
+) -> Result<()> {
+    let time = header.stamp;
+    let tf = TransformStampedMsg {
+        header,
+        child_frame_id: laser_frame.to_owned(),
+        transform: iso3_to_pose(base_from_laser),
+    };
+    bag.write(
+        "/tf_static",
+        time,
+        &TfMessageMsg {
+            transforms: vec![tf],
+        },
+    )
 }
 
 fn write_altitudes<W: Write + Seek>(

@@ -5,7 +5,8 @@ use octoslam::io::ros_msg::*;
 use octoslam::io::*;
 use std::path::Path;
 
-/// Any message type the tests write.
+/// Any message type the tests write (a few hundred per test: variant sizes do not matter).
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum AnyMsg {
     Scan(LaserScanMsg),
