@@ -4,7 +4,7 @@
 //! - Debian's writer (tests/tools/bag_make.py: bz2 and lz4 chunks, out-of-order messages, two
 //!   connections on one topic) → our reader gives the same messages and the expected SensorLog.
 //!
-//! Skipped (with a printed note) when `/usr/bin/python3` cannot import rosbag and the message
+//! Skipped (with a printed note; a failure when `OCTOSLAM_REQUIRE_REFERENCE=1`) when `/usr/bin/python3` cannot import rosbag and the message
 //! packages (python3-rosbag python3-sensor-msgs python3-nav-msgs python3-geometry-msgs
 //! python3-tf2-msgs).
 
@@ -28,7 +28,12 @@ fn python_ok() -> bool {
         .output()
         .is_ok_and(|o| o.status.success());
     if !ok {
-        println!("note: skipping: {PY} cannot import Debian's rosbag and message packages");
+        let msg = format!("{PY} cannot import Debian's rosbag and message packages");
+        // CI sets this so that a missing tool fails the run instead of skipping it.
+        if std::env::var_os("OCTOSLAM_REQUIRE_REFERENCE").is_some_and(|v| v == "1") {
+            panic!("{msg}");
+        }
+        println!("note: skipping: {msg}");
     }
     ok
 }

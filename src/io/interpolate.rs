@@ -7,11 +7,11 @@
 //!
 //! Entry points: [`attitude_at`] (slerp when both samples carry a yaw, angle-wrapped linear
 //! interpolation of roll and pitch otherwise), [`altitude_at`] (linear), [`pose_at`] (linear
-//! translation, slerp rotation).
+//! translation, slerp rotation), [`odometry_increment`] (the motion prior between two stamps).
 
 use super::StampedPose;
 use crate::math::{wrap_angle, Iso3, UnitQuat};
-use crate::scan::{Altitude, Attitude};
+use crate::scan::{Altitude, Attitude, MotionPrior};
 use nalgebra::Translation3;
 
 /// The two samples around `t` and the fraction `f ∈ [0, 1]` of the way from the first to the
@@ -118,6 +118,20 @@ pub fn pose_at(samples: &[StampedPose], t: f64) -> Option<Iso3> {
     ))
 }
 
+/// The odometry motion from `t_prev` to `t` expressed in the base frame at `t_prev`, as a
+/// [`MotionPrior::OdometryIncrement`] (x, y and the yaw of `odom_from_base(t_prev)⁻¹ ·
+/// odom_from_base(t)`); `None` when either stamp is outside the odometry's span.
+pub fn odometry_increment(odometry: &[StampedPose], t_prev: f64, t: f64) -> Option<MotionPrior> {
+    let (a, b) = (pose_at(odometry, t_prev)?, pose_at(odometry, t)?);
+    let d = a.inverse() * b;
+    let (dx, dy) = (d.translation.x, d.translation.y);
+    Some(MotionPrior::OdometryIncrement {
+        dx,
+        dy,
+        dyaw: d.rotation.euler_angles().2,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -201,6 +215,23 @@ mod tests {
         assert!((altitude_at(&s, 0.5).unwrap().value - 1.25).abs() < 1e-12);
         assert!(altitude_at(&s, 2.5).is_none());
         assert_eq!(altitude_at(&s, 3.0).unwrap().kind, AltitudeKind::Z);
+    }
+
+    #[test]
+    fn odometry_increment_in_previous_frame() {
+        let a = StampedPose::new(0.0, iso3_from_xyz_rpy(1.0, 1.0, 0.0, 0.0, 0.0, PI / 2.0));
+        let b = StampedPose::new(
+            2.0,
+            iso3_from_xyz_rpy(1.0, 3.0, 0.0, 0.0, 0.0, PI / 2.0 + 0.4),
+        );
+        let Some(MotionPrior::OdometryIncrement { dx, dy, dyaw }) =
+            odometry_increment(&[a, b], 0.0, 1.0)
+        else {
+            panic!("no increment")
+        };
+        // Half of 2 m along the initial heading (+y in the odom frame = +x in the base frame).
+        assert!((dx - 1.0).abs() < 1e-12 && dy.abs() < 1e-12 && (dyaw - 0.2).abs() < 1e-12);
+        assert!(odometry_increment(&[a, b], -0.1, 1.0).is_none());
     }
 
     #[test]

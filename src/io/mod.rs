@@ -5,7 +5,8 @@
 //!   odometry motion priors between consecutive scans (`FLASER`, `ROBOTLASER1`, `RAWLASER1`,
 //!   `ODOM`; plain or gzip).
 //! - [`read_tum`] / [`write_tum`] (and `_file` variants): `t x y z qx qy qz qw` trajectories.
-//! - [`attitude_at`], [`altitude_at`], [`pose_at`]: values interpolated to a stamp.
+//! - [`attitude_at`], [`altitude_at`], [`pose_at`]: values interpolated to a stamp;
+//!   [`odometry_increment`]: the odometry motion prior between two stamps.
 //! - [`read_sensor_log`] → [`SensorLog`]: the typed sensor streams of one or more ROS 1 bags.
 //! - [`BagWriter`] and [`write_sensor_log`]: ROS bag format 2.0 output.
 //! - [`ros_msg`]: the ROS message structs with hand-written, bounds-checked (de)serialization;
@@ -31,7 +32,7 @@ pub use bag_write::BagWriter;
 pub use carmen::{
     read_carmen, read_carmen_file, CarmenLog, CarmenOptions, CarmenScan, OdometrySource,
 };
-pub use interpolate::{altitude_at, attitude_at, pose_at};
+pub use interpolate::{altitude_at, attitude_at, odometry_increment, pose_at};
 pub use msg_defs::MsgDef;
 pub use ros_convert::{iso3_to_pose, pose_to_iso3};
 pub use ros_wire::{RosTime, WireReader, WireWriter};
