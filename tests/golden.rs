@@ -12,8 +12,7 @@ fn data(name: &str) -> Vec<u8> {
 fn tiny_bt_and_ot_bytes() {
     let mut t = OcTree::new(0.1).unwrap();
     t.integrate_point([0.05, 0.05, 0.05], true, false).unwrap();
-    t.integrate_point([-0.05, 0.05, 0.05], false, false)
-        .unwrap();
+    t.integrate_point([-0.05, 0.05, 0.05], false, false).unwrap();
     assert_eq!(t.size(), 33);
     assert_eq!(t.write_bt_const(), data("tiny.bt"));
     assert_eq!(t.write_ot(), data("tiny.ot"));
@@ -30,11 +29,7 @@ fn prune_early_break() {
     assert_eq!(t.size(), 23);
     assert_eq!(t.write_ot(), input);
     assert_eq!(t.write_bt(), data("prune_earlybreak_writeBinary.bt"));
-    assert_eq!(
-        t.size(),
-        23,
-        "the early exit keeps the equal depth-15 blocks"
-    );
+    assert_eq!(t.size(), 23, "the early exit keeps the equal depth-15 blocks");
     assert_eq!(t.write_ot(), data("prune_earlybreak_after.ot"));
 }
 
@@ -48,11 +43,7 @@ fn geb079_round_trip_and_stats() {
     let h = t.leaf_depth_histogram();
     assert_eq!(&h[13..], &[232, 4_679, 42_137, 381_096]);
     assert_eq!(t.memory_usage(), 15_204_384);
-    assert_eq!(
-        t.root_value().unwrap(),
-        t.params().clamping_thres_max,
-        "reader root quirk"
-    );
+    assert_eq!(t.root_value().unwrap(), t.params().clamping_thres_max, "reader root quirk");
     let (lo, hi) = t.metric_bounds();
     for (a, b) in lo.iter().zip([-8.0, -7.52, -0.32]) {
         assert!((a - b).abs() < 1e-9, "{lo:?}");
