@@ -8,14 +8,23 @@
 //! - [`math`]: the pose and vector types used everywhere.
 //! - [`octree`]: the OctoMap-exact occupancy octree and its file formats.
 //! - [`scan`]: sensor inputs (laser scans, attitude, altitude, motion priors).
+//! - [`matching`]: Gauss–Newton scan-to-map registration on any interpolated map.
+//! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
+//! - [`sim`]: the simulator: worlds, a quadrotor trajectory, laser/IMU/altimeter models.
 //! - [`io`]: CARMEN logs, TUM trajectories, ROS 1 bags (read and write), stamp interpolation.
 //! - [`error`]: the crate's error type.
 #![deny(missing_docs)]
 
 pub mod error;
+pub mod grid2d;
 pub mod io;
+pub mod matching;
 pub mod math;
 pub mod octree;
+/// The real C++ OctoMap 1.9.7 (liboctomap) beside our octree, for differential tests and benchmarks.
+#[cfg(feature = "octomap-reference")]
+pub mod reference;
 pub mod scan;
+pub mod sim;
 
 pub use error::{Error, Result};
