@@ -11,11 +11,13 @@
 //! - [`matching`]: Gauss–Newton scan-to-map registration on any interpolated map.
 //! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
 //! - [`sim`]: the simulator: worlds, a quadrotor trajectory, laser/IMU/altimeter models.
+//! - [`io`]: CARMEN logs, TUM trajectories, ROS 1 bags (read and write), stamp interpolation.
 //! - [`error`]: the crate's error type.
 #![deny(missing_docs)]
 
 pub mod error;
 pub mod grid2d;
+pub mod io;
 pub mod matching;
 pub mod math;
 pub mod octree;
