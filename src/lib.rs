@@ -12,10 +12,13 @@
 //! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
 //! - [`sim`]: the simulator: worlds, a quadrotor trajectory, laser/IMU/altimeter models.
 //! - [`io`]: CARMEN logs, TUM trajectories, ROS 1 bags (read and write), stamp interpolation.
+//! - [`eval`]: trajectory metrics (the paper's RMSE, ATE, RPE, keyframe error) and trial statistics.
+//! - [`report`]: PNG plots (Fig. 2 box plots, trajectories, map slices, errors) and the Markdown summary.
 //! - [`error`]: the crate's error type.
 #![deny(missing_docs)]
 
 pub mod error;
+pub mod eval;
 pub mod grid2d;
 pub mod io;
 pub mod matching;
@@ -24,6 +27,7 @@ pub mod octree;
 /// The real C++ OctoMap 1.9.7 (liboctomap) beside our octree, for differential tests and benchmarks.
 #[cfg(feature = "octomap-reference")]
 pub mod reference;
+pub mod report;
 pub mod scan;
 pub mod sim;
 
