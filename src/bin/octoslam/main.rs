@@ -2,11 +2,15 @@
 //!
 //! Subcommands mirroring Debian's octomap-tools (same arguments, same output files):
 //! `graph2tree`, `convert` (= `convert_octree`), `compare` (= `compare_octrees`), plus `info`.
+//!
+//! SLAM subcommands: `sim` (a simulated flight → bag), `eval` (trajectory metrics).
 
 mod compare;
 mod convert;
+mod eval;
 mod graph2tree;
 mod info;
+mod sim;
 mod tree_file;
 
 use clap::{Parser, Subcommand};
@@ -29,6 +33,10 @@ enum Command {
     Compare(compare::Args),
     /// Print a tree's statistics.
     Info(info::Args),
+    /// Simulate a flight through a built-in world and record it as a ROS 1 bag.
+    Sim(sim::Args),
+    /// Score an estimated trajectory against a ground truth or a CARMEN corrected log.
+    Eval(eval::Args),
 }
 
 fn main() {
@@ -39,6 +47,8 @@ fn main() {
         Command::Convert(a) => convert::run(&a),
         Command::Compare(a) => compare::run(&a),
         Command::Info(a) => info::run(&a),
+        Command::Sim(a) => sim::run(&a),
+        Command::Eval(a) => eval::run(&a),
     };
     if let Err(e) = result {
         eprintln!("octoslam: error: {e}");
