@@ -26,7 +26,8 @@ pub struct LinePlot {
     pub x_label: String,
     /// y axis caption.
     pub y_label: String,
-    /// The series, drawn in order.
+    /// The series, drawn in order; one with an empty label stays out of the legend (an empty
+    /// series with an empty label just skips a palette colour).
     pub series: Vec<Series>,
     /// One unit on x is as long as one unit on y (for maps and trajectories).
     pub equal_aspect: bool,
@@ -107,13 +108,14 @@ pub fn write_line_plot(path: &Path, plot: &LinePlot, (width, height): (u32, u32)
             .iter()
             .copied()
             .filter(|(x, y)| x.is_finite() && y.is_finite());
-        chart
+        let drawn = chart
             .draw_series(LineSeries::new(points, color.stroke_width(2)))
-            .map_err(plot_error)?
-            .label(s.label.as_str())
-            .legend(move |(x, y)| {
+            .map_err(plot_error)?;
+        if !s.label.is_empty() {
+            drawn.label(s.label.as_str()).legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(3))
             });
+        }
     }
     chart
         .configure_series_labels()

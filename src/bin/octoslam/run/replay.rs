@@ -1,0 +1,206 @@
+//! The replay loop shared by `run` and `demo`: for every scan, the attitude and altitude at its
+//! stamp and a motion prior, one `Slam::process` call, and the bookkeeping for the end summary
+//! (scans used and skipped by reason, beams skipped by reason, time per scan).
+
+use std::collections::BTreeMap;
+use std::time::{Duration, Instant};
+
+use octoslam::io::{altitude_at, attitude_at, odometry_increment, StampedPose};
+use octoslam::scan::{Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, SkipCounts};
+use octoslam::slam::Slam;
+use octoslam::Error;
+
+/// A reading this far (s) from a scan stamp is used when no interpolation is possible (the scan
+/// lies just before the first or after the last reading).
+pub const NEAREST_TOLERANCE_S: f64 = 0.1;
+
+/// Where each scan's motion prior comes from.
+#[derive(Debug, Clone)]
+pub enum Priors {
+    /// No prior: every match starts from the last pose.
+    None,
+    /// One prior per scan (simulated IMU yaw rate, CARMEN odometry).
+    PerScan(Vec<Option<MotionPrior>>),
+    /// `odom_from_base` samples: the increment since the last used scan.
+    Odometry(Vec<StampedPose>),
+    /// The IMU's yaw rate at the scan stamp.
+    ImuYawRate,
+}
+
+/// The sensor streams of one run, each sorted by stamp. An empty attitude stream means a level
+/// vehicle; an empty altitude stream means z = 0.
+pub struct Streams<'a> {
+    /// Laser scans.
+    pub scans: &'a [LaserScan],
+    /// IMU attitudes.
+    pub attitudes: &'a [Attitude],
+    /// Altitude readings.
+    pub altitudes: &'a [Altitude],
+    /// Motion priors.
+    pub priors: Priors,
+}
+
+/// What happened during a replay.
+#[derive(Debug, Clone, Default)]
+pub struct ReplayStats {
+    /// Scans offered.
+    pub scans: usize,
+    /// Scans registered.
+    pub used: usize,
+    /// Skipped scans by reason (numbers in messages replaced by `#`).
+    pub skipped: BTreeMap<String, usize>,
+    /// The first full message of every skip reason.
+    pub examples: BTreeMap<String, String>,
+    /// Beams of used scans that did not become endpoints, by reason.
+    pub beams: SkipCounts,
+    /// Beams of used scans.
+    pub beams_total: usize,
+    /// Scans inserted into the map.
+    pub mapped: usize,
+    /// Wall-clock time of every used scan's `process` call.
+    pub scan_times: Vec<Duration>,
+    /// Stamp of the last scan minus the first (s).
+    pub data_span_s: f64,
+    /// Wall-clock time of the whole loop.
+    pub wall: Duration,
+}
+
+/// The estimated trajectory and the statistics.
+pub struct ReplayOutput {
+    /// `map_from_base` at every used scan.
+    pub trajectory: Vec<StampedPose>,
+    /// Counters and timings.
+    pub stats: ReplayStats,
+}
+
+/// The sample nearest to `t` within [`NEAREST_TOLERANCE_S`].
+fn nearest<T: Copy>(samples: &[T], stamp: impl Fn(&T) -> f64, t: f64) -> Option<T> {
+    let hi = samples.partition_point(|s| stamp(s) <= t);
+    let candidates = samples.iter().skip(hi.saturating_sub(1)).take(2);
+    candidates
+        .min_by(|a, b| (stamp(a) - t).abs().total_cmp(&(stamp(b) - t).abs()))
+        .filter(|s| (stamp(s) - t).abs() <= NEAREST_TOLERANCE_S)
+        .copied()
+}
+
+/// Attitude and altitude at `t`, or the reason why there is none.
+fn inputs_at(streams: &Streams<'_>, t: f64) -> Result<(Attitude, Altitude), String> {
+    let attitude = if streams.attitudes.is_empty() {
+        Attitude { stamp: t, ..Default::default() }
+    } else {
+        attitude_at(streams.attitudes, t)
+            .or_else(|| nearest(streams.attitudes, |a| a.stamp, t))
+            .ok_or_else(|| format!("no IMU reading within {NEAREST_TOLERANCE_S} s"))?
+    };
+    let altitude = if streams.altitudes.is_empty() {
+        Altitude { stamp: t, value: 0.0, kind: AltitudeKind::Z }
+    } else {
+        altitude_at(streams.altitudes, t)
+            .or_else(|| nearest(streams.altitudes, |a| a.stamp, t))
+            .ok_or_else(|| format!("no altitude reading within {NEAREST_TOLERANCE_S} s"))?
+    };
+    Ok((attitude, altitude))
+}
+
+/// The prior of scan `k` at `t`, given the stamp of the last used scan.
+fn prior_for(priors: &Priors, k: usize, t: f64, last: Option<f64>, attitude: &Attitude) -> Option<MotionPrior> {
+    match priors {
+        Priors::None => None,
+        Priors::PerScan(v) => v.get(k).copied().flatten(),
+        Priors::Odometry(odom) => last.and_then(|t0| odometry_increment(odom, t0, t)),
+        Priors::ImuYawRate => attitude.yaw_rate.map(MotionPrior::YawRate),
+    }
+}
+
+/// A skip reason without the numbers that differ from scan to scan.
+fn reason_of(message: &str) -> String {
+    let mut out = String::new();
+    let mut in_number = false;
+    for c in message.chars() {
+        let numeric = c.is_ascii_digit() || (in_number && (c == '.' || c == 'e' || c == '-'));
+        if numeric && !in_number {
+            out.push('#');
+        } else if !numeric {
+            out.push(c);
+        }
+        in_number = numeric;
+    }
+    out
+}
+
+fn skip(stats: &mut ReplayStats, message: String) {
+    let reason = reason_of(&message);
+    *stats.skipped.entry(reason.clone()).or_default() += 1;
+    stats.examples.entry(reason).or_insert(message);
+}
+
+/// Runs every scan through `slam`; `on_scan` is called after each (for a progress bar).
+pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> ReplayOutput {
+    let started = Instant::now();
+    let mut stats = ReplayStats { scans: streams.scans.len(), ..Default::default() };
+    let mut trajectory = Vec::with_capacity(streams.scans.len());
+    let mut last_used: Option<f64> = None;
+    for (k, scan) in streams.scans.iter().enumerate() {
+        on_scan();
+        let (attitude, altitude) = match inputs_at(streams, scan.stamp) {
+            Ok(v) => v,
+            Err(reason) => {
+                skip(&mut stats, reason);
+                continue;
+            }
+        };
+        let prior = prior_for(&streams.priors, k, scan.stamp, last_used, &attitude);
+        let t0 = Instant::now();
+        match slam.process(scan, &attitude, &altitude, prior) {
+            Ok(estimate) => {
+                stats.scan_times.push(t0.elapsed());
+                stats.used += 1;
+                stats.mapped += usize::from(estimate.diagnostics.mapped);
+                add_skips(&mut stats.beams, &estimate.diagnostics.skipped);
+                stats.beams_total += scan.ranges.len();
+                trajectory.push(StampedPose::new(scan.stamp, estimate.map_from_base));
+                last_used = Some(scan.stamp);
+            }
+            Err(e @ Error::Rejected(_)) | Err(e @ Error::NonFinite(_)) => skip(&mut stats, e.to_string()),
+            Err(e) => skip(&mut stats, format!("pipeline error: {e}")),
+        }
+    }
+    if let (Some(a), Some(b)) = (streams.scans.first(), streams.scans.last()) {
+        stats.data_span_s = b.stamp - a.stamp;
+    }
+    stats.wall = started.elapsed();
+    ReplayOutput { trajectory, stats }
+}
+
+fn add_skips(total: &mut SkipCounts, s: &SkipCounts) {
+    total.decimated += s.decimated;
+    total.nan += s.nan;
+    total.no_return += s.no_return;
+    total.too_close_inf += s.too_close_inf;
+    total.negative += s.negative;
+    total.below_range_min += s.below_range_min;
+    total.at_range_max += s.at_range_max;
+    total.below_min_dist += s.below_min_dist;
+    total.beyond_max_dist += s.beyond_max_dist;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reasons_drop_numbers() {
+        assert_eq!(
+            reason_of("input rejected: scan at 12.5 s has no usable beams (3 of 683)"),
+            "input rejected: scan at # s has no usable beams (# of #)"
+        );
+    }
+
+    #[test]
+    fn nearest_within_tolerance() {
+        let a: Vec<Attitude> = [1.0, 2.0].iter().map(|&t| Attitude { stamp: t, ..Default::default() }).collect();
+        assert_eq!(nearest(&a, |a| a.stamp, 0.95).map(|a| a.stamp), Some(1.0));
+        assert_eq!(nearest(&a, |a| a.stamp, 2.05).map(|a| a.stamp), Some(2.0));
+        assert!(nearest(&a, |a| a.stamp, 0.5).is_none());
+    }
+}
