@@ -1,0 +1,216 @@
+//! The SLAM subcommands end to end through the real binary: a small `demo` (one trial, short
+//! flights) and its report folder; `sim` → bag → `run` → `eval`; a bag with a missing topic;
+//! a CARMEN replay scored against the corrected poses.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use octoslam::io::read_tum_file;
+use octoslam::octree::OcTree;
+use octoslam::report::check_png;
+
+fn octoslam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_octoslam"))
+        .args(args)
+        .output()
+        .expect("run octoslam")
+}
+
+/// Runs and insists on success; returns stdout.
+fn ok(args: &[&str]) -> String {
+    let out = octoslam(args);
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success(),
+        "octoslam {args:?} failed\nstdout:\n{stdout}\nstderr:\n{stderr}"
+    );
+    stdout
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("octoslam-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+#[test]
+fn demo_one_trial_writes_the_report() {
+    let dir = scratch("demo");
+    let out = dir.join("report");
+    let stdout = ok(&[
+        "demo",
+        "--trials",
+        "1",
+        "--duration",
+        "3",
+        "--seed",
+        "5",
+        "--out",
+        s(&out),
+    ]);
+    assert!(
+        stdout.contains("mean RMSE (m)") && stdout.contains("95 % CI (m)"),
+        "{stdout}"
+    );
+    for world in ["corridor", "tilted_wall"] {
+        let rows = stdout
+            .lines()
+            .filter(|l| l.split_whitespace().next() == Some(world) && l.contains(" map "))
+            .count();
+        assert_eq!(rows, 4, "four methods for {world}:\n{stdout}");
+        for plot in ["fig2", "trajectories", "error", "map_slice"] {
+            let found: Vec<_> = std::fs::read_dir(out.join("plots"))
+                .unwrap()
+                .map(|e| e.unwrap().path())
+                .filter(|p| {
+                    p.file_name()
+                        .unwrap()
+                        .to_str()
+                        .unwrap()
+                        .starts_with(&format!("{plot}_{world}"))
+                })
+                .collect();
+            assert!(!found.is_empty(), "no {plot} plot for {world}");
+            for p in found {
+                check_png(&std::fs::read(&p).unwrap())
+                    .unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+            }
+        }
+        let map = out.join(format!("maps/{world}_seed5_3d_constant.bt"));
+        let tree = OcTree::from_bt(&std::fs::read(&map).unwrap()).unwrap();
+        assert!(
+            tree.size() > 100,
+            "{}: {} nodes",
+            map.display(),
+            tree.size()
+        );
+        let estimate =
+            read_tum_file(out.join(format!("trajectories/{world}_seed5_3d_threshold.tum")))
+                .unwrap();
+        let truth = read_tum_file(out.join(format!("trajectories/{world}_seed5_ground_truth.tum")))
+            .unwrap();
+        assert_eq!((estimate.len(), truth.len()), (30, 30));
+    }
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(
+        summary.contains("| tilted_wall | 3D map | constant |"),
+        "{summary}"
+    );
+    assert!(summary.contains("![plots/fig2_corridor.png]"), "{summary}");
+    let csv = std::fs::read_to_string(out.join("trials.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 9, "{csv}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn sim_bag_run_eval_round_trip() {
+    let dir = scratch("roundtrip");
+    let (bag, gt, est, map) = (
+        dir.join("f.bag"),
+        dir.join("gt.tum"),
+        dir.join("est.tum"),
+        dir.join("m.bt"),
+    );
+    let stdout = ok(&[
+        "sim",
+        "--world",
+        "tilted_wall",
+        "--seed",
+        "2",
+        "--duration",
+        "4",
+        "--out",
+        s(&bag),
+        "--ground-truth-tum",
+        s(&gt),
+    ]);
+    assert!(stdout.contains("40 scans"), "{stdout}");
+    let stdout = ok(&[
+        "run",
+        "--bag",
+        s(&bag),
+        "--init-from-ground-truth",
+        "--trajectory",
+        s(&est),
+        "--map",
+        s(&map),
+    ]);
+    assert!(
+        stdout.contains("scans: 40 total, 40 used, 0 skipped"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("laser transform: base_link → laser from the data"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("real-time factor") && stdout.contains("position RMSE"),
+        "{stdout}"
+    );
+    assert_eq!(read_tum_file(&est).unwrap().len(), 40);
+    assert!(
+        OcTree::from_bt(&std::fs::read(&map).unwrap())
+            .unwrap()
+            .size()
+            > 100
+    );
+    let stdout = ok(&["eval", "--estimate", s(&est), "--ground-truth", s(&gt)]);
+    assert!(
+        stdout.contains("40 of 40 estimated poses matched"),
+        "{stdout}"
+    );
+    for line in [
+        "position RMSE",
+        "ATE translation",
+        "ATE aligned (SE(3))",
+        "RPE",
+    ] {
+        assert!(stdout.contains(line), "{line}: {stdout}");
+    }
+    // A topic the bag does not have: the run goes on and says which topic.
+    let stdout = ok(&[
+        "run",
+        "--bag",
+        s(&bag),
+        "--imu-topic",
+        "/no_such_imu",
+        "--mode",
+        "2d",
+    ]);
+    assert!(stdout.contains("/no_such_imu"), "{stdout}");
+    assert!(stdout.contains("2D map"), "{stdout}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn carmen_replay_scored_by_keyframe_error() {
+    let dir = scratch("carmen");
+    let log = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/intel-corrected-head300.log.gz"
+    );
+    let est = dir.join("intel.tum");
+    let stdout = ok(&["run", "--carmen", log, "--trajectory", s(&est)]);
+    assert!(
+        stdout.contains("2D map") && stdout.contains("11 total, 11 used"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("keyframe relative error over 10 pairs"),
+        "{stdout}"
+    );
+    let stdout = ok(&["eval", "--estimate", s(&est), "--carmen-corrected", log]);
+    assert!(
+        stdout.contains("keyframe relative error over 10 pairs"),
+        "{stdout}"
+    );
+    let bad = octoslam(&["eval", "--estimate", s(&est)]);
+    assert!(!bad.status.success(), "eval needs a reference");
+    std::fs::remove_dir_all(dir).unwrap();
+}
