@@ -34,7 +34,7 @@ pub fn associate(
     max_diff: f64,
     offset: f64,
 ) -> Result<Vec<(usize, usize)>> {
-    if !(max_diff.is_finite() && max_diff > 0.0) || !offset.is_finite() {
+    if !(max_diff.is_finite() && max_diff > 0.0 && offset.is_finite()) {
         return Err(Error::invalid(format!(
             "association needs a finite max_diff > 0 and a finite offset, got {max_diff}, {offset}"
         )));

@@ -70,8 +70,15 @@ fn check(a: &Args) -> Result<()> {
     if a.trials == 0 {
         return Err(Error::invalid("--trials must be at least 1"));
     }
-    if let Some(w) = a.worlds.iter().find(|w| !World::NAMES.contains(&w.as_str())) {
-        return Err(Error::invalid(format!("unknown world {w:?}; choose from {}", World::NAMES.join(", "))));
+    if let Some(w) = a
+        .worlds
+        .iter()
+        .find(|w| !World::NAMES.contains(&w.as_str()))
+    {
+        return Err(Error::invalid(format!(
+            "unknown world {w:?}; choose from {}",
+            World::NAMES.join(", ")
+        )));
     }
     Ok(())
 }
@@ -105,14 +112,21 @@ fn simulate_all(a: &Args) -> Result<Vec<(usize, u64, Flight)>> {
 
 /// Runs all four methods on every flight in parallel.
 fn run_all(flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult>> {
-    let jobs: Vec<(usize, usize)> = (0..flights.len()).flat_map(|f| (0..METHODS.len()).map(move |m| (f, m))).collect();
-    let scans: usize = flights.iter().map(|(_, _, f)| f.scans.len() * METHODS.len()).sum();
+    let jobs: Vec<(usize, usize)> = (0..flights.len())
+        .flat_map(|f| (0..METHODS.len()).map(move |m| (f, m)))
+        .collect();
+    let scans: usize = flights
+        .iter()
+        .map(|(_, _, f)| f.scans.len() * METHODS.len())
+        .sum();
     let progress = bar(scans, "scans (all trials, all methods)");
     let results = jobs
         .par_iter()
         .map(|&(f, m)| {
             let (trial, seed, flight) = &flights[f];
-            run_trial(flight, *trial, *seed, METHODS[m], *trial == 0, &|| progress.inc(1))
+            run_trial(flight, *trial, *seed, METHODS[m], *trial == 0, &|| {
+                progress.inc(1)
+            })
         })
         .collect();
     progress.finish_and_clear();
@@ -130,7 +144,12 @@ fn rows(worlds: &[String], results: &[TrialResult]) -> Result<Vec<Row>> {
                 .collect();
             trials.sort_by_key(|r| r.trial);
             let values: Vec<f64> = trials.iter().map(|r| r.rmse).collect();
-            rows.push(Row { world: world.clone(), mode, mapping, summary: TrialSummary::new(&values)? });
+            rows.push(Row {
+                world: world.clone(),
+                mode,
+                mapping,
+                summary: TrialSummary::new(&values)?,
+            });
         }
     }
     Ok(rows)
@@ -138,11 +157,19 @@ fn rows(worlds: &[String], results: &[TrialResult]) -> Result<Vec<Row>> {
 
 /// The table as text (the same cells as in `summary.md`).
 pub fn table_cells(rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut header: Vec<String> = ["world", "map", "mapping"].iter().map(|s| s.to_string()).collect();
+    let mut header: Vec<String> = ["world", "map", "mapping"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     header.extend(TRIAL_COLUMNS.iter().map(|s| s.to_string()));
     let cells = rows
         .iter()
-        .map(|r| trial_row(&[&r.world, mode_name(r.mode), mapping_name(r.mapping)], &r.summary))
+        .map(|r| {
+            trial_row(
+                &[&r.world, mode_name(r.mode), mapping_name(r.mapping)],
+                &r.summary,
+            )
+        })
         .collect();
     (header, cells)
 }
@@ -193,8 +220,20 @@ pub fn run(a: &Args) -> Result<()> {
         println!("{v}");
     }
     let elapsed = started.elapsed();
-    let context = files::Context { args: a, flights: &flights, results: &results, rows: &rows, verdicts: &verdicts, elapsed };
+    let context = files::Context {
+        args: a,
+        flights: &flights,
+        results: &results,
+        rows: &rows,
+        verdicts: &verdicts,
+        elapsed,
+    };
     let written = files::write_report(&context)?;
-    println!("\nreport: {} ({} files) in {:.1} s", a.out.display(), written, started.elapsed().as_secs_f64());
+    println!(
+        "\nreport: {} ({} files) in {:.1} s",
+        a.out.display(),
+        written,
+        started.elapsed().as_secs_f64()
+    );
     Ok(())
 }

@@ -12,8 +12,10 @@ use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
 use octoslam::config::{MapMode, MappingPolicy, MountPose, SlamConfig};
-use octoslam::io::{pose_at, read_carmen_file, read_sensor_log, BagTopics, CarmenOptions, StampedPose};
 use octoslam::io::write_tum_file;
+use octoslam::io::{
+    pose_at, read_carmen_file, read_sensor_log, BagTopics, CarmenOptions, StampedPose,
+};
 use octoslam::math::Iso3;
 use octoslam::scan::PlanarPose;
 use octoslam::slam::Slam;
@@ -117,10 +119,16 @@ fn read_bag_input(a: &Args) -> Result<Input> {
     let log = read_sensor_log(&a.bag, &topics)?;
     let mut notes = log.notes.clone();
     if log.attitudes.is_empty() {
-        notes.push(format!("no IMU data on {:?}: roll = pitch = 0 assumed", a.imu_topic));
+        notes.push(format!(
+            "no IMU data on {:?}: roll = pitch = 0 assumed",
+            a.imu_topic
+        ));
     }
     if log.altitudes.is_empty() {
-        notes.push(format!("no altitude data on {:?}: z = 0 assumed", a.altitude_topic));
+        notes.push(format!(
+            "no altitude data on {:?}: z = 0 assumed",
+            a.altitude_topic
+        ));
     }
     let priors = match (&a.odom_topic, log.odometry.is_empty()) {
         (Some(_), false) => Priors::Odometry(log.odometry.clone()),
@@ -131,7 +139,13 @@ fn read_bag_input(a: &Args) -> Result<Input> {
         (None, _) => Priors::ImuYawRate,
     };
     let reference = log.ground_truth.clone();
-    Ok(Input { log, priors, reference, notes, carmen: false })
+    Ok(Input {
+        log,
+        priors,
+        reference,
+        notes,
+        carmen: false,
+    })
 }
 
 fn read_carmen_input(path: &Path) -> Result<Input> {
@@ -153,19 +167,36 @@ fn read_carmen_input(path: &Path) -> Result<Input> {
     )];
     let priors = Priors::PerScan(carmen.scans.iter().map(|s| s.prior).collect());
     let reference = carmen_reference(&carmen);
-    Ok(Input { log, priors, reference, notes, carmen: true })
+    Ok(Input {
+        log,
+        priors,
+        reference,
+        notes,
+        carmen: true,
+    })
 }
 
 /// A transform as the config's mount pose.
 pub fn mount_pose(t: &Iso3) -> MountPose {
     let (roll, pitch, yaw) = t.rotation.euler_angles();
     let v = t.translation.vector;
-    MountPose { x: v.x, y: v.y, z: v.z, roll, pitch, yaw }
+    MountPose {
+        x: v.x,
+        y: v.y,
+        z: v.z,
+        roll,
+        pitch,
+        yaw,
+    }
 }
 
 /// The planar part (x, y, yaw) of a pose.
 pub fn planar(t: &Iso3) -> PlanarPose {
-    PlanarPose::new(t.translation.x, t.translation.y, t.rotation.euler_angles().2)
+    PlanarPose::new(
+        t.translation.x,
+        t.translation.y,
+        t.rotation.euler_angles().2,
+    )
 }
 
 /// Builds the configuration: file, then command-line overrides, then the laser mounting.
@@ -200,7 +231,9 @@ fn configure(a: &Args, input: &mut Input) -> Result<SlamConfig> {
     if a.init_from_ground_truth {
         let first = input.log.scans.first().map_or(0.0, |s| s.stamp);
         let start = pose_at(&input.reference, first).or(input.reference.first().map(|p| p.pose));
-        let start = start.ok_or_else(|| Error::invalid("--init-from-ground-truth: the input has no ground truth"))?;
+        let start = start.ok_or_else(|| {
+            Error::invalid("--init-from-ground-truth: the input has no ground truth")
+        })?;
         config.initial_pose = planar(&start);
     }
     config.validate()?;
@@ -236,7 +269,11 @@ pub fn run(a: &Args) -> Result<()> {
     bar.finish_and_clear();
     if let Some(path) = &a.trajectory {
         write_tum_file(path, &trajectory)?;
-        input.notes.push(format!("trajectory: {} poses → {}", trajectory.len(), path.display()));
+        input.notes.push(format!(
+            "trajectory: {} poses → {}",
+            trajectory.len(),
+            path.display()
+        ));
     }
     if let Some(path) = &a.map {
         slam.save_map(path)?;
@@ -245,7 +282,9 @@ pub fn run(a: &Args) -> Result<()> {
     summary::print(&config, &stats, &input.notes);
     summary::print_score(&trajectory, &input.reference, input.carmen);
     if stats.used == 0 {
-        return Err(Error::Rejected("no scan could be used (see the reasons above)".into()));
+        return Err(Error::Rejected(
+            "no scan could be used (see the reasons above)".into(),
+        ));
     }
     Ok(())
 }

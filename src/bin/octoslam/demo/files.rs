@@ -38,8 +38,15 @@ pub struct Context<'a> {
     pub elapsed: Duration,
 }
 
-fn find<'a>(c: &'a Context<'_>, world: &str, trial: usize, method: (MapMode, MappingPolicy)) -> Option<&'a TrialResult> {
-    c.results.iter().find(|r| r.world == world && r.trial == trial && (r.mode, r.mapping) == method)
+fn find<'a>(
+    c: &'a Context<'_>,
+    world: &str,
+    trial: usize,
+    method: (MapMode, MappingPolicy),
+) -> Option<&'a TrialResult> {
+    c.results
+        .iter()
+        .find(|r| r.world == world && r.trial == trial && (r.mode, r.mapping) == method)
 }
 
 /// Fig. 2 of one world: groups (A) threshold and (B) constant, boxes 2D map and 3D map.
@@ -50,7 +57,10 @@ fn box_plot(c: &Context<'_>, world: &str, path: &Path) -> Result<()> {
             .rows
             .iter()
             .filter(|r| r.world == world && r.mapping == mapping)
-            .map(|r| BoxEntry { label: mode_name(r.mode).into(), summary: r.summary.clone() })
+            .map(|r| BoxEntry {
+                label: mode_name(r.mode).into(),
+                summary: r.summary.clone(),
+            })
             .collect(),
     };
     let plot = BoxPlot {
@@ -70,11 +80,17 @@ fn xy(poses: impl Iterator<Item = octoslam::math::Iso3>) -> Vec<(f64, f64)> {
 
 /// Ground truth, 2D-map and 3D-map trajectories of the first trial under `mapping`.
 fn trajectories(c: &Context<'_>, flight: &Flight, mapping: MappingPolicy) -> Vec<Series> {
-    let mut series = vec![Series { label: "ground truth".into(), points: xy(flight.ground_truth.iter().map(|g| g.1)) }];
+    let mut series = vec![Series {
+        label: "ground truth".into(),
+        points: xy(flight.ground_truth.iter().map(|g| g.1)),
+    }];
     for mode in [MapMode::TwoD, MapMode::ThreeD] {
         if let Some(r) = find(c, &flight.world, 0, (mode, mapping)) {
             let label = format!("{} ({} mapping)", mode_name(mode), mapping_name(mapping));
-            series.push(Series { label, points: xy(r.trajectory.iter().map(|p| p.pose)) });
+            series.push(Series {
+                label,
+                points: xy(r.trajectory.iter().map(|p| p.pose)),
+            });
         }
     }
     series
@@ -96,11 +112,18 @@ fn world_plots(c: &Context<'_>, flight: &Flight, seed: u64) -> Result<Vec<String
         series: trajectories(c, flight, MappingPolicy::Constant),
         equal_aspect: true,
     };
-    write_line_plot(&out.join(emit(format!("plots/trajectories_{world}.png"))), &top, (1000, 800))?;
+    write_line_plot(
+        &out.join(emit(format!("plots/trajectories_{world}.png"))),
+        &top,
+        (1000, 800),
+    )?;
     let errors = METHODS
         .iter()
         .filter_map(|&m| find(c, world, 0, m))
-        .map(|r| Series { label: format!("{}, {}", mode_name(r.mode), mapping_name(r.mapping)), points: r.errors.clone() })
+        .map(|r| Series {
+            label: format!("{}, {}", mode_name(r.mode), mapping_name(r.mapping)),
+            points: r.errors.clone(),
+        })
         .collect::<Vec<_>>();
     let mut series = vec![Series::default()]; // palette colour 0 (black) stays for ground truth
     series.extend(errors);
@@ -111,9 +134,16 @@ fn world_plots(c: &Context<'_>, flight: &Flight, seed: u64) -> Result<Vec<String
         series,
         equal_aspect: false,
     };
-    write_line_plot(&out.join(emit(format!("plots/error_{world}.png"))), &over_time, (1000, 500))?;
+    write_line_plot(
+        &out.join(emit(format!("plots/error_{world}.png"))),
+        &over_time,
+        (1000, 500),
+    )?;
     for mode in [MapMode::ThreeD, MapMode::TwoD] {
-        let Some(bytes) = find(c, world, 0, (mode, MappingPolicy::Constant)).and_then(|r| r.map_bt.as_ref()) else {
+        let Some(run) = find(c, world, 0, (mode, MappingPolicy::Constant)) else {
+            continue;
+        };
+        let Some(bytes) = run.map_bt.as_ref() else {
             continue;
         };
         let tree = OcTree::from_bt(bytes)?;
@@ -127,9 +157,22 @@ fn world_plots(c: &Context<'_>, flight: &Flight, seed: u64) -> Result<Vec<String
             ),
             tree: &tree,
             z_band: SLICE_BAND,
-            overlay: vec![Series { label: "ground truth".into(), points: xy(flight.ground_truth.iter().map(|g| g.1)) }],
+            overlay: vec![
+                Series {
+                    label: "ground truth".into(),
+                    points: xy(flight.ground_truth.iter().map(|g| g.1)),
+                },
+                Series {
+                    label: format!("{} estimate", mode_name(mode)),
+                    points: xy(run.trajectory.iter().map(|p| p.pose)),
+                },
+            ],
         };
-        write_map_slice(&out.join(emit(format!("plots/map_slice_{world}_{tag}.png"))), &slice, (1000, 800))?;
+        write_map_slice(
+            &out.join(emit(format!("plots/map_slice_{world}_{tag}.png"))),
+            &slice,
+            (1000, 800),
+        )?;
     }
     Ok(written)
 }
@@ -140,20 +183,34 @@ fn data_files(c: &Context<'_>) -> Result<Vec<String>> {
     let mut written = Vec::new();
     for r in c.results {
         if let Some(bytes) = &r.map_bt {
-            let name = format!("maps/{}_seed{}_{}.bt", r.world, r.seed, method_tag(r.mode, r.mapping));
+            let name = format!(
+                "maps/{}_seed{}_{}.bt",
+                r.world,
+                r.seed,
+                method_tag(r.mode, r.mapping)
+            );
             std::fs::write(out.join(&name), bytes)?;
             written.push(name);
         }
-        let name = format!("trajectories/{}_seed{}_{}.tum", r.world, r.seed, method_tag(r.mode, r.mapping));
+        let name = format!(
+            "trajectories/{}_seed{}_{}.tum",
+            r.world,
+            r.seed,
+            method_tag(r.mode, r.mapping)
+        );
         write_tum_file(out.join(&name), &r.trajectory)?;
         written.push(name);
     }
     for (_, seed, flight) in c.flights {
-        let name = format!("trajectories/{}_seed{}_ground_truth.tum", flight.world, seed);
+        let name = format!(
+            "trajectories/{}_seed{}_ground_truth.tum",
+            flight.world, seed
+        );
         write_tum_file(out.join(&name), &crate::sim::ground_truth(flight))?;
         written.push(name);
     }
-    let mut csv = String::from("world,trial,seed,map,mapping,rmse_m,scans,scans_used,scans_mapped,wall_s\n");
+    let mut csv =
+        String::from("world,trial,seed,map,mapping,rmse_m,scans,scans_used,scans_mapped,wall_s\n");
     for r in c.results {
         let (n, used, mapped) = r.scans;
         let _ = writeln!(
@@ -162,7 +219,11 @@ fn data_files(c: &Context<'_>) -> Result<Vec<String>> {
             r.world,
             r.trial,
             r.seed,
-            if r.mode == MapMode::ThreeD { "3d" } else { "2d" },
+            if r.mode == MapMode::ThreeD {
+                "3d"
+            } else {
+                "2d"
+            },
             mapping_name(r.mapping),
             r.rmse,
             r.wall.as_secs_f64()

@@ -86,7 +86,14 @@ pub fn config_for(flight: &Flight, mode: MapMode, mapping: MappingPolicy) -> Sla
 ///
 /// # Errors
 /// A configuration error, or no scan matched to the ground truth.
-pub fn run_trial(flight: &Flight, trial: usize, seed: u64, method: (MapMode, MappingPolicy), keep_map: bool, on_scan: &dyn Fn()) -> Result<TrialResult> {
+pub fn run_trial(
+    flight: &Flight,
+    trial: usize,
+    seed: u64,
+    method: (MapMode, MappingPolicy),
+    keep_map: bool,
+    on_scan: &dyn Fn(),
+) -> Result<TrialResult> {
     let (mode, mapping) = method;
     let mut slam = Slam::new(config_for(flight, mode, mapping))?;
     let streams = Streams {
@@ -98,7 +105,11 @@ pub fn run_trial(flight: &Flight, trial: usize, seed: u64, method: (MapMode, Map
     let out = replay(&mut slam, &streams, on_scan);
     let truth = crate::sim::ground_truth(flight);
     let matched = associate_poses(&out.trajectory, &truth, DEFAULT_MAX_DIFF_S)?;
-    let errors = matched.iter().map(|m| m.stamp).zip(position_errors(&matched)).collect();
+    let errors = matched
+        .iter()
+        .map(|m| m.stamp)
+        .zip(position_errors(&matched))
+        .collect();
     Ok(TrialResult {
         world: flight.world.clone(),
         trial,

@@ -86,14 +86,21 @@ fn nearest<T: Copy>(samples: &[T], stamp: impl Fn(&T) -> f64, t: f64) -> Option<
 /// Attitude and altitude at `t`, or the reason why there is none.
 fn inputs_at(streams: &Streams<'_>, t: f64) -> Result<(Attitude, Altitude), String> {
     let attitude = if streams.attitudes.is_empty() {
-        Attitude { stamp: t, ..Default::default() }
+        Attitude {
+            stamp: t,
+            ..Default::default()
+        }
     } else {
         attitude_at(streams.attitudes, t)
             .or_else(|| nearest(streams.attitudes, |a| a.stamp, t))
             .ok_or_else(|| format!("no IMU reading within {NEAREST_TOLERANCE_S} s"))?
     };
     let altitude = if streams.altitudes.is_empty() {
-        Altitude { stamp: t, value: 0.0, kind: AltitudeKind::Z }
+        Altitude {
+            stamp: t,
+            value: 0.0,
+            kind: AltitudeKind::Z,
+        }
     } else {
         altitude_at(streams.altitudes, t)
             .or_else(|| nearest(streams.altitudes, |a| a.stamp, t))
@@ -103,7 +110,13 @@ fn inputs_at(streams: &Streams<'_>, t: f64) -> Result<(Attitude, Altitude), Stri
 }
 
 /// The prior of scan `k` at `t`, given the stamp of the last used scan.
-fn prior_for(priors: &Priors, k: usize, t: f64, last: Option<f64>, attitude: &Attitude) -> Option<MotionPrior> {
+fn prior_for(
+    priors: &Priors,
+    k: usize,
+    t: f64,
+    last: Option<f64>,
+    attitude: &Attitude,
+) -> Option<MotionPrior> {
     match priors {
         Priors::None => None,
         Priors::PerScan(v) => v.get(k).copied().flatten(),
@@ -137,7 +150,10 @@ fn skip(stats: &mut ReplayStats, message: String) {
 /// Runs every scan through `slam`; `on_scan` is called after each (for a progress bar).
 pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> ReplayOutput {
     let started = Instant::now();
-    let mut stats = ReplayStats { scans: streams.scans.len(), ..Default::default() };
+    let mut stats = ReplayStats {
+        scans: streams.scans.len(),
+        ..Default::default()
+    };
     let mut trajectory = Vec::with_capacity(streams.scans.len());
     let mut last_used: Option<f64> = None;
     for (k, scan) in streams.scans.iter().enumerate() {
@@ -161,7 +177,9 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
                 trajectory.push(StampedPose::new(scan.stamp, estimate.map_from_base));
                 last_used = Some(scan.stamp);
             }
-            Err(e @ Error::Rejected(_)) | Err(e @ Error::NonFinite(_)) => skip(&mut stats, e.to_string()),
+            Err(e @ Error::Rejected(_)) | Err(e @ Error::NonFinite(_)) => {
+                skip(&mut stats, e.to_string())
+            }
             Err(e) => skip(&mut stats, format!("pipeline error: {e}")),
         }
     }
@@ -198,7 +216,13 @@ mod tests {
 
     #[test]
     fn nearest_within_tolerance() {
-        let a: Vec<Attitude> = [1.0, 2.0].iter().map(|&t| Attitude { stamp: t, ..Default::default() }).collect();
+        let a: Vec<Attitude> = [1.0, 2.0]
+            .iter()
+            .map(|&t| Attitude {
+                stamp: t,
+                ..Default::default()
+            })
+            .collect();
         assert_eq!(nearest(&a, |a| a.stamp, 0.95).map(|a| a.stamp), Some(1.0));
         assert_eq!(nearest(&a, |a| a.stamp, 2.05).map(|a| a.stamp), Some(2.0));
         assert!(nearest(&a, |a| a.stamp, 0.5).is_none());
