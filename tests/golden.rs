@@ -142,3 +142,23 @@ fn test_raycasting_sphere_golden_and_cast_rays() {
     let mean = dist / hits as f64;
     assert!((mean - 2.0).abs() < 0.05, "mean obstacle distance {mean}");
 }
+
+#[test]
+fn test_scans_golden() {
+    use octoslam::octree::pose::Vector3;
+    // test_scans: rotate_IP of (4.01, 0.01, 0.01) by pitch i·0.5°, yaw j·0.5°, i, j in -50..=50,
+    // inserted in global coordinates from (1, 0, -0.5) at 0.05 m, then writeBinary.
+    let deg = 0.017_453_292_519_943_295_75;
+    let mut cloud = Vec::with_capacity(101 * 101);
+    for i in -50..=50 {
+        for j in -50..=50 {
+            let mut p = [4.01f32, 0.01, 0.01];
+            p.rotate_ip_as_debian(0.0, f64::from(i) * 0.5 * deg, f64::from(j) * 0.5 * deg);
+            cloud.push(p);
+        }
+    }
+    let mut t = OcTree::new(0.05).unwrap();
+    t.insert_point_cloud(&cloud, [1.0, 0.0, -0.5], &Default::default());
+    assert_eq!(t.size(), 21_438);
+    assert!(t.write_bt() == data("spherical_scan_test.bt"), "spherical_scan_test.bt");
+}

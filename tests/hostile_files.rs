@@ -99,3 +99,14 @@ fn bad_resolution_and_coordinates_are_errors() {
     assert!(t.read_bt_into(b"# Octomap OcTree binary file\nid OcTree\nsize 5\nres 0.1\ndata\n\x03").is_err());
     assert!(t == good, "a failed read keeps the tree");
 }
+
+#[test]
+fn other_tree_types_are_a_clear_error() {
+    for id in ["ColorOcTree", "OcTreeStamped", "CountingOcTree", "SomethingElse"] {
+        let file = format!("# Octomap OcTree file\nid {id}\nsize 1\nres 0.1\ndata\n\0\0\0\0\0\0\0");
+        match OcTree::from_ot(file.as_bytes()) {
+            Err(octoslam::Error::UnsupportedTreeType(msg)) => assert!(msg.contains(id), "{msg}"),
+            other => panic!("{id}: expected UnsupportedTreeType, got {other:?}"),
+        }
+    }
+}

@@ -105,22 +105,28 @@ impl<'a> Iter<'a> {
         e.node.depth >= self.max_depth || !self.tree.store.has_children(e.node)
     }
 
-    /// Pops `e`'s place already done by the caller; pushes its (box-overlapping) children 7..0.
+    /// Pushes `e`'s (box-overlapping) children in reverse index order, so 0 pops first.
     fn push_children(&mut self, e: Entry) {
         if e.node.depth >= self.max_depth {
             return;
         }
+        let store = &self.tree.store;
+        let b = store.children(e.node);
         let child_depth = e.node.depth + 1;
+        let mask = store.mask(b, child_depth);
         let offset = (32768u32 >> child_depth) as u16;
         for i in (0..8).rev() {
-            let Some(c) = self.tree.store.child(e.node, i) else { continue };
+            if mask & (1 << i) == 0 {
+                continue;
+            }
             let key = compute_child_key(i, offset, e.key);
             if let Mode::LeafsBbx(lo, hi) = self.mode {
                 if !overlaps(key, offset, lo, hi) {
                     continue;
                 }
             }
-            self.stack.push(Entry { node: c, key });
+            let node = NodeRef { depth: child_depth, slot: i as u8, block: b };
+            self.stack.push(Entry { node, key });
         }
     }
 

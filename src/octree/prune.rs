@@ -80,7 +80,9 @@ impl OcTree {
     /// A pruned leaf on the way is expanded first; going up, a parent left without children is
     /// deleted too (never the root) and the first ancestor that keeps children takes the max of
     /// its children (ancestors above it are not refreshed, as in OctoMap). Deleting an inner
-    /// node deletes its whole subtree (OctoMap's Debian build aborts on that assert instead).
+    /// node deletes its whole subtree. (Debian's OctoMap, built with asserts, aborts whenever the
+    /// node it deletes has or had children, which includes every parent the cascade removes;
+    /// where it does not abort, the result here is the same.)
     pub fn delete_node(&mut self, key: OcTreeKey, depth: u8) -> bool {
         if !self.store.has_root {
             return true;

@@ -12,6 +12,8 @@
 //!
 //! Entry points: [`Storage`], [`NodeRef`].
 
+use super::chunked::Chunked;
+
 /// "No block" marker for child-block indices.
 pub(crate) const NONE: u32 = u32::MAX;
 
@@ -49,8 +51,8 @@ pub(crate) struct Storage {
     pub has_root: bool,
     pub root_value: f32,
     pub root_children: u32,
-    pub inner: Vec<InnerBlock>,
-    pub leaf: Vec<LeafBlock>,
+    pub inner: Chunked<InnerBlock>,
+    pub leaf: Chunked<LeafBlock>,
     inner_free: Vec<u32>,
     leaf_free: Vec<u32>,
     /// OctoMap's `tree_size`: number of existing nodes, root included.
@@ -303,13 +305,13 @@ impl Storage {
 
     /// Bytes held by the arenas (capacity, i.e. what is really allocated).
     pub fn heap_bytes(&self) -> usize {
-        self.inner.capacity() * std::mem::size_of::<InnerBlock>()
-            + self.leaf.capacity() * std::mem::size_of::<LeafBlock>()
+        self.inner.heap_bytes()
+            + self.leaf.heap_bytes()
             + (self.inner_free.capacity() + self.leaf_free.capacity()) * 4
     }
 }
 
-fn push_index<T>(v: &mut Vec<T>, item: T) -> u32 {
+fn push_index<T>(v: &mut Chunked<T>, item: T) -> u32 {
     let i = v.len();
     assert!(i < NONE as usize, "octree arena exceeds 2^32 - 1 blocks");
     v.push(item);

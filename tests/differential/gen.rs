@@ -23,8 +23,9 @@ pub fn coord(r: &mut StdRng, res: f64, span: f32) -> f32 {
         0 => (r.random_range(-20..20) as f64 * res) as f32,
         1 => ((r.random_range(-20..20) as f64 + 0.5) * res) as f32,
         2 => {
+            // one ULP either side of a cell border
             let c = (r.random_range(-20..20) as f64 * res) as f32;
-            f32::from_bits(c.to_bits().wrapping_add(r.random_range(0..3)).wrapping_sub(1))
+            [c.next_down(), c, c.next_up()][r.random_range(0..3)]
         }
         _ => r.random_range(-span..span),
     }

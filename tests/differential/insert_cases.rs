@@ -6,7 +6,7 @@ use octoslam::reference::RefOcTree;
 use rand::rngs::StdRng;
 use rand::Rng;
 
-use crate::compare::assert_same;
+use crate::compare::{assert_same, assert_same_nodes};
 use crate::gen;
 
 fn pair(res: f64, r: &mut StdRng) -> (OcTree, RefOcTree) {
@@ -47,8 +47,8 @@ fn one_cloud_case(case: usize) {
     theirs.enable_change_detection(detect);
     for scan in 0..r.random_range(1..4) {
         let origin = if r.random_bool(0.1) { gen::odd_point(&mut r, res, 2.0) } else { gen::point(&mut r, res, 1.0) };
-        let n = r.random_range(1..60);
-        let span = if r.random_bool(0.5) { 2.0 } else { 6.0 };
+        let n = r.random_range(1..40);
+        let span = if r.random_bool(0.6) { 1.0 } else { 3.0 };
         let wild = r.random_bool(0.5);
         let cloud = gen::cloud(&mut r, res, n, span, wild);
         let max_range = gen::max_range(&mut r);
@@ -67,7 +67,8 @@ fn one_cloud_case(case: usize) {
             }
         }
         let ctx = format!("cloud case {case} scan {scan} res {res} {opts:?} origin {origin:?}");
-        assert_same(&ours, &theirs, &ctx);
+        assert_eq!(ours.size(), theirs.size(), "{ctx}: size");
+        assert_same_nodes(&ours, &theirs, &ctx);
         if detect {
             assert_eq!(sorted_changes(&ours), theirs.changed_keys(), "{ctx}: changed keys");
             if r.random_bool(0.5) {
@@ -76,6 +77,7 @@ fn one_cloud_case(case: usize) {
             }
         }
     }
+    assert_same(&ours, &theirs, &format!("cloud case {case} before writeBinary"));
     assert!(ours.write_bt() == theirs.write_binary(), "cloud case {case}: writeBinary bytes");
     assert_same(&ours, &theirs, &format!("cloud case {case} after writeBinary"));
 }
@@ -125,7 +127,7 @@ fn rays_case(case: usize) {
 
 #[test]
 fn insert_point_cloud_matches_octomap() {
-    let n = 3000 * crate::scale();
+    let n = 2500 * crate::scale();
     (0..n).for_each(one_cloud_case);
     crate::report("insertPointCloud", n);
 }

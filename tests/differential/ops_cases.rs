@@ -78,12 +78,32 @@ fn step(r: &mut StdRng, ours: &mut OcTree, theirs: &mut RefOcTree, spread: u16) 
     }
 }
 
+/// True when OctoMap's Debian build can delete the node at (`key`, `depth`) without tripping
+/// the `children == NULL` assert in its node destructor: the node must be childless (and never
+/// have had children, which a childless node reached here cannot have), and the deletion must
+/// not cascade, i.e. its parent keeps another child (or is the root).
+fn safe_to_delete(t: &OcTree, key: OcTreeKey, depth: u8) -> bool {
+    let d = if depth == 0 { 16 } else { depth };
+    match t.search(key, d) {
+        None => true,
+        Some(f) if f.depth < d => true, // a pruned ancestor gets expanded: siblings appear
+        Some(f) if f.has_children => false,
+        Some(_) if d == 1 => true,
+        Some(_) => {
+            let bit = 16 - u32::from(d);
+            let siblings = (0..8u16).filter(|i| {
+                let k = OcTreeKey(std::array::from_fn(|a| (key[a] & !(1 << bit)) | (((i >> a) & 1) << bit)));
+                t.search(k, d).is_some_and(|g| g.depth == d)
+            });
+            siblings.count() >= 2
+        }
+    }
+}
+
 fn delete(r: &mut StdRng, ours: &mut OcTree, theirs: &mut RefOcTree, key: OcTreeKey) -> String {
     let depth = [0, 16, 15, 14, 13][r.random_range(0..5)];
-    // OctoMap's Debian build aborts when deleting a node that has children (an assert in the
-    // node destructor), so the sequence never asks that.
-    if ours.search(key, depth).is_some_and(|f| f.has_children && (f.depth == depth || depth == 0)) {
-        return "skip delete of inner node".into();
+    if !safe_to_delete(ours, key, depth) {
+        return "skip delete that would abort OctoMap".into();
     }
     let a = ours.delete_node(key, depth);
     let b = theirs.delete_node_key(key.0, depth);

@@ -52,7 +52,7 @@ fn pose_case(case: usize) {
     assert_pose(a.inv(), refm::pose_inv(a.trans, to_ref(a).1), &format!("case {case}: inv"));
     assert_pose(a * b, refm::pose_mul(to_ref(a), to_ref(b)), &format!("case {case}: mul"));
     let mut w = v;
-    w.rotate_ip(roll, pitch, yaw);
+    w.rotate_ip_as_debian(roll, pitch, yaw);
     assert_eq!(bits(w), bits(refm::rotate_ip(v, roll, pitch, yaw)), "case {case}: rotate_IP");
 }
 
