@@ -12,9 +12,11 @@
 //! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
 //! - [`sim`]: the simulator: worlds, a quadrotor trajectory, laser/IMU/altimeter models.
 //! - [`error`]: the crate's error type.
+//! - [`ffi`]: the C ABI behind `include/octoslam.h` (handles, status codes, panic boundary).
 #![deny(missing_docs)]
 
 pub mod error;
+pub mod ffi;
 pub mod grid2d;
 pub mod matching;
 pub mod math;

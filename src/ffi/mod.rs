@@ -1,0 +1,66 @@
+//! The C ABI (`include/octoslam.h`, generated from this module by cbindgen 0.24.3).
+//!
+//! Entry points, one file per concept:
+//! - `status`: [`octoslam_status`] (OK = 0), [`octoslam_status_str`],
+//!   [`octoslam_last_error_message`].
+//! - `version`: `OCTOSLAM_VERSION_*` macros, [`octoslam_version`], [`octoslam_version_number`].
+//! - `octree`: the [`octoslam_octree`] handle — [`octoslam_octree_new`],
+//!   [`octoslam_octree_free`], [`octoslam_octree_resolution`], [`octoslam_octree_counts`],
+//!   [`octoslam_octree_memory`].
+//! - `octree_update`: [`octoslam_octree_insert_point_cloud`], [`octoslam_octree_update_node`].
+//! - `octree_query`: [`octoslam_octree_occupancy`], [`octoslam_octree_cast_ray`].
+//! - `octree_io`: `.bt` / `.ot` from and to a path or a caller buffer.
+//! - `octree_voxels`: occupied voxel centers into a buffer or through a callback.
+//! - `boundary` (internal): the panic boundary and the argument checks.
+//!
+//! Conventions (the same for the SLAM handle to come):
+//! - Every fallible function returns an [`octoslam_status`]; outputs go through pointer
+//!   arguments named `out*` and are written only on success. The one exception is the
+//!   length-in/out pattern (`*len` / `*count`), which receives the size needed together with
+//!   `OCTOSLAM_STATUS_BUFFER_TOO_SMALL`.
+//! - Every body runs inside `catch_unwind`: a Rust panic never crosses into C. A panic while a
+//!   handle is being changed poisons it (`OCTOSLAM_STATUS_POISONED` afterwards; `_free` still
+//!   works). The crate must be built with `panic = "unwind"` (the default).
+//! - NULL, misaligned or oversized pointer arguments are reported, never dereferenced.
+//! - Every exported function's doc carries one sentence of each kind below, verbatim, and a
+//!   `# Safety` section (`tests/ffi_boundary.rs` checks this and the boundary):
+//!   - Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+//!   - Ownership: on success the caller owns the new tree and must release it with `octoslam_octree_free()`; octoslam keeps no pointer argument after the call returns.
+//!   - Ownership: takes back the tree the caller owned; `tree` is invalid afterwards and must not be freed twice.
+//!   - Ownership: the returned string is static; the caller must not free or modify it.
+//!   - Ownership: the string belongs to octoslam and stays valid until the next octoslam call on the same thread; copy it to keep it. The caller must not free or modify it.
+//!   - Ownership: no pointers are involved.
+//!   - Thread safety: calls taking `const octoslam_octree *` may run concurrently on the same tree; none may overlap a call taking `octoslam_octree *` on it.
+//!   - Thread safety: needs exclusive access to `tree`: no other call may use it at the same time.
+//!   - Thread safety: may be called from any thread at any time.
+//!   - Thread safety: may be called from any thread at any time; each thread has its own message.
+//!
+//! Different handles are independent: any calls on different trees may run concurrently.
+// C type names follow `octoslam_<noun>`, exactly as in the header.
+#![allow(non_camel_case_types)]
+
+mod boundary;
+pub mod octree;
+pub mod octree_io;
+pub mod octree_query;
+pub mod octree_update;
+pub mod octree_voxels;
+pub mod point;
+pub mod status;
+pub mod version;
+
+pub use octree::*;
+pub use octree_io::*;
+pub use octree_query::*;
+pub use octree_update::*;
+pub use octree_voxels::*;
+pub use point::*;
+pub use status::*;
+pub use version::*;
+
+/// Handles cross threads as the docs promise: the tree must be `Send` (created on one thread,
+/// used or freed on another) and `Sync` (concurrent `const` calls).
+const _: fn() = || {
+    fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<octree::octoslam_octree>();
+};
