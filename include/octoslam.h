@@ -666,8 +666,7 @@ const char *octoslam_status_str(int status);
  * "malformed data: .bt payload truncated at byte 12"), NUL-terminated; "" when no call on
  * this thread has failed yet. Successful calls leave it unchanged. Never returns NULL.
  *
- * Ownership: the string belongs to octoslam and stays valid until the next octoslam call on
- * the same thread; copy it to keep it. The caller must not free or modify it.
+ * Ownership: the string belongs to octoslam and stays valid until the next octoslam call on the same thread; copy it to keep it. The caller must not free or modify it.
  *
  * Thread safety: may be called from any thread at any time; each thread has its own message.
  *

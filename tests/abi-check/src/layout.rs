@@ -1,0 +1,144 @@
+//! Size, alignment and field offsets of every `#[repr(C)]` type: header (bindgen) = library.
+
+use std::collections::BTreeSet;
+use std::mem::{align_of, offset_of, size_of};
+
+use octoslam::ffi as rs;
+
+use crate::sys;
+
+/// Asserts that `rs::$t` and `sys::$t` have the same size, alignment and field offsets;
+/// evaluates to the type's name.
+macro_rules! same_layout {
+    ($t:ident $(, $field:ident)*) => {{
+        let name = stringify!($t);
+        assert_eq!(size_of::<rs::$t>(), size_of::<sys::$t>(), "size of {name}");
+        assert_eq!(align_of::<rs::$t>(), align_of::<sys::$t>(), "alignment of {name}");
+        $(assert_eq!(offset_of!(rs::$t, $field), offset_of!(sys::$t, $field), "{name}.{}", stringify!($field));)*
+        name
+    }};
+}
+
+/// The names of the `#[repr(C)]` structs and enums defined in `src/ffi/*.rs`.
+fn repr_c_types_in_sources() -> BTreeSet<String> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../src/ffi");
+    let mut names = BTreeSet::new();
+    for f in std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()) {
+        let src = std::fs::read_to_string(&f).unwrap();
+        let mut after_repr = false;
+        for line in src.lines().map(str::trim) {
+            if line == "#[repr(C)]" {
+                after_repr = true;
+            } else if after_repr
+                && (line.starts_with("pub struct ") || line.starts_with("pub enum "))
+            {
+                let name = line.split_whitespace().nth(2).unwrap();
+                names.insert(name.trim_end_matches(['{', '(']).to_string());
+                after_repr = false;
+            }
+        }
+    }
+    names
+}
+
+#[test]
+fn every_repr_c_type_has_the_same_layout() {
+    let checked: BTreeSet<String> = [
+        same_layout!(octoslam_status),
+        same_layout!(octoslam_ray_stop),
+        same_layout!(octoslam_point3f, x, y, z),
+        same_layout!(
+            octoslam_node_counts,
+            nodes,
+            leafs,
+            occupied_leafs,
+            free_leafs
+        ),
+        same_layout!(
+            octoslam_memory_figures,
+            octomap_memory_usage,
+            heap_bytes,
+            full_grid_bytes
+        ),
+        same_layout!(
+            octoslam_occupancy,
+            probability,
+            log_odds,
+            depth,
+            known,
+            occupied
+        ),
+        same_layout!(octoslam_ray, origin, direction, max_range, ignore_unknown),
+        same_layout!(octoslam_ray_hit, end, hit, stop),
+        same_layout!(octoslam_point_cloud, xyz, count, sensor_origin),
+        same_layout!(octoslam_insert_options, max_range, discretize),
+        same_layout!(
+            octoslam_insert_stats,
+            free_cells,
+            occupied_cells,
+            skipped_non_finite
+        ),
+        same_layout!(octoslam_voxel, x, y, z, size),
+    ]
+    .into_iter()
+    .map(str::to_string)
+    .collect();
+    assert_eq!(
+        checked,
+        repr_c_types_in_sources(),
+        "add the new #[repr(C)] type to this test"
+    );
+}
+
+#[test]
+fn typedefs_have_the_same_layout() {
+    same_layout!(octoslam_format);
+    same_layout!(octoslam_voxel_callback);
+    assert_eq!(
+        size_of::<*mut sys::octoslam_octree>(),
+        size_of::<*mut rs::octoslam_octree>()
+    );
+}
+
+#[test]
+fn enum_values_and_macros_agree() {
+    use rs::octoslam_status as S;
+    let status = [
+        (sys::OCTOSLAM_STATUS_OK, S::Ok),
+        (sys::OCTOSLAM_STATUS_INVALID_ARGUMENT, S::InvalidArgument),
+        (sys::OCTOSLAM_STATUS_NON_FINITE, S::NonFinite),
+        (sys::OCTOSLAM_STATUS_OUT_OF_BOUNDS, S::OutOfBounds),
+        (sys::OCTOSLAM_STATUS_IO, S::Io),
+        (sys::OCTOSLAM_STATUS_FORMAT, S::Format),
+        (
+            sys::OCTOSLAM_STATUS_UNSUPPORTED_TREE_TYPE,
+            S::UnsupportedTreeType,
+        ),
+        (sys::OCTOSLAM_STATUS_CONFIG, S::Config),
+        (sys::OCTOSLAM_STATUS_REJECTED, S::Rejected),
+        (sys::OCTOSLAM_STATUS_NULL_ARGUMENT, S::NullArgument),
+        (sys::OCTOSLAM_STATUS_BUFFER_TOO_SMALL, S::BufferTooSmall),
+        (sys::OCTOSLAM_STATUS_PANIC, S::Panic),
+        (sys::OCTOSLAM_STATUS_POISONED, S::Poisoned),
+    ];
+    assert_eq!(status.len(), S::ALL.len(), "a status is missing here");
+    for (c, r) in status {
+        assert_eq!(c, r as u32, "{r:?}");
+    }
+    use rs::octoslam_ray_stop as R;
+    let stops = [
+        (sys::OCTOSLAM_RAY_STOP_OCCUPIED, R::Occupied),
+        (sys::OCTOSLAM_RAY_STOP_UNKNOWN, R::Unknown),
+        (sys::OCTOSLAM_RAY_STOP_MAX_RANGE, R::MaxRange),
+        (sys::OCTOSLAM_RAY_STOP_MAP_BORDER, R::MapBorder),
+    ];
+    for (c, r) in stops {
+        assert_eq!(c, r as u32, "{r:?}");
+    }
+    assert_eq!(sys::OCTOSLAM_FORMAT_BT, rs::OCTOSLAM_FORMAT_BT);
+    assert_eq!(sys::OCTOSLAM_FORMAT_OT, rs::OCTOSLAM_FORMAT_OT);
+    assert_eq!(sys::OCTOSLAM_VERSION_MAJOR, rs::OCTOSLAM_VERSION_MAJOR);
+    assert_eq!(sys::OCTOSLAM_VERSION_MINOR, rs::OCTOSLAM_VERSION_MINOR);
+    assert_eq!(sys::OCTOSLAM_VERSION_PATCH, rs::OCTOSLAM_VERSION_PATCH);
+    assert_eq!(sys::OCTOSLAM_VERSION_NUMBER, rs::OCTOSLAM_VERSION_NUMBER);
+}

@@ -1,0 +1,158 @@
+//! The C API from C: builds `tests/c/octree_api.c` against `include/octoslam.h` and the
+//! staticlib cargo just built, once as C99 and once as C++14 (`-Wall -Wextra -Wpedantic
+//! -Werror`), both under AddressSanitizer + UBSan when the compiler supports them, and runs
+//! them. Skips (with a note) when `cc`/`c++` are missing, unless `OCTOSLAM_REQUIRE_REFERENCE=1`
+//! (CI), which also makes the sanitizers mandatory.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const WARNINGS: [&str; 4] = ["-Wall", "-Wextra", "-Wpedantic", "-Werror"];
+const SANITIZE: [&str; 3] = [
+    "-fsanitize=address,undefined",
+    "-fno-sanitize-recover=all",
+    "-fno-omit-frame-pointer",
+];
+
+fn required() -> bool {
+    std::env::var("OCTOSLAM_REQUIRE_REFERENCE").is_ok_and(|v| v == "1")
+}
+
+fn have(compiler: &str) -> bool {
+    let found = Command::new(compiler)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !found {
+        assert!(
+            !required(),
+            "{compiler} is required (OCTOSLAM_REQUIRE_REFERENCE=1) but missing"
+        );
+        eprintln!("skipping: {compiler} not installed (apt-get install g++)");
+    }
+    found
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("octoslam-c-api-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The staticlib built together with this test binary: cargo writes it next to the test
+/// executable (`deps/`), the dev profile one level up; take the newest.
+fn staticlib() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap();
+    let mut found: Vec<PathBuf> = std::fs::read_dir(deps)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.starts_with("liboctoslam") && n.ends_with(".a"))
+        })
+        .collect();
+    found.push(deps.parent().unwrap().join("liboctoslam.a"));
+    let mtime = |p: &PathBuf| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    found
+        .into_iter()
+        .filter(|p| p.exists())
+        .max_by_key(mtime)
+        .expect("liboctoslam.a next to the test binary")
+}
+
+fn link_libs() -> Vec<&'static str> {
+    let mut libs = vec!["-lstdc++", "-lpthread", "-ldl", "-lm"];
+    if cfg!(feature = "octomap-reference") {
+        libs.splice(0..0, ["-loctomap", "-loctomath"]);
+    }
+    libs
+}
+
+/// Whether `compiler` can build and run a sanitized program here.
+fn sanitizers_work(compiler: &str, dir: &Path) -> bool {
+    let src = dir.join("probe.c");
+    let exe = dir.join("probe");
+    std::fs::write(&src, "int main(void) { return 0; }\n").unwrap();
+    let built = Command::new(compiler)
+        .args(["-x", "c"])
+        .arg(&src)
+        .args(SANITIZE)
+        .arg("-o")
+        .arg(&exe)
+        .status();
+    let ok =
+        built.is_ok_and(|s| s.success()) && Command::new(&exe).status().is_ok_and(|s| s.success());
+    if !ok {
+        assert!(
+            !required(),
+            "{compiler} cannot build with -fsanitize=address,undefined here"
+        );
+        eprintln!(
+            "note: {compiler} without sanitizers (-fsanitize=address,undefined does not work here)"
+        );
+    }
+    ok
+}
+
+/// Compiles the test program in `lang_args` mode and runs it; panics with its output on failure.
+fn build_and_run(compiler: &str, lang_args: &[&str], name: &str) {
+    let dir = scratch(name);
+    let exe = dir.join("octree_api");
+    let mut cmd = Command::new(compiler);
+    cmd.args(lang_args)
+        .args(WARNINGS)
+        .arg("-g")
+        .arg("-I")
+        .arg(root().join("include"));
+    if sanitizers_work(compiler, &dir) {
+        cmd.args(SANITIZE);
+    }
+    cmd.arg(root().join("tests/c/octree_api.c"))
+        .args(["-x", "none"])
+        .arg(staticlib())
+        .args(link_libs());
+    let out = cmd.arg("-o").arg(&exe).output().expect("run the compiler");
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let run = Command::new(&exe)
+        .arg(&dir)
+        .env("ASAN_OPTIONS", "detect_leaks=1")
+        .env("UBSAN_OPTIONS", "print_stacktrace=1:halt_on_error=1")
+        .output()
+        .expect("run octree_api");
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr),
+    );
+    assert!(
+        run.status.success(),
+        "{name}: octree_api failed ({}):\n{stdout}\n{stderr}",
+        run.status
+    );
+    assert!(stdout.contains("all checks passed"), "{stdout}");
+    println!("{name}: {stdout}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn octree_api_as_c99() {
+    if have("cc") {
+        build_and_run("cc", &["-x", "c", "-std=c99"], "c99");
+    }
+}
+
+#[test]
+fn octree_api_as_cxx14() {
+    if have("c++") {
+        build_and_run("c++", &["-x", "c++", "-std=c++14"], "cxx14");
+    }
+}
