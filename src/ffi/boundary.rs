@@ -345,7 +345,7 @@ mod tests {
                 octoslam_status::InvalidArgument
             );
             assert_eq!(
-                arg_path(b"\0".as_ptr().cast(), "p").unwrap_err().status,
+                arg_path(EMPTY_C_STR, "p").unwrap_err().status,
                 octoslam_status::InvalidArgument
             );
             assert!(Out::<u8>::optional(std::ptr::null_mut(), "o")

@@ -200,3 +200,50 @@ pub unsafe extern "C" fn octoslam_octree_memory(
         Ok(())
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ffi::boundary::FfiResult;
+    use crate::ffi::{octoslam_octree_update_node, octoslam_point3f};
+
+    #[test]
+    fn a_panic_while_updating_poisons_the_handle() {
+        unsafe {
+            let mut t = std::ptr::null_mut();
+            assert_eq!(octoslam_octree_new(0.1, &mut t), octoslam_status::Ok);
+            let s = status_boundary(|| tree_update(t, |_| -> FfiResult<()> { panic!("injected") }));
+            assert_eq!(s, octoslam_status::Panic);
+            let mut counts = octoslam_node_counts::default();
+            assert_eq!(
+                octoslam_octree_counts(t, &mut counts),
+                octoslam_status::Poisoned
+            );
+            let p = octoslam_point3f::default();
+            assert_eq!(
+                octoslam_octree_update_node(t, p, true, std::ptr::null_mut()),
+                octoslam_status::Poisoned
+            );
+            octoslam_octree_free(t);
+        }
+    }
+
+    #[test]
+    fn outputs_are_untouched_on_failure() {
+        unsafe {
+            let marker = 0x5a5a_usize as *mut octoslam_octree;
+            let mut t = marker;
+            assert_eq!(
+                octoslam_octree_new(f64::INFINITY, &mut t),
+                octoslam_status::InvalidArgument
+            );
+            assert_eq!(t, marker);
+            let mut res = -1.0;
+            assert_eq!(
+                octoslam_octree_resolution(std::ptr::null(), &mut res),
+                octoslam_status::NullArgument
+            );
+            assert_eq!(res, -1.0);
+        }
+    }
+}
