@@ -13,9 +13,11 @@
 //! - [`sim`]: the simulator: worlds, a quadrotor trajectory, laser/IMU/altimeter models.
 //! - [`io`]: CARMEN logs, TUM trajectories, ROS 1 bags (read and write), stamp interpolation.
 //! - [`error`]: the crate's error type.
+//! - [`ffi`]: the C ABI behind `include/octoslam.h` (handles, status codes, panic boundary).
 #![deny(missing_docs)]
 
 pub mod error;
+pub mod ffi;
 pub mod grid2d;
 pub mod io;
 pub mod matching;
