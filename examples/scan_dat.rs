@@ -17,18 +17,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let cloud: Vec<Point3f> = v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
     let mut tree = OcTree::new(res)?;
     let t0 = Instant::now();
-    let up = tree.compute_update(&cloud, [0.0; 3], &InsertOptions::default());
-    let t1 = Instant::now();
-    tree.apply_update(&up, false);
-    let t2 = Instant::now();
+    let stats = tree.insert_point_cloud(&cloud, [0.0; 3], &InsertOptions::default());
+    let secs = t0.elapsed().as_secs_f64();
     println!(
-        "scan.dat @ {res} m: {} points, {} free + {} occupied keys; computeUpdate {:.3} s, tree update {:.3} s, total {:.3} s",
+        "scan.dat @ {res} m: {} points, {} free + {} occupied keys; insertPointCloud {secs:.3} s",
         cloud.len(),
-        up.free.len(),
-        up.occupied.len(),
-        (t1 - t0).as_secs_f64(),
-        (t2 - t1).as_secs_f64(),
-        (t2 - t0).as_secs_f64()
+        stats.free,
+        stats.occupied,
     );
     println!(
         "{} nodes, {} B real ({:.2} B/node), memoryUsage {} B",
