@@ -77,11 +77,12 @@ fn scan_stream(n: usize) -> Vec<(Point3f, Vec<Point3f>)> {
         let o = map_from_laser.translation.vector;
         let mut pts = Vec::with_capacity(scan.ranges.len());
         for (i, &r) in scan.ranges.iter().enumerate() {
+            let r = f64::from(r);
             if !(r.is_finite() && r >= scan.range_min && r < scan.range_max) {
                 continue;
             }
-            let a = f64::from(scan.angle_min) + i as f64 * f64::from(scan.angle_increment);
-            let d = nalgebra::Point3::new(f64::from(r) * a.cos(), f64::from(r) * a.sin(), 0.0);
+            let a = scan.angle_min + i as f64 * scan.angle_increment;
+            let d = nalgebra::Point3::new(r * a.cos(), r * a.sin(), 0.0);
             let p = map_from_laser * d;
             pts.push([p.x as f32, p.y as f32, p.z as f32]);
         }

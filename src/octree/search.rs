@@ -1,7 +1,7 @@
 //! Point and key lookup: OctoMap's `search(key, depth)` (spec §8.1).
 
 use super::key::{adjust_key_at_depth, compute_child_idx, OcTreeKey, Point3f};
-use super::storage::NodeRef;
+use super::storage::{NodeRef, NONE};
 use super::tree::OcTree;
 use crate::Result;
 
@@ -42,18 +42,31 @@ impl OcTree {
     }
 
     pub(crate) fn search_node(&self, key: OcTreeKey, depth: u8) -> Option<NodeRef> {
-        if !self.store.has_root {
+        let st = &self.store;
+        if !st.has_root {
             return None;
         }
         let depth = if depth == 0 || depth > 16 { 16 } else { depth };
         let key = if depth < 16 { adjust_key_at_depth(key, depth) } else { key };
+        // Walk block to block: `node` is the current node, `block` its children's block.
         let mut node = NodeRef::ROOT;
+        let mut block = st.root_children;
         for bit in (16 - depth as u32..16).rev() {
-            match self.store.child(node, compute_child_idx(key, bit)) {
-                Some(c) => node = c,
-                None if !self.store.has_children(node) => return Some(node),
-                None => return None,
+            if block == NONE {
+                return Some(node); // a childless node covers the key (pruned leaf)
             }
+            let i = compute_child_idx(key, bit);
+            let child_depth = node.depth + 1;
+            if child_depth == 16 {
+                let blk = &st.leaf[block as usize];
+                return (blk.mask & (1 << i) != 0).then_some(NodeRef { depth: 16, slot: i as u8, block });
+            }
+            let blk = &st.inner[block as usize];
+            if blk.mask & (1 << i) == 0 {
+                return None;
+            }
+            node = NodeRef { depth: child_depth, slot: i as u8, block };
+            block = blk.child[i];
         }
         Some(node)
     }
