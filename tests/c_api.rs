@@ -43,19 +43,24 @@ fn scratch(name: &str) -> PathBuf {
     d
 }
 
-/// The staticlib built together with this test binary: cargo writes it next to the test
-/// executable (`deps/`), the dev profile one level up; take the newest.
+/// The staticlib of the library this test binary was built against: cargo writes it next to
+/// the test executable (`deps/liboctoslam.a`, rebuilt whenever the features change); failing
+/// that, the newest other copy (`deps/liboctoslam-HASH.a`, the dev profile's one level up).
 fn staticlib() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let deps = exe.parent().unwrap();
+    if deps.join("liboctoslam.a").exists() {
+        return deps.join("liboctoslam.a");
+    }
+    let is_archive = |p: &PathBuf| {
+        p.file_name()
+            .and_then(|n| n.to_str())
+            .is_some_and(|n| n.starts_with("liboctoslam-") && n.ends_with(".a"))
+    };
     let mut found: Vec<PathBuf> = std::fs::read_dir(deps)
         .unwrap()
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| {
-            p.file_name()
-                .and_then(|n| n.to_str())
-                .is_some_and(|n| n.starts_with("liboctoslam") && n.ends_with(".a"))
-        })
+        .filter(is_archive)
         .collect();
     found.push(deps.parent().unwrap().join("liboctoslam.a"));
     let mtime = |p: &PathBuf| std::fs::metadata(p).and_then(|m| m.modified()).ok();
@@ -66,9 +71,15 @@ fn staticlib() -> PathBuf {
         .expect("liboctoslam.a next to the test binary")
 }
 
+/// What the staticlib needs at link time. liboctomap only matters for an archive built with
+/// `octomap-reference`; it is added whenever pkg-config finds it (harmless otherwise).
 fn link_libs() -> Vec<&'static str> {
     let mut libs = vec!["-lstdc++", "-lpthread", "-ldl", "-lm"];
-    if cfg!(feature = "octomap-reference") {
+    let octomap = Command::new("pkg-config")
+        .args(["--exists", "octomap"])
+        .status()
+        .is_ok_and(|s| s.success());
+    if cfg!(feature = "octomap-reference") || octomap {
         libs.splice(0..0, ["-loctomap", "-loctomath"]);
     }
     libs
