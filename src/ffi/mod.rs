@@ -36,6 +36,15 @@
 //!   - Thread safety: may be called from any thread at any time; each thread has its own message.
 //!
 //! Different handles are independent: any calls on different trees may run concurrently.
+//!
+//! The SLAM handle (`octoslam_slam`, in a `slam` file here once the pipeline exists) follows
+//! the same pattern: an opaque struct around `Guarded<Slam>` with `slam_ref` / `slam_update`
+//! helpers like [`octree`]'s, a `#[repr(C)] octoslam_slam_config` filled by
+//! `octoslam_slam_config_default()`, scan input as a `#[repr(C)]` struct of pointer + length
+//! (like [`octoslam_point_cloud`]), map save/load reusing `octree_io`'s format values and
+//! buffer pattern, and map access by copy into a new `octoslam_octree` (no borrowed handle
+//! into a live pipeline). `OCTOSLAM_STATUS_CONFIG` and `OCTOSLAM_STATUS_REJECTED` already
+//! exist for it; its sentences join the canonical list above.
 // C type names follow `octoslam_<noun>`, exactly as in the header.
 #![allow(non_camel_case_types)]
 
