@@ -11,6 +11,7 @@
 //! - [`matching`]: Gauss–Newton scan-to-map registration on any interpolated map.
 //! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
 //! - [`sim`]: the simulator: worlds, a quadrotor trajectory, laser/IMU/altimeter models.
+//! - [`io`]: CARMEN logs, TUM trajectories, ROS 1 bags (read and write), stamp interpolation.
 //! - [`error`]: the crate's error type.
 //! - [`ffi`]: the C ABI behind `include/octoslam.h` (handles, status codes, panic boundary).
 #![deny(missing_docs)]
@@ -18,6 +19,7 @@
 pub mod error;
 pub mod ffi;
 pub mod grid2d;
+pub mod io;
 pub mod matching;
 pub mod math;
 pub mod octree;
