@@ -12,6 +12,7 @@ pub mod covariance;
 pub mod gauss_newton;
 pub mod map_access;
 mod multires;
+pub mod octree_map;
 #[cfg(test)]
 mod test_world;
 

@@ -1,0 +1,366 @@
+//! The octree as an [`InterpolatedMap`]: OctoSLAM's registration target (spec `slam.md` §3).
+//!
+//! Entry points: [`OctreeMap`] (borrow an [`OcTree`] for one match), [`OctreeMap::new`],
+//! [`OctreeMap::deepest_existing_depth`].
+//!
+//! Level ℓ of the L matched levels is octree depth 16 − ℓ: an inner node stores the max of its
+//! children (OctoMap semantics), so the pyramid costs nothing. The cell value is
+//! `probability(log-odds)` of the node at that depth containing the cell, 0.5 for unknown space,
+//! interpolated bilinearly in x, y on the horizontal slice of nodes containing the endpoint's
+//! height, with the spec's formulas ([`bilinear_sample`] through [`sample_lattice`]).
+//!
+//! **Unknown space (the paper).** With `widen_unknown` on, an endpoint is sampled at spacing
+//! `s = 2ⁿ·resolution`, the edge of the deepest existing node that contains it, whenever that is
+//! coarser than the level's own spacing: an endpoint in unknown space (or in a pruned node) sees
+//! the max-aggregated occupancy of a larger neighbourhood, a wider basin of attraction, at no
+//! extra memory. [`MapSample::spacing`] reports the spacing used. The widening stops at depth 1
+//! (ℓ = 15): the root (depth 0) is centred on the origin and does not sit on the cell lattice.
+
+use super::map_access::{sample_lattice, CellLattice, InterpolatedMap, MapSample};
+use crate::math::Vec3;
+use crate::octree::{probability, OcTree, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
+use crate::{Error, Result};
+
+/// Coarsest lattice level whose nodes (depth 1) sit on the cell lattice.
+const MAX_LATTICE_LEVEL: usize = TREE_DEPTH as usize - 1;
+
+/// An [`OcTree`] seen as L interpolated maps (level ℓ = depth 16 − ℓ), optionally with the
+/// paper's unknown-space widening. Borrowing, cheap to build: make one per match.
+#[derive(Debug, Clone, Copy)]
+pub struct OctreeMap<'a> {
+    tree: &'a OcTree,
+    levels: usize,
+    widen_unknown: bool,
+}
+
+impl<'a> OctreeMap<'a> {
+    /// Views `tree` with `levels` matching levels (depths 16 … 17 − `levels`) and the unknown-space
+    /// heuristic on or off.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] unless `1 <= levels <= 16`.
+    pub fn new(tree: &'a OcTree, levels: usize, widen_unknown: bool) -> Result<Self> {
+        if !(1..=MAX_LATTICE_LEVEL + 1).contains(&levels) {
+            return Err(Error::invalid(format!(
+                "octree map: levels must be in 1..=16, got {levels}"
+            )));
+        }
+        Ok(Self {
+            tree,
+            levels,
+            widen_unknown,
+        })
+    }
+
+    /// The tree being viewed.
+    pub fn tree(&self) -> &OcTree {
+        self.tree
+    }
+
+    /// Depth of the deepest existing node on `key`'s path (16 = a leaf at full resolution, less
+    /// for a pruned leaf or where the path ends in unknown space); `None` for an empty tree.
+    pub fn deepest_existing_depth(&self, key: OcTreeKey) -> Option<u8> {
+        if let Some(found) = self.tree.search(key, TREE_DEPTH) {
+            return Some(found.depth);
+        }
+        if self.tree.is_empty() {
+            return None;
+        }
+        // Existence is monotone along the path: the root exists, depth 16 does not.
+        let (mut lo, mut hi) = (0u8, TREE_DEPTH);
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if self.tree.search(key, mid).is_some() {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Some(lo)
+    }
+
+    /// The lattice level an endpoint is sampled on: `level`, or with widening the level of the
+    /// deepest existing node containing the endpoint when that is coarser (capped at 15).
+    fn sampling_level(&self, point_in_map: &Vec3, level: usize) -> Option<usize> {
+        let keys = self.tree.key_space();
+        let key = OcTreeKey([
+            keys.coord_to_key_checked(point_in_map.x).ok()?,
+            keys.coord_to_key_checked(point_in_map.y).ok()?,
+            keys.coord_to_key_checked(point_in_map.z).ok()?,
+        ]);
+        if !self.widen_unknown {
+            return Some(level);
+        }
+        let widened = self
+            .deepest_existing_depth(key)
+            .map_or(level, |depth| usize::from(TREE_DEPTH - depth));
+        Some(level.max(widened).min(MAX_LATTICE_LEVEL))
+    }
+}
+
+/// Key of lattice cell `index` at `level` on one axis, if inside the tree's extent.
+fn cell_key(index: i64, level: usize) -> Option<u16> {
+    let key = index.checked_mul(1i64 << level)? + i64::from(TREE_MAX_VAL);
+    u16::try_from(key).ok()
+}
+
+impl CellLattice for OctreeMap<'_> {
+    /// Levels 0 … 15 (depths 16 … 1): what the unknown-space widening may reach.
+    fn lattice_levels(&self) -> usize {
+        MAX_LATTICE_LEVEL + 1
+    }
+
+    fn cell_spacing(&self, level: usize) -> f64 {
+        if level > MAX_LATTICE_LEVEL {
+            return f64::NAN;
+        }
+        self.tree.key_space().node_size(TREE_DEPTH - level as u8)
+    }
+
+    fn cell_probability(&self, ix: i64, iy: i64, level: usize, z: f64) -> f64 {
+        if level > MAX_LATTICE_LEVEL {
+            return 0.5;
+        }
+        let Ok(kz) = self.tree.key_space().coord_to_key_checked(z) else {
+            return 0.5;
+        };
+        let (Some(kx), Some(ky)) = (cell_key(ix, level), cell_key(iy, level)) else {
+            return 0.5;
+        };
+        let depth = TREE_DEPTH - level as u8;
+        self.tree
+            .search(OcTreeKey([kx, ky, kz]), depth)
+            .map_or(0.5, |found| probability(f64::from(found.value)))
+    }
+}
+
+impl InterpolatedMap for OctreeMap<'_> {
+    fn levels(&self) -> usize {
+        self.levels
+    }
+
+    /// `None` for a level ≥ L, a non-finite point or one beyond the tree's extent.
+    fn sample(&self, point_in_map: &Vec3, level: usize) -> Option<MapSample> {
+        if level >= self.levels {
+            return None;
+        }
+        let used = self.sampling_level(point_in_map, level)?;
+        sample_lattice(self, point_in_map, used)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::matching::bilinear_sample;
+    use crate::math::Vec2;
+    use crate::octree::Point3f;
+
+    const RES: f64 = 0.1;
+
+    /// A tree with the given leaves set to the given log-odds (non-lazy, so inner nodes hold maxima).
+    fn tree_with(leaves: &[(Point3f, f32)]) -> OcTree {
+        let mut tree = OcTree::new(RES).unwrap();
+        for &(p, l) in leaves {
+            let key = tree.key_space().point_to_key_checked(p).unwrap();
+            tree.set_node_value(key, l, false).unwrap();
+        }
+        tree
+    }
+
+    #[test]
+    fn levels_are_depths_and_inner_nodes_are_the_max() {
+        // Two leaves in the same depth-15 node [0, 0.2)³: free (−1) and occupied (+2).
+        let tree = tree_with(&[([0.05, 0.05, 0.05], -1.0), ([0.15, 0.05, 0.05], 2.0)]);
+        let map = OctreeMap::new(&tree, 3, false).unwrap();
+        let at = |x: f64, level: usize| map.sample(&Vec3::new(x, 0.05, 0.05), level).unwrap();
+        // At a leaf centre the bilinear weights are (1, 0): the leaf itself.
+        assert!((at(0.05, 0).value - probability(-1.0)).abs() < 1e-12);
+        assert!((at(0.15, 0).value - probability(2.0)).abs() < 1e-12);
+        assert_eq!(at(0.05, 0).spacing, RES);
+        // Level 1 (depth 15, 0.2 m cells): the cell centred at 0.1 holds max(−1, 2).
+        let coarse = map.sample(&Vec3::new(0.1, 0.1, 0.05), 1).unwrap();
+        assert!(
+            (coarse.value - probability(2.0)).abs() < 1e-12,
+            "{coarse:?}"
+        );
+        assert_eq!(coarse.spacing, 2.0 * RES);
+        // Unknown space: 0.5, flat.
+        let far = map.sample(&Vec3::new(5.0, 5.0, 0.05), 0).unwrap();
+        assert_eq!((far.value, far.gradient), (0.5, Vec2::zeros()));
+        assert!(map.sample(&Vec3::new(0.05, 0.05, 0.05), 3).is_none());
+    }
+
+    #[test]
+    fn samples_equal_the_spec_formula_on_the_slice_through_the_endpoint() {
+        let tree = tree_with(&[
+            ([0.05, 0.05, 1.05], 1.5),
+            ([0.15, 0.05, 1.05], -0.5),
+            ([0.05, 0.15, 1.05], 0.75),
+            ([0.15, 0.15, 1.15], 3.0), // one slice higher: unknown at z = 1.05
+        ]);
+        let map = OctreeMap::new(&tree, 1, false).unwrap();
+        let (x, y, z) = (0.12, 0.08, 1.07);
+        let got = map.sample(&Vec3::new(x, y, z), 0).unwrap();
+        let cell = |ix: i64, iy: i64| match (ix, iy) {
+            (0, 0) => probability(1.5),
+            (1, 0) => probability(-0.5),
+            (0, 1) => probability(0.75),
+            _ => 0.5,
+        };
+        let want = bilinear_sample(x, y, RES, cell).unwrap();
+        assert!((got.value - want.value).abs() < 1e-12);
+        assert!((got.gradient - want.gradient).norm() < 1e-12);
+        // The slice above sees only the (1, 1) cell.
+        let above = map.sample(&Vec3::new(0.15, 0.15, 1.12), 0).unwrap();
+        assert!((above.value - probability(3.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rejects_what_it_cannot_sample() {
+        let tree = tree_with(&[([0.0, 0.0, 0.0], 1.0)]);
+        assert!(OctreeMap::new(&tree, 0, false).is_err());
+        assert!(OctreeMap::new(&tree, 17, false).is_err());
+        for widen in [false, true] {
+            let map = OctreeMap::new(&tree, 16, widen).unwrap();
+            assert!(map.sample(&Vec3::new(f64::NAN, 0.0, 0.0), 0).is_none());
+            assert!(map.sample(&Vec3::new(0.0, 0.0, 1e5), 0).is_none());
+            assert!(map.sample(&Vec3::new(3276.7, 0.0, 0.0), 15).is_some());
+            assert_eq!(map.cell_probability(0, 0, 99, 0.0), 0.5);
+            assert!(map.cell_spacing(16).is_nan());
+        }
+    }
+
+    #[test]
+    fn unknown_space_widens_to_the_deepest_existing_node() {
+        // One occupied leaf at the origin: the tree's only path. An endpoint 0.35 m away in
+        // unknown space shares the depth-13 node [0, 0.8)³ with it.
+        let tree = tree_with(&[([0.05, 0.05, 0.05], 2.0)]);
+        let p = Vec3::new(0.45, 0.05, 0.05);
+        let key = tree
+            .key_space()
+            .point_to_key_checked([0.45, 0.05, 0.05])
+            .unwrap();
+        let plain = OctreeMap::new(&tree, 3, false).unwrap();
+        let wide = OctreeMap::new(&tree, 3, true).unwrap();
+        assert_eq!(wide.deepest_existing_depth(key), Some(13));
+        let origin_key = tree
+            .key_space()
+            .point_to_key_checked([0.05, 0.05, 0.05])
+            .unwrap();
+        assert_eq!(wide.deepest_existing_depth(origin_key), Some(16));
+        assert_eq!(
+            OctreeMap::new(&OcTree::new(RES).unwrap(), 1, true)
+                .unwrap()
+                .deepest_existing_depth(key),
+            None
+        );
+        let unseen = plain.sample(&p, 0).unwrap();
+        assert_eq!(
+            (unseen.value, unseen.gradient, unseen.spacing),
+            (0.5, Vec2::zeros(), RES)
+        );
+        let seen = wide.sample(&p, 0).unwrap();
+        assert!((seen.spacing - 0.8).abs() < 1e-12, "{seen:?}");
+        assert!(
+            seen.gradient.x < 0.0,
+            "M rises towards the occupied node: {seen:?}"
+        );
+        // Known leaves keep their level's spacing.
+        assert_eq!(
+            wide.sample(&Vec3::new(0.05, 0.05, 0.05), 1)
+                .unwrap()
+                .spacing,
+            2.0 * RES
+        );
+    }
+}
+
+#[cfg(test)]
+mod basin {
+    //! What the unknown-space widening buys: convergence from far starts in an extruded room.
+    use super::*;
+    use crate::matching::test_world::World;
+    use crate::matching::{match_scan, MatcherConfig, PlanarPose, StabilizedScan};
+    use crate::octree::{InsertOptions, Point3f};
+
+    fn room_tree(world: &World, poses: &[PlanarPose]) -> OcTree {
+        let mut tree = OcTree::new(0.05).unwrap();
+        for pose in poses {
+            for z in [0.8, 0.9, 1.0, 1.1, 1.2] {
+                let cloud: Vec<Point3f> = world
+                    .scan(pose, 10.0)
+                    .iter()
+                    .map(|d| pose.transform(d, z))
+                    .map(|p| [p.x as f32, p.y as f32, p.z as f32])
+                    .collect();
+                let origin = [pose.x as f32, pose.y as f32, z as f32];
+                tree.insert_point_cloud(&cloud, origin, &InsertOptions::default());
+            }
+        }
+        tree
+    }
+
+    const STARTS: u32 = 8;
+
+    /// Damped GN: hector's undamped steps 2-cycle by centimetres on the octree (module docs).
+    fn config() -> MatcherConfig {
+        MatcherConfig {
+            backtracking: true,
+            fine_iterations: 10,
+            coarse_iterations: 6,
+            ..Default::default()
+        }
+    }
+
+    /// Successful matches (< 2 cm, < 0.01 rad) out of starts on rings of growing radius.
+    fn successes(tree: &OcTree, world: &World, widen: bool, radius: f64) -> usize {
+        let map = OctreeMap::new(tree, 3, widen).unwrap();
+        let truth = PlanarPose::new(1.8, 1.2, 0.5);
+        let points = world.scan(&truth, 10.0);
+        let scan = StabilizedScan {
+            points_in_stabilized: &points,
+            z: 1.0,
+        };
+        (0..STARTS)
+            .filter(|i| {
+                let a = f64::from(*i) * std::f64::consts::TAU / f64::from(STARTS);
+                let dyaw = if i % 2 == 0 { 0.15 } else { -0.15 };
+                let start = PlanarPose::new(
+                    truth.x + radius * a.cos(),
+                    truth.y + radius * a.sin(),
+                    truth.yaw + dyaw,
+                );
+                let r = match_scan(&map, &scan, &start, &config()).unwrap();
+                let err = (r.pose.x - truth.x).hypot(r.pose.y - truth.y);
+                err < 0.025 && (r.pose.yaw - truth.yaw).abs() < 0.005
+            })
+            .count()
+    }
+
+    #[test]
+    fn widening_widens_the_basin_of_attraction() {
+        let world = World::l_room(crate::math::Vec2::new(-1.013, -1.021));
+        let poses = [
+            PlanarPose::new(1.0, 1.0, 0.3),
+            PlanarPose::new(4.0, 0.8, 2.0),
+            PlanarPose::new(1.2, 4.0, -1.2),
+        ];
+        let tree = room_tree(&world, &poses);
+        let mut table = String::new();
+        let (mut plain_total, mut wide_total) = (0, 0);
+        for radius in [0.3, 0.6, 0.8] {
+            let (plain, wide) = (
+                successes(&tree, &world, false, radius),
+                successes(&tree, &world, true, radius),
+            );
+            table += &format!("start offset {radius:.1} m, yaw ±0.15: plain {plain}/{STARTS}, widened {wide}/{STARTS}\n");
+            if radius <= 0.3 {
+                assert_eq!((plain, wide), (STARTS as usize, STARTS as usize), "{table}");
+            }
+            (plain_total, wide_total) = (plain_total + plain, wide_total + wide);
+        }
+        println!("{table}");
+        assert!(wide_total > plain_total, "{table}");
+    }
+}
