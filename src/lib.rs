@@ -10,14 +10,18 @@
 //! - [`scan`]: sensor inputs (laser scans, attitude, altitude, motion priors).
 //! - [`matching`]: Gauss–Newton scan-to-map registration on any interpolated map.
 //! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
+//! - [`config`]: the one configuration tree ([`config::SlamConfig`]), TOML load/save.
+//! - [`slam`]: the pipeline: one scan in, one 6-DoF pose out ([`slam::Slam`]).
 //! - [`error`]: the crate's error type.
 #![deny(missing_docs)]
 
+pub mod config;
 pub mod error;
 pub mod grid2d;
 pub mod matching;
 pub mod math;
 pub mod octree;
 pub mod scan;
+pub mod slam;
 
 pub use error::{Error, Result};

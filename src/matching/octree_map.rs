@@ -1,7 +1,7 @@
 //! The octree as an [`InterpolatedMap`]: OctoSLAM's registration target (spec `slam.md` §3).
 //!
 //! Entry points: [`OctreeMap`] (borrow an [`OcTree`] for one match), [`OctreeMap::new`],
-//! [`OctreeMap::deepest_existing_depth`].
+//! [`OctreeMap::with_widening`], [`OctreeMap::deepest_existing_depth`].
 //!
 //! Level ℓ of the L matched levels is octree depth 16 − ℓ: an inner node stores the max of its
 //! children (OctoMap semantics), so the pyramid costs nothing. The cell value is
@@ -20,26 +20,61 @@ use super::map_access::{sample_lattice, CellLattice, InterpolatedMap, MapSample}
 use crate::math::Vec3;
 use crate::octree::{probability, OcTree, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
 use crate::{Error, Result};
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// Coarsest lattice level whose nodes (depth 1) sit on the cell lattice.
-const MAX_LATTICE_LEVEL: usize = TREE_DEPTH as usize - 1;
+pub const MAX_LATTICE_LEVEL: usize = TREE_DEPTH as usize - 1;
 
 /// An [`OcTree`] seen as L interpolated maps (level ℓ = depth 16 − ℓ), optionally with the
-/// paper's unknown-space widening. Borrowing, cheap to build: make one per match.
-#[derive(Debug, Clone, Copy)]
+/// paper's unknown-space widening. Borrows the tree and caches the cells it reads (a match
+/// revisits the same cells in every Gauss–Newton step): make one per match, on one thread.
+#[derive(Debug, Clone)]
 pub struct OctreeMap<'a> {
     tree: &'a OcTree,
     levels: usize,
-    widen_unknown: bool,
+    widen_to: Option<usize>,
+    cache: RefCell<Cache>,
+}
+
+/// A multiplicative hash for the packed keys below (std's SipHash costs more than a search).
+#[derive(Default)]
+struct PackedKeyHasher(u64);
+
+impl Hasher for PackedKeyHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b) ^ self.0.rotate_left(8));
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (v ^ (v >> 31)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+type PackedMap<V> = HashMap<u64, V, BuildHasherDefault<PackedKeyHasher>>;
+
+/// Cell probabilities by (level, key) and deepest existing depths by key.
+#[derive(Debug, Clone, Default)]
+struct Cache {
+    cells: PackedMap<f64>,
+    deepest: PackedMap<Option<u8>>,
+}
+
+fn pack(level: usize, key: OcTreeKey) -> u64 {
+    (level as u64) << 48 | u64::from(key[0]) << 32 | u64::from(key[1]) << 16 | u64::from(key[2])
 }
 
 impl<'a> OctreeMap<'a> {
-    /// Views `tree` with `levels` matching levels (depths 16 … 17 − `levels`) and the unknown-space
-    /// heuristic on or off.
+    /// Views `tree` with `levels` matching levels (depths 16 … 17 − `levels`), no widening.
     ///
     /// # Errors
     /// [`Error::InvalidArgument`] unless `1 <= levels <= 16`.
-    pub fn new(tree: &'a OcTree, levels: usize, widen_unknown: bool) -> Result<Self> {
+    pub fn new(tree: &'a OcTree, levels: usize) -> Result<Self> {
         if !(1..=MAX_LATTICE_LEVEL + 1).contains(&levels) {
             return Err(Error::invalid(format!(
                 "octree map: levels must be in 1..=16, got {levels}"
@@ -48,8 +83,17 @@ impl<'a> OctreeMap<'a> {
         Ok(Self {
             tree,
             levels,
-            widen_unknown,
+            widen_to: None,
+            cache: RefCell::default(),
         })
+    }
+
+    /// Turns the unknown-space widening on, up to lattice level `max_level` (cells of
+    /// 2^`max_level`·resolution; [`MAX_LATTICE_LEVEL`] or more = the deepest existing node,
+    /// however coarse, as the paper reads).
+    pub fn with_widening(mut self, max_level: usize) -> Self {
+        self.widen_to = Some(max_level.min(MAX_LATTICE_LEVEL));
+        self
     }
 
     /// The tree being viewed.
@@ -80,7 +124,7 @@ impl<'a> OctreeMap<'a> {
     }
 
     /// The lattice level an endpoint is sampled on: `level`, or with widening the level of the
-    /// deepest existing node containing the endpoint when that is coarser (capped at 15).
+    /// deepest existing node containing the endpoint when that is coarser (up to the cap).
     fn sampling_level(&self, point_in_map: &Vec3, level: usize) -> Option<usize> {
         let keys = self.tree.key_space();
         let key = OcTreeKey([
@@ -88,13 +132,31 @@ impl<'a> OctreeMap<'a> {
             keys.coord_to_key_checked(point_in_map.y).ok()?,
             keys.coord_to_key_checked(point_in_map.z).ok()?,
         ]);
-        if !self.widen_unknown {
+        let Some(cap) = self.widen_to else {
             return Some(level);
+        };
+        let cached = self.cache.borrow().deepest.get(&pack(0, key)).copied();
+        let deepest = cached.unwrap_or_else(|| {
+            let depth = self.deepest_existing_depth(key);
+            self.cache.borrow_mut().deepest.insert(pack(0, key), depth);
+            depth
+        });
+        let widened = deepest.map_or(level, |depth| usize::from(TREE_DEPTH - depth));
+        Some(level.max(widened.min(cap)))
+    }
+
+    /// Occupancy probability of the node at `level` holding depth-16 key `key` (0.5 if unknown).
+    fn node_probability(&self, key: OcTreeKey, level: usize) -> f64 {
+        let packed = pack(level, key);
+        if let Some(&p) = self.cache.borrow().cells.get(&packed) {
+            return p;
         }
-        let widened = self
-            .deepest_existing_depth(key)
-            .map_or(level, |depth| usize::from(TREE_DEPTH - depth));
-        Some(level.max(widened).min(MAX_LATTICE_LEVEL))
+        let p = self
+            .tree
+            .search(key, TREE_DEPTH - level as u8)
+            .map_or(0.5, |found| probability(f64::from(found.value)));
+        self.cache.borrow_mut().cells.insert(packed, p);
+        p
     }
 }
 
@@ -127,10 +189,8 @@ impl CellLattice for OctreeMap<'_> {
         let (Some(kx), Some(ky)) = (cell_key(ix, level), cell_key(iy, level)) else {
             return 0.5;
         };
-        let depth = TREE_DEPTH - level as u8;
-        self.tree
-            .search(OcTreeKey([kx, ky, kz]), depth)
-            .map_or(0.5, |found| probability(f64::from(found.value)))
+        // The z key is not aligned to the level: search() finds the node containing it.
+        self.node_probability(OcTreeKey([kx, ky, kz]), level)
     }
 }
 
@@ -172,7 +232,7 @@ mod tests {
     fn levels_are_depths_and_inner_nodes_are_the_max() {
         // Two leaves in the same depth-15 node [0, 0.2)³: free (−1) and occupied (+2).
         let tree = tree_with(&[([0.05, 0.05, 0.05], -1.0), ([0.15, 0.05, 0.05], 2.0)]);
-        let map = OctreeMap::new(&tree, 3, false).unwrap();
+        let map = OctreeMap::new(&tree, 3).unwrap();
         let at = |x: f64, level: usize| map.sample(&Vec3::new(x, 0.05, 0.05), level).unwrap();
         // At a leaf centre the bilinear weights are (1, 0): the leaf itself.
         assert!((at(0.05, 0).value - probability(-1.0)).abs() < 1e-12);
@@ -199,7 +259,7 @@ mod tests {
             ([0.05, 0.15, 1.05], 0.75),
             ([0.15, 0.15, 1.15], 3.0), // one slice higher: unknown at z = 1.05
         ]);
-        let map = OctreeMap::new(&tree, 1, false).unwrap();
+        let map = OctreeMap::new(&tree, 1).unwrap();
         let (x, y, z) = (0.12, 0.08, 1.07);
         let got = map.sample(&Vec3::new(x, y, z), 0).unwrap();
         let cell = |ix: i64, iy: i64| match (ix, iy) {
@@ -219,10 +279,11 @@ mod tests {
     #[test]
     fn rejects_what_it_cannot_sample() {
         let tree = tree_with(&[([0.0, 0.0, 0.0], 1.0)]);
-        assert!(OctreeMap::new(&tree, 0, false).is_err());
-        assert!(OctreeMap::new(&tree, 17, false).is_err());
+        assert!(OctreeMap::new(&tree, 0).is_err());
+        assert!(OctreeMap::new(&tree, 17).is_err());
         for widen in [false, true] {
-            let map = OctreeMap::new(&tree, 16, widen).unwrap();
+            let map = OctreeMap::new(&tree, 16).unwrap();
+            let map = if widen { map.with_widening(99) } else { map };
             assert!(map.sample(&Vec3::new(f64::NAN, 0.0, 0.0), 0).is_none());
             assert!(map.sample(&Vec3::new(0.0, 0.0, 1e5), 0).is_none());
             assert!(map.sample(&Vec3::new(3276.7, 0.0, 0.0), 15).is_some());
@@ -241,8 +302,8 @@ mod tests {
             .key_space()
             .point_to_key_checked([0.45, 0.05, 0.05])
             .unwrap();
-        let plain = OctreeMap::new(&tree, 3, false).unwrap();
-        let wide = OctreeMap::new(&tree, 3, true).unwrap();
+        let plain = OctreeMap::new(&tree, 3).unwrap();
+        let wide = OctreeMap::new(&tree, 3).unwrap().with_widening(15);
         assert_eq!(wide.deepest_existing_depth(key), Some(13));
         let origin_key = tree
             .key_space()
@@ -250,7 +311,7 @@ mod tests {
             .unwrap();
         assert_eq!(wide.deepest_existing_depth(origin_key), Some(16));
         assert_eq!(
-            OctreeMap::new(&OcTree::new(RES).unwrap(), 1, true)
+            OctreeMap::new(&OcTree::new(RES).unwrap(), 1)
                 .unwrap()
                 .deepest_existing_depth(key),
             None
@@ -315,7 +376,12 @@ mod basin {
 
     /// Successful matches (< 2 cm, < 0.01 rad) out of starts on rings of growing radius.
     fn successes(tree: &OcTree, world: &World, widen: bool, radius: f64) -> usize {
-        let map = OctreeMap::new(tree, 3, widen).unwrap();
+        let map = OctreeMap::new(tree, 3).unwrap();
+        let map = if widen {
+            map.with_widening(MAX_LATTICE_LEVEL)
+        } else {
+            map
+        };
         let truth = PlanarPose::new(1.8, 1.2, 0.5);
         let points = world.scan(&truth, 10.0);
         let scan = StabilizedScan {

@@ -1,0 +1,143 @@
+//! The `[map]` section: mode, mapping policy, resolution, OctoMap sensor model, ranges.
+//!
+//! Entry points: [`MapConfig`], [`MapMode`], [`MappingPolicy`].
+
+use crate::{Error, Result};
+use serde::{Deserialize, Serialize};
+
+/// Which map the scans are registered against.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum MapMode {
+    /// OctoSLAM: endpoints in 3D against the occupancy octree.
+    #[default]
+    #[serde(rename = "3d")]
+    ThreeD,
+    /// The Hector baseline: down-projected endpoints against the 2D grid pyramid.
+    #[serde(rename = "2d")]
+    TwoD,
+}
+
+/// When a scan is inserted into the map (paper Fig. 2: (A) threshold, (B) constant).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MappingPolicy {
+    /// Every scan (needed to build a 3D map from a 2D scanner).
+    #[default]
+    Constant,
+    /// Only after moving more than `map_update_distance_thresh` or turning more than
+    /// `map_update_angle_thresh` since the last insertion (hector_mapping's behaviour).
+    Threshold,
+}
+
+/// The map: mode, mapping policy, resolution, OctoMap sensor model, ranges.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MapConfig {
+    /// Registration target. Default: "3d".
+    pub mode: MapMode,
+    /// Insertion policy. Default: "constant" (OctoSLAM's 3D maps need it).
+    pub mapping: MappingPolicy,
+    /// Threshold policy: distance moved since the last insertion (m). hector: 0.4.
+    pub map_update_distance_thresh: f64,
+    /// Threshold policy: yaw turned since the last insertion (rad). hector: 0.9.
+    pub map_update_angle_thresh: f64,
+    /// Finest cell edge (m): the octree's leaf and the 2D grid's finest cell. hector: 0.05.
+    pub map_resolution: f64,
+    /// Matching levels L (octree depths 16 … 17 − L; grid cells r … 2^(L−1)·r). hector: 3.
+    pub map_multi_res_levels: usize,
+    /// OctoMap `prob_hit`. Default 0.7.
+    pub prob_hit: f64,
+    /// OctoMap `prob_miss`. Default 0.4.
+    pub prob_miss: f64,
+    /// OctoMap `clamping_thres_min`. Default 0.12 (octomap_server's).
+    pub clamping_thres_min: f64,
+    /// OctoMap `clamping_thres_max`. Default 0.97 (octomap_server's).
+    pub clamping_thres_max: f64,
+    /// OctoMap `occupancy_thres`. Default 0.5.
+    pub occupancy_thres: f64,
+    /// OctoMap `maxrange` of insertPointCloud (m): endpoints farther from the laser only clear
+    /// free space up to this distance. `None` = unlimited.
+    pub max_range: Option<f64>,
+    /// Beams without a return clear free space up to this distance (m), never marking a hit.
+    /// `None` = they clear nothing (hector_mapping).
+    pub no_return_clear_distance: Option<f64>,
+    /// OctoMap `discretize` of insertPointCloud. Default false.
+    pub discretize: bool,
+    /// The paper's unknown-space heuristic for matching on the octree: an endpoint in unknown
+    /// space is interpolated at the spacing of the deepest existing node containing it.
+    /// Default false: it widens the basin of attraction but, on maps built from a 2D scanner,
+    /// pulls endpoints to coarse-cell centres and raised the tracking error in our tests.
+    pub widen_unknown_space: bool,
+    /// The coarsest lattice level the widening may reach (cells of 2ⁿ·`map_resolution`);
+    /// 15 = no cap (the deepest existing node, however coarse). Default 15.
+    pub unknown_space_max_level: usize,
+    /// In mode "2d", also build the octree from the 2D-SLAM poses (the paper's Fig. 3 compares
+    /// these 3D maps). Default true.
+    pub octree_in_2d_mode: bool,
+}
+
+impl Default for MapConfig {
+    fn default() -> Self {
+        Self {
+            mode: MapMode::ThreeD,
+            mapping: MappingPolicy::Constant,
+            map_update_distance_thresh: 0.4,
+            map_update_angle_thresh: 0.9,
+            map_resolution: 0.05,
+            map_multi_res_levels: 3,
+            prob_hit: 0.7,
+            prob_miss: 0.4,
+            clamping_thres_min: 0.12,
+            clamping_thres_max: 0.97,
+            occupancy_thres: 0.5,
+            max_range: None,
+            no_return_clear_distance: None,
+            discretize: false,
+            widen_unknown_space: false,
+            unknown_space_max_level: 15,
+            octree_in_2d_mode: true,
+        }
+    }
+}
+
+impl MapConfig {
+    /// Checks the map parameters.
+    ///
+    /// # Errors
+    /// [`Error::Config`] naming the first bad field.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |what: &str| Err(Error::Config(format!("map: {what}")));
+        let nonneg = |v: f64| v.is_finite() && v >= 0.0;
+        if !nonneg(self.map_update_distance_thresh) || !nonneg(self.map_update_angle_thresh) {
+            return bad("map_update_distance_thresh/_angle_thresh must be finite and >= 0");
+        }
+        if !(self.map_resolution.is_finite() && self.map_resolution > 0.0) {
+            return bad("map_resolution must be finite and > 0");
+        }
+        if !(1..=16).contains(&self.map_multi_res_levels) {
+            return bad("map_multi_res_levels must be in 1..=16");
+        }
+        if self.unknown_space_max_level > 15 {
+            return bad("unknown_space_max_level must be in 0..=15");
+        }
+        let (lo, miss, hit, hi) = (
+            self.clamping_thres_min,
+            self.prob_miss,
+            self.prob_hit,
+            self.clamping_thres_max,
+        );
+        if !(0.0 < lo && lo < miss && miss < 0.5 && 0.5 < hit && hit < hi && hi < 1.0) {
+            return bad(
+                "need 0 < clamping_thres_min < prob_miss < 0.5 < prob_hit < clamping_thres_max < 1",
+            );
+        }
+        if !(self.occupancy_thres > 0.0 && self.occupancy_thres < 1.0) {
+            return bad("occupancy_thres must be in (0, 1)");
+        }
+        let positive = |v: Option<f64>| v.map_or(true, |v| v.is_finite() && v > 0.0);
+        if !positive(self.max_range) || !positive(self.no_return_clear_distance) {
+            return bad("max_range and no_return_clear_distance must be finite and > 0");
+        }
+        Ok(())
+    }
+}

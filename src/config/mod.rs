@@ -1,0 +1,296 @@
+//! One configuration tree for the whole pipeline, with defaults, [`SlamConfig::validate`] and
+//! TOML load/save. Names follow hector_mapping where the meaning is the same, OctoMap's
+//! vocabulary for the sensor model.
+//!
+//! Entry points: [`SlamConfig`] (`from_toml_str`, `to_toml_string`, `load`, `save`,
+//! `validate`); the sections [`MapConfig`] (with [`MapMode`], [`MappingPolicy`]) and
+//! [`FramesConfig`] (with [`MountPose`]) live in [`map`] and [`frames`].
+//!
+//! ```toml
+//! [map]                       # what is mapped, when, and how (MapConfig)
+//! mode = "3d"                 # "3d": OctoSLAM on the octree; "2d": the Hector baseline
+//! mapping = "constant"        # or "threshold" (map_update_distance_thresh / _angle_thresh)
+//! map_resolution = 0.05
+//! [filter]                    # beam filter (crate::scan::FilterConfig)
+//! laser_max_dist = 5.6
+//! [matcher]                   # Gauss–Newton (crate::matching::MatcherConfig)
+//! [grid]                      # the 2D map of mode "2d" (crate::grid2d::GridConfig)
+//! [frames]                    # base_from_laser = { z = 0.1 }, altitude_offset
+//! [initial_pose]              # x, y, yaw
+//! ```
+//!
+//! `map.map_resolution` and `map.map_multi_res_levels` are the single source of the map's
+//! resolution and level count in both modes. `[grid]` may repeat them but must agree; when a
+//! TOML file leaves them out of `[grid]` they are copied from `[map]`.
+
+pub mod frames;
+pub mod map;
+
+pub use frames::{FramesConfig, MountPose};
+pub use map::{MapConfig, MapMode, MappingPolicy};
+
+use crate::grid2d::GridConfig;
+use crate::matching::MatcherConfig;
+use crate::math::Iso3;
+use crate::scan::{FilterConfig, PlanarPose};
+use crate::{Error, Result};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The whole configuration (module docs show the TOML layout).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SlamConfig {
+    /// The map: mode, policy, resolution, sensor model.
+    pub map: MapConfig,
+    /// Beam filter.
+    pub filter: FilterConfig,
+    /// Gauss–Newton registration.
+    pub matcher: MatcherConfig,
+    /// The 2D grid of mode "2d"; its `map_resolution` / `map_multi_res_levels` must equal
+    /// `[map]`'s (module docs).
+    pub grid: GridConfig,
+    /// Fixed frames.
+    pub frames: FramesConfig,
+    /// Pose T = (x, y, ψ) of the first scan (m, m, rad).
+    pub initial_pose: PlanarPose,
+}
+
+impl Default for SlamConfig {
+    /// Every section's defaults, except `matcher.backtracking = true`: on OctoMap's log-odds
+    /// (hit 0.7, clamped at 0.97) the residuals stay large at the optimum, and undamped
+    /// Gauss–Newton (hector's) 2-cycles by centimetres or diverges there (tests/slam_pipeline.rs).
+    fn default() -> Self {
+        Self {
+            map: MapConfig::default(),
+            filter: FilterConfig::default(),
+            matcher: MatcherConfig {
+                backtracking: true,
+                ..MatcherConfig::default()
+            },
+            grid: GridConfig::default(),
+            frames: FramesConfig::default(),
+            initial_pose: PlanarPose::default(),
+        }
+    }
+}
+
+/// Writes `over` into `base`, table by table (keys of `over` win).
+fn merge_tables(base: &mut toml::Table, over: toml::Table) {
+    for (key, value) in over {
+        match (base.get_mut(&key), value) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge_tables(b, o),
+            (_, value) => {
+                base.insert(key, value);
+            }
+        }
+    }
+}
+
+impl SlamConfig {
+    /// Checks every section.
+    ///
+    /// # Errors
+    /// [`Error::Config`] naming the first bad field.
+    pub fn validate(&self) -> Result<()> {
+        self.map.validate()?;
+        self.filter.validate()?;
+        self.matcher.validate()?;
+        self.grid.validate()?;
+        if self.grid.map_resolution != self.map.map_resolution
+            || self.grid.map_multi_res_levels != self.map.map_multi_res_levels
+        {
+            return Err(Error::Config(format!(
+                "grid: map_resolution / map_multi_res_levels ({} / {}) differ from [map]'s ({} / {})",
+                self.grid.map_resolution,
+                self.grid.map_multi_res_levels,
+                self.map.map_resolution,
+                self.map.map_multi_res_levels
+            )));
+        }
+        let pose = &self.initial_pose;
+        let finite = [pose.x, pose.y, pose.yaw].iter().all(|v| v.is_finite());
+        if !finite
+            || !self.frames.base_from_laser.is_finite()
+            || !self.frames.altitude_offset.is_finite()
+        {
+            return Err(Error::Config(
+                "frames / initial_pose: values must be finite".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Parses TOML and validates it. Missing keys take [`SlamConfig::default`]'s values (so
+    /// `matcher.backtracking` is true unless the file says otherwise); `[grid]`'s resolution and
+    /// levels default to `[map]`'s.
+    ///
+    /// # Errors
+    /// [`Error::Config`] for a syntax error, an unknown key, a wrong type or a failed
+    /// [`SlamConfig::validate`].
+    pub fn from_toml_str(text: &str) -> Result<Self> {
+        let config_error = |e: toml::de::Error| Error::Config(e.to_string());
+        let table: toml::Table = toml::from_str(text).map_err(config_error)?;
+        let grid = table.get("grid").and_then(toml::Value::as_table);
+        let has = |key: &str| grid.is_some_and(|g| g.contains_key(key));
+        let (has_resolution, has_levels) = (has("map_resolution"), has("map_multi_res_levels"));
+        let mut merged = toml::Table::try_from(SlamConfig::default())
+            .map_err(|e| Error::Config(e.to_string()))?;
+        merge_tables(&mut merged, table);
+        let mut config: SlamConfig = merged.try_into().map_err(config_error)?;
+        if !has_resolution {
+            config.grid.map_resolution = config.map.map_resolution;
+        }
+        if !has_levels {
+            config.grid.map_multi_res_levels = config.map.map_multi_res_levels;
+        }
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// The configuration as TOML (every key written, so the file documents the defaults).
+    ///
+    /// # Errors
+    /// [`Error::Config`] if a value cannot be written (not for a validated configuration).
+    pub fn to_toml_string(&self) -> Result<String> {
+        toml::to_string(self).map_err(|e| Error::Config(e.to_string()))
+    }
+
+    /// Reads and validates a TOML file.
+    ///
+    /// # Errors
+    /// [`Error::Io`] if the file cannot be read; otherwise as [`SlamConfig::from_toml_str`].
+    pub fn load(path: impl AsRef<Path>) -> Result<Self> {
+        Self::from_toml_str(&std::fs::read_to_string(path)?)
+    }
+
+    /// Writes the configuration as a TOML file.
+    ///
+    /// # Errors
+    /// [`Error::Io`] if the file cannot be written.
+    pub fn save(&self, path: impl AsRef<Path>) -> Result<()> {
+        std::fs::write(path, self.to_toml_string()?)?;
+        Ok(())
+    }
+
+    /// `frames.base_from_laser` as a transform.
+    pub fn base_from_laser(&self) -> Iso3 {
+        self.frames.base_from_laser.to_iso3()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_validate_and_match_hector_and_octomap_server() {
+        let c = SlamConfig::default();
+        c.validate().unwrap();
+        let m = &c.map;
+        assert_eq!(
+            (m.mode, m.mapping),
+            (MapMode::ThreeD, MappingPolicy::Constant)
+        );
+        assert_eq!(
+            (m.map_update_distance_thresh, m.map_update_angle_thresh),
+            (0.4, 0.9)
+        );
+        assert_eq!((m.map_resolution, m.map_multi_res_levels), (0.05, 3));
+        assert_eq!(
+            (
+                m.prob_hit,
+                m.prob_miss,
+                m.clamping_thres_min,
+                m.clamping_thres_max
+            ),
+            (0.7, 0.4, 0.12, 0.97)
+        );
+        assert_eq!(c.base_from_laser(), Iso3::identity());
+    }
+
+    #[test]
+    fn toml_round_trip() {
+        let mut c = SlamConfig::default();
+        c.map.mode = MapMode::TwoD;
+        c.map.mapping = MappingPolicy::Threshold;
+        c.map.no_return_clear_distance = Some(4.0);
+        c.filter.laser_max_dist = 5.6;
+        c.matcher.max_translation_step = Some(0.3);
+        c.frames.base_from_laser.z = 0.12;
+        c.initial_pose = PlanarPose::new(1.0, -2.0, 0.5);
+        let text = c.to_toml_string().unwrap();
+        assert!(
+            text.contains("mode = \"2d\"") && text.contains("mapping = \"threshold\""),
+            "{text}"
+        );
+        assert_eq!(SlamConfig::from_toml_str(&text).unwrap(), c);
+        let path =
+            std::env::temp_dir().join(format!("octoslam-config-{}.toml", std::process::id()));
+        c.save(&path).unwrap();
+        assert_eq!(SlamConfig::load(&path).unwrap(), c);
+        std::fs::remove_file(&path).unwrap();
+    }
+
+    #[test]
+    fn partial_toml_takes_defaults_and_grid_follows_map() {
+        let c = SlamConfig::from_toml_str(
+            "[map]\nmode = \"2d\"\nmap_resolution = 0.1\nmap_multi_res_levels = 2\n\
+             [frames]\nbase_from_laser = { z = 0.2 }\n",
+        )
+        .unwrap();
+        assert_eq!(
+            (c.grid.map_resolution, c.grid.map_multi_res_levels),
+            (0.1, 2)
+        );
+        assert_eq!(
+            (c.frames.base_from_laser.z, c.frames.base_from_laser.x),
+            (0.2, 0.0)
+        );
+        let hector = MatcherConfig {
+            backtracking: true,
+            ..MatcherConfig::default()
+        };
+        assert_eq!(c.matcher, hector);
+        let partial = SlamConfig::from_toml_str("[matcher]\nfine_iterations = 9").unwrap();
+        assert!(partial.matcher.backtracking && partial.matcher.fine_iterations == 9);
+    }
+
+    #[test]
+    fn validate_and_parse_errors() {
+        let with = |f: fn(&mut SlamConfig)| {
+            let mut c = SlamConfig::default();
+            f(&mut c);
+            c.validate()
+        };
+        assert!(with(|c| c.map.map_resolution = 0.0).is_err());
+        assert!(with(|c| c.map.map_multi_res_levels = 17).is_err());
+        assert!(with(|c| c.map.prob_hit = 0.99).is_err()); // above clamping_thres_max
+        assert!(with(|c| c.map.prob_miss = 0.6).is_err());
+        assert!(with(|c| c.map.map_update_angle_thresh = f64::NAN).is_err());
+        assert!(with(|c| c.map.max_range = Some(-1.0)).is_err());
+        assert!(with(|c| c.map.no_return_clear_distance = Some(0.0)).is_err());
+        assert!(with(|c| c.filter.laser_min_dist = 50.0).is_err());
+        assert!(with(|c| c.matcher.fine_iterations = 0).is_err());
+        assert!(with(|c| c.grid.map_resolution = 0.1).is_err()); // disagrees with [map]
+        assert!(with(|c| c.frames.altitude_offset = f64::INFINITY).is_err());
+        assert!(with(|c| c.initial_pose.yaw = f64::NAN).is_err());
+        for text in [
+            "[map]\nmode = \"4d\"",
+            "[map]\nmap_reslution = 0.1",
+            "[map]\nmap_resolution = \"fine\"",
+            "[grid]\nmap_resolution = 0.1",
+            "[initial_pose]\nx = \"one\"",
+            "not toml",
+        ] {
+            assert!(
+                matches!(SlamConfig::from_toml_str(text), Err(Error::Config(_))),
+                "{text}"
+            );
+        }
+        assert!(matches!(
+            SlamConfig::load("/nonexistent/octoslam.toml"),
+            Err(Error::Io(_))
+        ));
+    }
+}

@@ -1,0 +1,58 @@
+//! What [`super::Slam::process`] returns for one scan: the pose, its uncertainty and what the
+//! pipeline did on the way.
+//!
+//! Entry points: [`Estimate`], [`Diagnostics`], [`StageTimes`].
+
+use crate::math::{Iso3, Mat3, Vec3};
+use crate::scan::{PlanarPose, SkipCounts};
+use std::time::Duration;
+
+/// The pose of the base at one scan.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Estimate {
+    /// The scan's stamp (s).
+    pub stamp: f64,
+    /// The full 6-DoF pose: (x, y, ψ) registered, z from the altitude sensor, roll and pitch
+    /// from the IMU: Trans(x, y, z) · Rz(ψ) · Ry(θ) · Rx(φ).
+    pub map_from_base: Iso3,
+    /// The registered part T = (x, y, ψ) (m, m, rad; ψ in (−π, π]).
+    pub pose: PlanarPose,
+    /// Σ = σ²·H⁻¹ over (x, y, ψ) in m², m·rad, rad² (spec §3).
+    pub covariance: Mat3,
+    /// What happened on the way.
+    pub diagnostics: Diagnostics,
+}
+
+/// Counters, matcher figures and timings of one [`super::Slam::process`] call.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Diagnostics {
+    /// Endpoints given to the matcher (3D: all; 2D: those inside the z band).
+    pub points_matched: usize,
+    /// Endpoints that constrained the match (sampled with a non-zero map gradient).
+    pub points_used: usize,
+    /// Beams that did not become endpoints, by reason.
+    pub skipped: SkipCounts,
+    /// Mode "2d": endpoints dropped by the down-projection's z band.
+    pub outside_z_band: usize,
+    /// Gauss–Newton steps per level (index 0 = finest).
+    pub iterations_per_level: Vec<usize>,
+    /// RMS of `1 − M(T ⊗ dᵢ)` at the returned pose on the finest level.
+    pub final_residual: f64,
+    /// Eigenvalues of H (ascending); a near-zero one marks a degenerate direction.
+    pub eigenvalues: Vec3,
+    /// Whether this scan was inserted into the map.
+    pub mapped: bool,
+    /// Wall-clock time per stage.
+    pub times: StageTimes,
+}
+
+/// Wall-clock time of each pipeline stage.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct StageTimes {
+    /// Beam filtering and projection with roll, pitch, z.
+    pub filter: Duration,
+    /// Scan matching.
+    pub matching: Duration,
+    /// Map insertion (zero when not mapped).
+    pub mapping: Duration,
+}

@@ -1,0 +1,256 @@
+//! The maps of the pipeline: the octree (registration target in mode "3d", recorded in both
+//! modes) behind a lock that publisher threads can share, and the 2D grid pyramid of mode "2d".
+//!
+//! Entry points: [`MapHandle`] (read access from other threads); the crate-internal `Maps`
+//! (register, insert, save, load).
+//!
+//! Locking: the octree lives in an `Arc<RwLock<OcTree>>`. [`super::Slam::process`] holds the
+//! read lock while matching (other readers may hold it too) and the write lock only while
+//! inserting a mapped scan. A reader should hold [`MapHandle::read`]'s guard briefly (copy or
+//! serialise, then drop it): while it is held, the next insertion waits.
+
+use super::projection::StabilizedBeams;
+use crate::config::{MapConfig, MapMode, SlamConfig};
+use crate::grid2d::GridPyramid;
+use crate::matching::octree_map::OctreeMap;
+use crate::matching::{match_scan, MatchResult, StabilizedScan};
+use crate::math::{Vec2, Vec3};
+use crate::octree::{InsertOptions, OcTree, Point3f};
+use crate::scan::PlanarPose;
+use crate::{Error, Result};
+use std::path::Path;
+use std::sync::{Arc, PoisonError, RwLock, RwLockReadGuard, RwLockWriteGuard};
+
+/// Shared, read-only access to the octree while the pipeline keeps mapping (module docs).
+#[derive(Debug, Clone)]
+pub struct MapHandle(Arc<RwLock<OcTree>>);
+
+impl MapHandle {
+    /// Locks the octree for reading; blocks while a scan is being inserted.
+    pub fn read(&self) -> RwLockReadGuard<'_, OcTree> {
+        self.0.read().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    /// The octree as `.bt` bytes as it is now (OctoMap `writeBinaryConst`, what octomap_msgs
+    /// publishes), under a short read lock.
+    pub fn bytes_bt(&self) -> Vec<u8> {
+        self.read().write_bt_const()
+    }
+
+    fn write(&self) -> RwLockWriteGuard<'_, OcTree> {
+        self.0.write().unwrap_or_else(PoisonError::into_inner)
+    }
+}
+
+/// The octree, and the grid pyramid in mode "2d".
+#[derive(Debug)]
+pub(crate) struct Maps {
+    octree: MapHandle,
+    grid: Option<GridPyramid>,
+    config: MapConfig,
+}
+
+/// An empty octree with the configured resolution and sensor model.
+fn empty_octree(config: &MapConfig) -> Result<OcTree> {
+    let mut tree = OcTree::new(config.map_resolution)?;
+    apply_sensor_model(&mut tree, config)?;
+    Ok(tree)
+}
+
+fn apply_sensor_model(tree: &mut OcTree, config: &MapConfig) -> Result<()> {
+    let params = tree.params_mut();
+    params.set_prob_hit(config.prob_hit)?;
+    params.set_prob_miss(config.prob_miss)?;
+    params.set_clamping_thres_min(config.clamping_thres_min)?;
+    params.set_clamping_thres_max(config.clamping_thres_max)?;
+    params.set_occupancy_thres(config.occupancy_thres)
+}
+
+fn to_f32(p: Vec3) -> Point3f {
+    [p.x as f32, p.y as f32, p.z as f32]
+}
+
+impl Maps {
+    /// Empty maps for `config` (validated by the caller).
+    pub(crate) fn new(config: &SlamConfig) -> Result<Self> {
+        let grid = match config.map.mode {
+            MapMode::TwoD => Some(GridPyramid::new(&config.grid)?),
+            MapMode::ThreeD => None,
+        };
+        Ok(Self {
+            octree: MapHandle(Arc::new(RwLock::new(empty_octree(&config.map)?))),
+            grid,
+            config: config.map.clone(),
+        })
+    }
+
+    pub(crate) fn handle(&self) -> &MapHandle {
+        &self.octree
+    }
+
+    pub(crate) fn grid(&self) -> Option<&GridPyramid> {
+        self.grid.as_ref()
+    }
+
+    /// Gauss–Newton against the mode's map from `predicted`.
+    pub(crate) fn register(
+        &self,
+        scan: &StabilizedScan<'_>,
+        predicted: &PlanarPose,
+        config: &SlamConfig,
+    ) -> Result<MatchResult> {
+        if let Some(grid) = &self.grid {
+            return match_scan(grid, scan, predicted, &config.matcher);
+        }
+        let tree = self.octree.read();
+        let levels = self.config.map_multi_res_levels;
+        let mut map = OctreeMap::new(&tree, levels)?;
+        if self.config.widen_unknown_space {
+            map = map.with_widening(self.config.unknown_space_max_level);
+        }
+        match_scan(&map, scan, predicted, &config.matcher)
+    }
+
+    /// Inserts the scan at `pose`, base height `z`: the grid first (it may refuse, all or
+    /// nothing), then the octree (which cannot fail).
+    ///
+    /// # Errors
+    /// The grid's [`Error::OutOfBounds`] / [`Error::NonFinite`]; nothing is changed then.
+    pub(crate) fn insert(
+        &mut self,
+        beams: &StabilizedBeams,
+        pose: &PlanarPose,
+        z: f64,
+        config: &SlamConfig,
+    ) -> Result<()> {
+        if let Some(grid) = &mut self.grid {
+            let flat = |points: &[Vec3]| -> Vec<Vec2> {
+                points.iter().map(|d| pose.transform(d, 0.0).xy()).collect()
+            };
+            let clear = self
+                .config
+                .no_return_clear_distance
+                .map_or_else(Vec::new, |d| beams.flat_clear_points(d, &config.filter));
+            let origin = pose.transform(&beams.laser_origin(), 0.0).xy();
+            grid.insert_scan(&origin, &flat(&beams.flat_points), &flat(&clear))?;
+            if !self.config.octree_in_2d_mode {
+                return Ok(());
+            }
+        }
+        insert_octree(&mut self.octree.write(), beams, pose, z, &self.config);
+        Ok(())
+    }
+
+    /// Empties both maps.
+    pub(crate) fn reset(&mut self, config: &SlamConfig) -> Result<()> {
+        *self.octree.write() = empty_octree(&config.map)?;
+        if self.grid.is_some() {
+            self.grid = Some(GridPyramid::new(&config.grid)?);
+        }
+        Ok(())
+    }
+
+    /// Writes the octree to `path`: `.bt` as OctoMap's `writeBinary` (maximum likelihood,
+    /// pruned; done on a copy, the live map keeps its log-odds), `.ot` verbatim.
+    pub(crate) fn save(&self, path: &Path) -> Result<()> {
+        let bytes = match map_format(path)? {
+            MapFormat::Bt => {
+                let mut copy = self.octree.read().clone();
+                copy.write_bt()
+            }
+            MapFormat::Ot => self.octree.read().write_ot(),
+        };
+        std::fs::write(path, bytes)?;
+        Ok(())
+    }
+
+    /// Replaces the octree by the file's (same resolution required; the configured sensor model
+    /// is applied, files do not store it: `.bt` leaves take its clamping values, as OctoMap's
+    /// `readBinary` does). The 2D grid is not touched.
+    pub(crate) fn load(&mut self, path: &Path) -> Result<()> {
+        let format = map_format(path)?;
+        let data = std::fs::read(path)?;
+        let mut tree = empty_octree(&self.config)?;
+        match format {
+            // readBinary into a tree with our sensor model: leaves take our clamping values.
+            MapFormat::Bt => tree.read_bt_into(&data)?,
+            MapFormat::Ot => {
+                tree = OcTree::from_ot(&data)?;
+                apply_sensor_model(&mut tree, &self.config)?;
+            }
+        }
+        if tree.resolution() != self.config.map_resolution {
+            return Err(Error::invalid(format!(
+                "map file {} has resolution {} m, the configuration {} m",
+                path.display(),
+                tree.resolution(),
+                self.config.map_resolution
+            )));
+        }
+        *self.octree.write() = tree;
+        Ok(())
+    }
+}
+
+/// One scan into the octree with insertPointCloud semantics from the laser origin: endpoints
+/// (beyond `max_range` they only clear), and the no-return beams' clearing rays, which are
+/// placed at twice the clearing distance and cut there by `max_range`, so they never hit. Both
+/// key sets are merged first: each cell is updated once per scan and occupied wins.
+fn insert_octree(
+    tree: &mut OcTree,
+    beams: &StabilizedBeams,
+    pose: &PlanarPose,
+    z: f64,
+    config: &MapConfig,
+) {
+    let to_map = |points: &[Vec3]| -> Vec<Point3f> {
+        points
+            .iter()
+            .map(|d| to_f32(pose.transform(d, z)))
+            .collect()
+    };
+    let origin = to_f32(pose.transform(&beams.laser_origin(), z));
+    let hits = to_map(&beams.points);
+    let opts = InsertOptions {
+        max_range: config.max_range.unwrap_or(-1.0),
+        lazy: false,
+        discretize: config.discretize,
+    };
+    let clear_distance = config
+        .no_return_clear_distance
+        .filter(|_| !beams.no_return_directions.is_empty());
+    let Some(distance) = clear_distance else {
+        tree.insert_point_cloud(&hits, origin, &opts);
+        return;
+    };
+    let mut update = tree.compute_update(&hits, origin, &opts);
+    let clear_opts = InsertOptions {
+        max_range: distance,
+        ..InsertOptions::default()
+    };
+    let beyond = to_map(&beams.clear_points(2.0 * distance));
+    update
+        .free
+        .extend(tree.compute_update(&beyond, origin, &clear_opts).free);
+    tree.apply_update(&update, false);
+}
+
+enum MapFormat {
+    Bt,
+    Ot,
+}
+
+fn map_format(path: &Path) -> Result<MapFormat> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    match ext.as_deref() {
+        Some("bt") => Ok(MapFormat::Bt),
+        Some("ot") => Ok(MapFormat::Ot),
+        _ => Err(Error::invalid(format!(
+            "map file {}: the extension must be .bt or .ot",
+            path.display()
+        ))),
+    }
+}

@@ -1,0 +1,267 @@
+//! The pipeline: one scan in, one 6-DoF pose out (the OctoSLAM paper, spec `slam.md` §2–5).
+//!
+//! Entry points: [`Slam::new`], [`Slam::process`] → [`Estimate`] (with [`Diagnostics`]),
+//! [`Slam::map_handle`] ([`MapHandle`], for a publisher thread), [`Slam::save_map`] /
+//! [`Slam::load_map`], [`Slam::reset`], [`Slam::set_initial_pose`], [`Slam::pose`].
+//!
+//! ```
+//! use octoslam::config::SlamConfig;
+//! use octoslam::scan::{Altitude, AltitudeKind, Attitude, LaserScan};
+//! use octoslam::slam::Slam;
+//!
+//! let mut slam = Slam::new(SlamConfig::default())?;
+//! let scan = LaserScan {
+//!     stamp: 0.1,
+//!     angle_min: -1.0,
+//!     angle_increment: 0.01,
+//!     range_min: 0.1,
+//!     range_max: 10.0,
+//!     ranges: vec![2.0; 200],
+//!     ..Default::default()
+//! };
+//! let altitude = Altitude { stamp: 0.1, value: 1.2, kind: AltitudeKind::DownwardRange };
+//! let estimate = slam.process(&scan, &Attitude::default(), &altitude, None)?;
+//! assert!(estimate.diagnostics.mapped);
+//! let bytes = slam.map_handle().bytes_bt(); // what a publisher thread sends
+//! # let _ = bytes;
+//! # Ok::<(), octoslam::Error>(())
+//! ```
+
+mod estimate;
+mod maps;
+mod projection;
+mod sensors;
+
+pub use estimate::{Diagnostics, Estimate, StageTimes};
+pub use maps::MapHandle;
+pub use projection::StabilizedBeams;
+
+use crate::config::{MappingPolicy, SlamConfig};
+use crate::grid2d::GridPyramid;
+use crate::matching::{MatchResult, StabilizedScan};
+use crate::math::{wrap_angle, Iso3};
+use crate::scan::{filter_scan, Altitude, Attitude, LaserScan, MotionPrior, PlanarPose};
+use crate::{Error, Result};
+use maps::Maps;
+use std::path::Path;
+use std::time::Instant;
+
+/// The tracked state between scans.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Track {
+    pose: PlanarPose,
+    stamp: Option<f64>,
+    last_mapped: Option<PlanarPose>,
+    scans_mapped: usize,
+}
+
+/// OctoSLAM: registers each scan against the map (3D octree, or the 2D baseline grid) and
+/// inserts it (constant or threshold mapping).
+#[derive(Debug)]
+pub struct Slam {
+    config: SlamConfig,
+    base_from_laser: Iso3,
+    maps: Maps,
+    track: Track,
+}
+
+impl Slam {
+    /// A pipeline with empty maps at the configured initial pose.
+    ///
+    /// # Errors
+    /// [`Error::Config`] if `config` does not validate.
+    pub fn new(config: SlamConfig) -> Result<Self> {
+        config.validate()?;
+        Ok(Self {
+            base_from_laser: config.base_from_laser(),
+            maps: Maps::new(&config)?,
+            track: Track {
+                pose: config.initial_pose,
+                ..Track::default()
+            },
+            config,
+        })
+    }
+
+    /// One step of the paper's loop: predict, filter, project with roll, pitch and z, register,
+    /// map. `prior` (odometry increment or yaw rate) moves the start of the match.
+    ///
+    /// # Errors
+    /// [`Error::Rejected`] for a stamp going backwards, a non-finite attitude, altitude or prior,
+    /// a bad scan header, or a scan without usable beams; the grid's errors when a mapped scan
+    /// leaves its maximum size. On every error the pose and the maps are unchanged.
+    pub fn process(
+        &mut self,
+        scan: &LaserScan,
+        attitude: &Attitude,
+        altitude: &Altitude,
+        prior: Option<MotionPrior>,
+    ) -> Result<Estimate> {
+        // Nothing is changed before the commit at the end, so an error leaves all as it was.
+        sensors::check_inputs(
+            scan.stamp,
+            self.track.stamp,
+            attitude,
+            altitude,
+            prior.as_ref(),
+        )?;
+        let started = Instant::now();
+        // Scan endpoints dᵢ = (rᵢ cos αᵢ, rᵢ sin αᵢ, 0) in the laser frame.
+        let beams = filter_scan(scan, &self.config.filter)?;
+        // Roll φ and pitch θ from the IMU, z from the altitude sensor: d'ᵢ = Ry(θ)·Rx(φ)·dᵢ,
+        // so that T ⊗ dᵢ = (x + cos ψ·dxᵢ − sin ψ·dyᵢ, y + sin ψ·dxᵢ + cos ψ·dyᵢ, z + dzᵢ).
+        let z = sensors::base_height(altitude, attitude, self.config.frames.altitude_offset)?;
+        let stabilized =
+            StabilizedBeams::new(&beams, attitude, &self.base_from_laser, &self.config.filter);
+        let points = stabilized.matched_points(self.config.map.mode);
+        if points.is_empty() {
+            return Err(Error::Rejected(format!(
+                "scan at {} s has no usable beams",
+                scan.stamp
+            )));
+        }
+        let filter_time = started.elapsed();
+        // Start from T_{t−1} (plus the prior): the match estimates ΔT = T_t − T_{t−1}.
+        let dt = self.track.stamp.map_or(0.0, |last| scan.stamp - last);
+        let predicted = sensors::predict(&self.track.pose, prior.as_ref(), dt);
+        // ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)], H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ[∇M ∂(T⊗dᵢ)/∂T],
+        // ∇M bilinearly interpolated on the map, coarse to fine.
+        let matching_started = Instant::now();
+        let matched = self.maps.register(
+            &StabilizedScan {
+                points_in_stabilized: points,
+                z,
+            },
+            &predicted,
+            &self.config,
+        )?;
+        let matching_time = matching_started.elapsed();
+        // Constant mapping inserts every scan; threshold mapping only after enough motion.
+        let mapping_started = Instant::now();
+        let mapped = self.wants_map(&matched.pose);
+        if mapped {
+            self.maps
+                .insert(&stabilized, &matched.pose, z, &self.config)?;
+        }
+        let times = StageTimes {
+            filter: filter_time,
+            matching: matching_time,
+            mapping: mapping_started.elapsed(),
+        };
+        self.commit(scan.stamp, &matched, mapped);
+        let diagnostics = Diagnostics {
+            points_matched: points.len(),
+            points_used: matched.points_used,
+            skipped: beams.skipped,
+            outside_z_band: stabilized.points.len() - stabilized.flat_points.len(),
+            iterations_per_level: matched.iterations_per_level,
+            final_residual: matched.final_residual,
+            eigenvalues: matched.eigenvalues,
+            mapped,
+            times,
+        };
+        Ok(Estimate {
+            stamp: scan.stamp,
+            map_from_base: matched.pose.map_from_base(z, attitude),
+            pose: matched.pose,
+            covariance: matched.covariance,
+            diagnostics,
+        })
+    }
+
+    /// Constant: always. Threshold: on the first scan, then after moving more than
+    /// `map_update_distance_thresh` or turning more than `map_update_angle_thresh`.
+    fn wants_map(&self, pose: &PlanarPose) -> bool {
+        let map = &self.config.map;
+        match (map.mapping, self.track.last_mapped) {
+            (MappingPolicy::Constant, _) | (_, None) => true,
+            (MappingPolicy::Threshold, Some(last)) => {
+                let moved = (pose.x - last.x).hypot(pose.y - last.y);
+                let turned = wrap_angle(pose.yaw - last.yaw).abs();
+                moved > map.map_update_distance_thresh || turned > map.map_update_angle_thresh
+            }
+        }
+    }
+
+    fn commit(&mut self, stamp: f64, matched: &MatchResult, mapped: bool) {
+        self.track.pose = matched.pose;
+        self.track.stamp = Some(stamp);
+        if mapped {
+            self.track.last_mapped = Some(matched.pose);
+            self.track.scans_mapped += 1;
+        }
+    }
+
+    /// The current T = (x, y, ψ) (m, m, rad): the last registered pose, or the initial one.
+    pub fn pose(&self) -> PlanarPose {
+        self.track.pose
+    }
+
+    /// Sets T for the next match; the maps and the mapping policy's reference stay.
+    pub fn set_initial_pose(&mut self, pose: PlanarPose) -> Result<()> {
+        if ![pose.x, pose.y, pose.yaw].iter().all(|v| v.is_finite()) {
+            return Err(Error::invalid(format!("initial pose {pose:?}")));
+        }
+        self.track.pose = pose;
+        Ok(())
+    }
+
+    /// Empties the maps and returns to the configured initial pose, forgetting the last stamp.
+    ///
+    /// # Errors
+    /// Never for a validated configuration (map construction errors are passed on).
+    pub fn reset(&mut self) -> Result<()> {
+        self.maps.reset(&self.config)?;
+        self.track = Track {
+            pose: self.config.initial_pose,
+            ..Track::default()
+        };
+        Ok(())
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &SlamConfig {
+        &self.config
+    }
+
+    /// Scans inserted into the map so far.
+    pub fn scans_mapped(&self) -> usize {
+        self.track.scans_mapped
+    }
+
+    /// A handle on the octree for other threads (see [`MapHandle`] for the locking rules).
+    pub fn map_handle(&self) -> MapHandle {
+        self.maps.handle().clone()
+    }
+
+    /// The octree as `.bt` bytes, as it is (OctoMap `writeBinaryConst`).
+    pub fn map_bytes_bt(&self) -> Vec<u8> {
+        self.maps.handle().bytes_bt()
+    }
+
+    /// The 2D grid pyramid (mode "2d" only).
+    pub fn grid(&self) -> Option<&GridPyramid> {
+        self.maps.grid()
+    }
+
+    /// Writes the octree to a `.bt` (OctoMap `writeBinary`, on a copy) or `.ot` file.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] for another extension, [`Error::Io`] if writing fails.
+    pub fn save_map(&self, path: impl AsRef<Path>) -> Result<()> {
+        self.maps.save(path.as_ref())
+    }
+
+    /// Replaces the octree by a `.bt` / `.ot` file of the configured resolution (the pose and
+    /// the 2D grid stay as they are).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] for another extension or resolution, [`Error::Io`],
+    /// [`Error::Format`] for a malformed file; the map is unchanged then.
+    pub fn load_map(&mut self, path: impl AsRef<Path>) -> Result<()> {
+        self.maps.load(path.as_ref())
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,228 @@
+//! The pipeline's contract on a tiny scene (a round room seen from its centre): rejected inputs
+//! change nothing, priors move the start, mapping policies, map files, the shared handle.
+
+use super::*;
+use crate::config::MapMode;
+use crate::scan::AltitudeKind;
+
+fn scan(stamp: f64) -> LaserScan {
+    LaserScan {
+        stamp,
+        angle_min: -2.0,
+        angle_increment: 0.01,
+        range_min: 0.1,
+        range_max: 10.0,
+        ranges: vec![3.0; 400],
+        ..Default::default()
+    }
+}
+
+fn altitude(value: f64) -> Altitude {
+    Altitude {
+        stamp: 0.0,
+        value,
+        kind: AltitudeKind::DownwardRange,
+    }
+}
+
+fn slam(mode: MapMode) -> Slam {
+    let mut config = SlamConfig::default();
+    config.map.mode = mode;
+    Slam::new(config).unwrap()
+}
+
+/// Everything a rejected input must leave alone.
+fn snapshot(s: &Slam) -> (PlanarPose, Vec<u8>, usize, Option<GridPyramid>) {
+    (
+        s.pose(),
+        s.map_bytes_bt(),
+        s.scans_mapped(),
+        s.grid().cloned(),
+    )
+}
+
+#[test]
+fn rejected_inputs_change_neither_pose_nor_map() {
+    for mode in [MapMode::ThreeD, MapMode::TwoD] {
+        let mut s = slam(mode);
+        let level = Attitude::default();
+        let prior = Some(MotionPrior::YawRate(0.3));
+        s.process(&scan(1.0), &level, &altitude(1.0), None).unwrap();
+        s.process(&scan(2.0), &level, &altitude(1.0), prior)
+            .unwrap();
+        let before = snapshot(&s);
+        let nan_roll = Attitude {
+            roll: f64::NAN,
+            ..level
+        };
+        let mut no_beams = scan(3.0);
+        no_beams.ranges.fill(f32::NAN);
+        let mut bad_header = scan(3.0);
+        bad_header.angle_increment = f64::INFINITY;
+        let bad_prior = Some(MotionPrior::OdometryIncrement {
+            dx: f64::NAN,
+            dy: 0.0,
+            dyaw: 0.0,
+        });
+        let results = [
+            s.process(&scan(1.5), &level, &altitude(1.0), None),
+            s.process(&scan(3.0), &nan_roll, &altitude(1.0), None),
+            s.process(&scan(3.0), &level, &altitude(f64::NAN), None),
+            s.process(&scan(3.0), &level, &altitude(-1.0), None),
+            s.process(&no_beams, &level, &altitude(1.0), None),
+            s.process(&bad_header, &level, &altitude(1.0), None),
+            s.process(&scan(3.0), &level, &altitude(1.0), bad_prior),
+        ];
+        for (i, r) in results.iter().enumerate() {
+            assert!(
+                matches!(r, Err(Error::Rejected(_))),
+                "{mode:?} case {i}: {r:?}"
+            );
+            assert!(
+                snapshot(&s) == before,
+                "{mode:?} case {i} changed the state"
+            );
+        }
+        let e = s.process(&scan(3.0), &level, &altitude(1.0), None).unwrap();
+        assert!(e.diagnostics.mapped && s.scans_mapped() == 3);
+    }
+}
+
+#[test]
+fn two_d_mode_rejects_a_scan_with_nothing_in_the_z_band() {
+    let mut s = slam(MapMode::TwoD);
+    let steep = Attitude {
+        pitch: 1.2, // beams ahead end 3·sin(1.2) = 2.8 m below or above the laser
+        ..Default::default()
+    };
+    let mut ahead = scan(1.0);
+    ahead.angle_min = -0.1;
+    ahead.ranges.truncate(20);
+    let r = s.process(&ahead, &steep, &altitude(1.0), None);
+    assert!(matches!(r, Err(Error::Rejected(_))), "{r:?}");
+    assert!(slam(MapMode::ThreeD)
+        .process(&ahead, &steep, &altitude(1.0), None)
+        .is_ok());
+}
+
+#[test]
+fn the_prior_moves_the_start_and_z_comes_from_the_altitude() {
+    let mut s = slam(MapMode::ThreeD);
+    s.set_initial_pose(PlanarPose::new(1.0, 2.0, 0.5)).unwrap();
+    assert!(s
+        .set_initial_pose(PlanarPose::new(f64::NAN, 0.0, 0.0))
+        .is_err());
+    let prior = Some(MotionPrior::OdometryIncrement {
+        dx: 0.2,
+        dy: 0.0,
+        dyaw: 0.1,
+    });
+    let tilted = Attitude {
+        roll: 0.1,
+        ..Default::default()
+    };
+    // The map is empty: the match cannot move the pose, so it returns the prediction.
+    let e = s
+        .process(&scan(1.0), &tilted, &altitude(2.0), prior)
+        .unwrap();
+    let expect = PlanarPose::new(1.0 + 0.2 * 0.5f64.cos(), 2.0 + 0.2 * 0.5f64.sin(), 0.6);
+    assert!((e.pose.x - expect.x).abs() < 1e-12 && (e.pose.y - expect.y).abs() < 1e-12);
+    assert!((e.pose.yaw - expect.yaw).abs() < 1e-12 && e.diagnostics.points_used == 0);
+    let z = e.map_from_base.translation.vector.z;
+    assert!((z - 2.0 * 0.1f64.cos()).abs() < 1e-12, "{z}");
+    assert!(e.covariance.iter().all(|v| v.is_finite()));
+    assert_eq!(e.diagnostics.points_matched, 400);
+    s.reset().unwrap();
+    assert_eq!((s.pose(), s.scans_mapped()), (PlanarPose::default(), 0));
+    assert!(s.map_handle().read().is_empty());
+}
+
+#[test]
+fn threshold_mapping_waits_for_motion() {
+    let mut counts = Vec::new();
+    for policy in [MappingPolicy::Constant, MappingPolicy::Threshold] {
+        let mut config = SlamConfig::default();
+        config.map.mapping = policy;
+        let mut s = Slam::new(config).unwrap();
+        for i in 0..4 {
+            let prior = (i == 3).then_some(MotionPrior::YawRate(10.0)); // 1 rad in 0.1 s
+            s.process(
+                &scan(0.1 * f64::from(i)),
+                &Attitude::default(),
+                &altitude(1.0),
+                prior,
+            )
+            .unwrap();
+        }
+        counts.push(s.scans_mapped());
+    }
+    // A round room has no yaw information: the turn of the prior stays and triggers mapping.
+    assert_eq!(counts, vec![4, 2]);
+}
+
+#[test]
+fn map_files_round_trip_and_bad_paths_are_errors() {
+    let mut s = slam(MapMode::ThreeD);
+    s.process(&scan(1.0), &Attitude::default(), &altitude(1.0), None)
+        .unwrap();
+    let dir = std::env::temp_dir().join(format!("octoslam-slam-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (bt, ot) = (dir.join("map.bt"), dir.join("map.OT"));
+    s.save_map(&bt).unwrap();
+    s.save_map(&ot).unwrap();
+    let live = s.map_handle().read().clone();
+    let mut other = slam(MapMode::ThreeD);
+    other.load_map(&ot).unwrap();
+    assert!(*other.map_handle().read() == live);
+    other.load_map(&bt).unwrap();
+    let mut ml = live.clone();
+    ml.to_max_likelihood();
+    ml.prune();
+    assert!(*other.map_handle().read() == ml);
+    assert!(matches!(
+        s.save_map(dir.join("map.txt")),
+        Err(Error::InvalidArgument(_))
+    ));
+    assert!(matches!(
+        other.load_map(dir.join("none.bt")),
+        Err(Error::Io(_))
+    ));
+    let mut coarse = SlamConfig::default();
+    coarse.map.map_resolution = 0.1;
+    coarse.grid.map_resolution = 0.1;
+    let mut coarse = Slam::new(coarse).unwrap();
+    assert!(matches!(
+        coarse.load_map(&bt),
+        Err(Error::InvalidArgument(_))
+    ));
+    assert!(coarse.map_handle().read().is_empty());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_publisher_thread_reads_while_the_pipeline_maps() {
+    let mut s = slam(MapMode::ThreeD);
+    let handle = s.map_handle();
+    let done = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let stop = done.clone();
+    let publisher = std::thread::spawn(move || {
+        let mut largest = 0;
+        while !stop.load(std::sync::atomic::Ordering::Relaxed) {
+            largest = largest.max(handle.bytes_bt().len());
+        }
+        largest.max(handle.bytes_bt().len())
+    });
+    for i in 0..5 {
+        let stamp = f64::from(i);
+        s.process(
+            &scan(stamp),
+            &Attitude::default(),
+            &altitude(1.0 + 0.1 * stamp),
+            None,
+        )
+        .unwrap();
+    }
+    done.store(true, std::sync::atomic::Ordering::Relaxed);
+    let largest = publisher.join().unwrap();
+    assert_eq!(largest, s.map_bytes_bt().len());
+}
