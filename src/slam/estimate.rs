@@ -3,9 +3,11 @@
 //!
 //! Entry points: [`Estimate`], [`Diagnostics`], [`StageTimes`].
 
+use super::projection::PreparedScan;
+use crate::matching::MatchResult;
 use crate::math::{Iso3, Mat3, Vec3};
 use crate::scan::{PlanarPose, SkipCounts};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 /// The pose of the base at one scan.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,7 +34,7 @@ pub struct Diagnostics {
     pub points_used: usize,
     /// Beams that did not become endpoints, by reason.
     pub skipped: SkipCounts,
-    /// Mode "2d": endpoints dropped by the down-projection's z band.
+    /// Endpoints outside the 2D down-projection's z band (dropped in mode "2d" only).
     pub outside_z_band: usize,
     /// Gauss–Newton steps per level (index 0 = finest).
     pub iterations_per_level: Vec<usize>,
@@ -55,4 +57,38 @@ pub struct StageTimes {
     pub matching: Duration,
     /// Map insertion (zero when not mapped).
     pub mapping: Duration,
+}
+
+impl Diagnostics {
+    /// The figures of one step.
+    pub fn new(scan: &PreparedScan, matched: MatchResult, mapped: bool, times: StageTimes) -> Self {
+        let beams = &scan.beams;
+        Self {
+            points_matched: scan.matched().points_in_stabilized.len(),
+            points_used: matched.points_used,
+            skipped: scan.skipped,
+            outside_z_band: beams.points.len() - beams.flat_points.len(),
+            iterations_per_level: matched.iterations_per_level,
+            final_residual: matched.final_residual,
+            eigenvalues: matched.eigenvalues,
+            mapped,
+            times,
+        }
+    }
+}
+
+/// Wall-clock laps between pipeline stages.
+pub(crate) struct Stopwatch(Instant);
+
+impl Stopwatch {
+    pub(crate) fn start() -> Self {
+        Self(Instant::now())
+    }
+    /// Time since the start or the previous lap.
+    pub(crate) fn lap(&mut self) -> Duration {
+        let now = Instant::now();
+        let lap = now - self.0;
+        self.0 = now;
+        lap
+    }
 }

@@ -34,17 +34,17 @@ mod sensors;
 
 pub use estimate::{Diagnostics, Estimate, StageTimes};
 pub use maps::MapHandle;
-pub use projection::StabilizedBeams;
+pub use projection::{PreparedScan, StabilizedBeams};
 
 use crate::config::{MappingPolicy, SlamConfig};
 use crate::grid2d::GridPyramid;
-use crate::matching::{MatchResult, StabilizedScan};
+use crate::matching::MatchResult;
 use crate::math::{wrap_angle, Iso3};
 use crate::scan::{filter_scan, Altitude, Attitude, LaserScan, MotionPrior, PlanarPose};
 use crate::{Error, Result};
+use estimate::Stopwatch;
 use maps::Maps;
 use std::path::Path;
-use std::time::Instant;
 
 /// The tracked state between scans.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -97,76 +97,71 @@ impl Slam {
         altitude: &Altitude,
         prior: Option<MotionPrior>,
     ) -> Result<Estimate> {
-        // Nothing is changed before the commit at the end, so an error leaves all as it was.
-        sensors::check_inputs(
-            scan.stamp,
-            self.track.stamp,
-            attitude,
-            altitude,
-            prior.as_ref(),
-        )?;
-        let started = Instant::now();
-        // Scan endpoints dᵢ = (rᵢ cos αᵢ, rᵢ sin αᵢ, 0) in the laser frame.
+        // Nothing changes before `commit`: on an error the pose and the maps stay as they were.
+        let last_stamp = self.track.stamp;
+        sensors::check_inputs(scan.stamp, last_stamp, attitude, altitude, prior.as_ref())?;
+        let mut clock = Stopwatch::start();
+        // Endpoints dᵢ = (rᵢ cos αᵢ, rᵢ sin αᵢ, 0), turned by roll φ and pitch θ from the IMU,
+        // d'ᵢ = Ry(θ)·Rx(φ)·dᵢ, at height z from the altitude sensor, so that T ⊗ dᵢ =
+        // (x + cos ψ·dxᵢ − sin ψ·dyᵢ, y + sin ψ·dxᵢ + cos ψ·dyᵢ, z + dzᵢ) (spec §2).
+        let prepared = self.prepare(scan, attitude, altitude)?;
+        let filter = clock.lap();
+        // Start from T_{t−1}, moved by the prior: the match estimates ΔT = T_t − T_{t−1}.
+        let dt = last_stamp.map_or(0.0, |last| scan.stamp - last);
+        let predicted = sensors::predict(&self.track.pose, prior.as_ref(), dt);
+        // Gauss–Newton, coarse to fine: ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)],
+        // H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [∇M ∂(T⊗dᵢ)/∂T], ∇M interpolated bilinearly (spec §3).
+        let matched = self
+            .maps
+            .register(&prepared.matched(), &predicted, &self.config)?;
+        let matching = clock.lap();
+        // Constant mapping inserts every scan, threshold mapping only after enough motion (§4).
+        let mapped = self.wants_map(&matched.pose);
+        if mapped {
+            let (beams, z) = (&prepared.beams, prepared.z);
+            self.maps.insert(beams, &matched.pose, z, &self.config)?;
+        }
+        let times = StageTimes {
+            filter,
+            matching,
+            mapping: clock.lap(),
+        };
+        self.commit(scan.stamp, &matched, mapped);
+        Ok(Estimate {
+            stamp: scan.stamp,
+            map_from_base: matched.pose.map_from_base(prepared.z, attitude),
+            pose: matched.pose,
+            covariance: matched.covariance,
+            diagnostics: Diagnostics::new(&prepared, matched, mapped, times),
+        })
+    }
+
+    /// Filters the beams and projects them with roll, pitch and z.
+    ///
+    /// # Errors
+    /// [`Error::Rejected`] for a bad scan header or altitude, or no endpoint to match.
+    fn prepare(
+        &self,
+        scan: &LaserScan,
+        attitude: &Attitude,
+        altitude: &Altitude,
+    ) -> Result<PreparedScan> {
         let beams = filter_scan(scan, &self.config.filter)?;
-        // Roll φ and pitch θ from the IMU, z from the altitude sensor: d'ᵢ = Ry(θ)·Rx(φ)·dᵢ,
-        // so that T ⊗ dᵢ = (x + cos ψ·dxᵢ − sin ψ·dyᵢ, y + sin ψ·dxᵢ + cos ψ·dyᵢ, z + dzᵢ).
         let z = sensors::base_height(altitude, attitude, self.config.frames.altitude_offset)?;
-        let stabilized =
-            StabilizedBeams::new(&beams, attitude, &self.base_from_laser, &self.config.filter);
-        let points = stabilized.matched_points(self.config.map.mode);
-        if points.is_empty() {
+        let filter = &self.config.filter;
+        let prepared = PreparedScan {
+            beams: StabilizedBeams::new(&beams, attitude, &self.base_from_laser, filter),
+            z,
+            skipped: beams.skipped,
+            mode: self.config.map.mode,
+        };
+        if prepared.matched().points_in_stabilized.is_empty() {
             return Err(Error::Rejected(format!(
                 "scan at {} s has no usable beams",
                 scan.stamp
             )));
         }
-        let filter_time = started.elapsed();
-        // Start from T_{t−1} (plus the prior): the match estimates ΔT = T_t − T_{t−1}.
-        let dt = self.track.stamp.map_or(0.0, |last| scan.stamp - last);
-        let predicted = sensors::predict(&self.track.pose, prior.as_ref(), dt);
-        // ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)], H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ[∇M ∂(T⊗dᵢ)/∂T],
-        // ∇M bilinearly interpolated on the map, coarse to fine.
-        let matching_started = Instant::now();
-        let matched = self.maps.register(
-            &StabilizedScan {
-                points_in_stabilized: points,
-                z,
-            },
-            &predicted,
-            &self.config,
-        )?;
-        let matching_time = matching_started.elapsed();
-        // Constant mapping inserts every scan; threshold mapping only after enough motion.
-        let mapping_started = Instant::now();
-        let mapped = self.wants_map(&matched.pose);
-        if mapped {
-            self.maps
-                .insert(&stabilized, &matched.pose, z, &self.config)?;
-        }
-        let times = StageTimes {
-            filter: filter_time,
-            matching: matching_time,
-            mapping: mapping_started.elapsed(),
-        };
-        self.commit(scan.stamp, &matched, mapped);
-        let diagnostics = Diagnostics {
-            points_matched: points.len(),
-            points_used: matched.points_used,
-            skipped: beams.skipped,
-            outside_z_band: stabilized.points.len() - stabilized.flat_points.len(),
-            iterations_per_level: matched.iterations_per_level,
-            final_residual: matched.final_residual,
-            eigenvalues: matched.eigenvalues,
-            mapped,
-            times,
-        };
-        Ok(Estimate {
-            stamp: scan.stamp,
-            map_from_base: matched.pose.map_from_base(z, attitude),
-            pose: matched.pose,
-            covariance: matched.covariance,
-            diagnostics,
-        })
+        Ok(prepared)
     }
 
     /// Constant: always. Threshold: on the first scan, then after moving more than

@@ -2,12 +2,36 @@
 //! `d'ᵢ = Ry(θ)·Rx(φ)·base_from_laser·dᵢ`, the 2D baseline's down-projection (§5) and the
 //! clearing rays of beams without a return (§4).
 //!
-//! Entry point: [`StabilizedBeams`].
+//! Entry points: [`StabilizedBeams`], [`PreparedScan`] (the beams with z, ready to match).
 
 use crate::config::MapMode;
+use crate::matching::StabilizedScan;
 use crate::math::{Iso3, Vec3};
 use crate::scan::{down_project, points_in_stabilized, stabilized_from_laser};
-use crate::scan::{Attitude, FilterConfig, FilteredScan};
+use crate::scan::{Attitude, FilterConfig, FilteredScan, SkipCounts};
+
+/// One scan ready for matching and mapping.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PreparedScan {
+    /// The beams in the stabilized frame.
+    pub beams: StabilizedBeams,
+    /// Height of the base origin in the map frame (m).
+    pub z: f64,
+    /// Beams the filter dropped, by reason.
+    pub skipped: SkipCounts,
+    /// Which map the scan is registered against.
+    pub mode: MapMode,
+}
+
+impl PreparedScan {
+    /// The matcher's input: the mode's endpoints at height `z`.
+    pub fn matched(&self) -> StabilizedScan<'_> {
+        StabilizedScan {
+            points_in_stabilized: self.beams.matched_points(self.mode),
+            z: self.z,
+        }
+    }
+}
 
 /// The beams of one scan in the stabilized frame (m).
 #[derive(Debug, Clone, PartialEq)]

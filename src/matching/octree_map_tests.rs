@@ -1,0 +1,222 @@
+//! Tests of [`super::OctreeMap`]: levels, the spec formula, bad input, the unknown-space
+//! widening, and a measurement of the basin of attraction it buys.
+
+mod sampling {
+    use super::super::*;
+    use crate::matching::bilinear_sample;
+    use crate::math::Vec2;
+    use crate::octree::Point3f;
+
+    const RES: f64 = 0.1;
+
+    /// A tree with the given leaves set to the given log-odds (non-lazy, so inner nodes hold maxima).
+    fn tree_with(leaves: &[(Point3f, f32)]) -> OcTree {
+        let mut tree = OcTree::new(RES).unwrap();
+        for &(p, l) in leaves {
+            let key = tree.key_space().point_to_key_checked(p).unwrap();
+            tree.set_node_value(key, l, false).unwrap();
+        }
+        tree
+    }
+
+    #[test]
+    fn levels_are_depths_and_inner_nodes_are_the_max() {
+        // Two leaves in the same depth-15 node [0, 0.2)³: free (−1) and occupied (+2).
+        let tree = tree_with(&[([0.05, 0.05, 0.05], -1.0), ([0.15, 0.05, 0.05], 2.0)]);
+        let map = OctreeMap::new(&tree, 3).unwrap();
+        let at = |x: f64, level: usize| map.sample(&Vec3::new(x, 0.05, 0.05), level).unwrap();
+        // At a leaf centre the bilinear weights are (1, 0): the leaf itself.
+        assert!((at(0.05, 0).value - probability(-1.0)).abs() < 1e-12);
+        assert!((at(0.15, 0).value - probability(2.0)).abs() < 1e-12);
+        assert_eq!(at(0.05, 0).spacing, RES);
+        // Level 1 (depth 15, 0.2 m cells): the cell centred at 0.1 holds max(−1, 2).
+        let coarse = map.sample(&Vec3::new(0.1, 0.1, 0.05), 1).unwrap();
+        assert!(
+            (coarse.value - probability(2.0)).abs() < 1e-12,
+            "{coarse:?}"
+        );
+        assert_eq!(coarse.spacing, 2.0 * RES);
+        // Unknown space: 0.5, flat.
+        let far = map.sample(&Vec3::new(5.0, 5.0, 0.05), 0).unwrap();
+        assert_eq!((far.value, far.gradient), (0.5, Vec2::zeros()));
+        assert!(map.sample(&Vec3::new(0.05, 0.05, 0.05), 3).is_none());
+    }
+
+    #[test]
+    fn samples_equal_the_spec_formula_on_the_slice_through_the_endpoint() {
+        let tree = tree_with(&[
+            ([0.05, 0.05, 1.05], 1.5),
+            ([0.15, 0.05, 1.05], -0.5),
+            ([0.05, 0.15, 1.05], 0.75),
+            ([0.15, 0.15, 1.15], 3.0), // one slice higher: unknown at z = 1.05
+        ]);
+        let map = OctreeMap::new(&tree, 1).unwrap();
+        let (x, y, z) = (0.12, 0.08, 1.07);
+        let got = map.sample(&Vec3::new(x, y, z), 0).unwrap();
+        let cell = |ix: i64, iy: i64| match (ix, iy) {
+            (0, 0) => probability(1.5),
+            (1, 0) => probability(-0.5),
+            (0, 1) => probability(0.75),
+            _ => 0.5,
+        };
+        let want = bilinear_sample(x, y, RES, cell).unwrap();
+        assert!((got.value - want.value).abs() < 1e-12);
+        assert!((got.gradient - want.gradient).norm() < 1e-12);
+        // The slice above sees only the (1, 1) cell.
+        let above = map.sample(&Vec3::new(0.15, 0.15, 1.12), 0).unwrap();
+        assert!((above.value - probability(3.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rejects_what_it_cannot_sample() {
+        let tree = tree_with(&[([0.0, 0.0, 0.0], 1.0)]);
+        assert!(OctreeMap::new(&tree, 0).is_err());
+        assert!(OctreeMap::new(&tree, 17).is_err());
+        for widen in [false, true] {
+            let map = OctreeMap::new(&tree, 16).unwrap();
+            let map = if widen { map.with_widening(99) } else { map };
+            assert!(map.sample(&Vec3::new(f64::NAN, 0.0, 0.0), 0).is_none());
+            assert!(map.sample(&Vec3::new(0.0, 0.0, 1e5), 0).is_none());
+            assert!(map.sample(&Vec3::new(3276.7, 0.0, 0.0), 15).is_some());
+            assert_eq!(map.cell_probability(0, 0, 99, 0.0), 0.5);
+            assert!(map.cell_spacing(16).is_nan());
+        }
+    }
+
+    #[test]
+    fn unknown_space_widens_to_the_deepest_existing_node() {
+        // One occupied leaf at the origin: the tree's only path. An endpoint 0.35 m away in
+        // unknown space shares the depth-13 node [0, 0.8)³ with it.
+        let tree = tree_with(&[([0.05, 0.05, 0.05], 2.0)]);
+        let p = Vec3::new(0.45, 0.05, 0.05);
+        let key = tree
+            .key_space()
+            .point_to_key_checked([0.45, 0.05, 0.05])
+            .unwrap();
+        let plain = OctreeMap::new(&tree, 3).unwrap();
+        let wide = OctreeMap::new(&tree, 3).unwrap().with_widening(15);
+        assert_eq!(wide.deepest_existing_depth(key), Some(13));
+        let origin_key = tree
+            .key_space()
+            .point_to_key_checked([0.05, 0.05, 0.05])
+            .unwrap();
+        assert_eq!(wide.deepest_existing_depth(origin_key), Some(16));
+        assert_eq!(
+            OctreeMap::new(&OcTree::new(RES).unwrap(), 1)
+                .unwrap()
+                .deepest_existing_depth(key),
+            None
+        );
+        let unseen = plain.sample(&p, 0).unwrap();
+        assert_eq!(
+            (unseen.value, unseen.gradient, unseen.spacing),
+            (0.5, Vec2::zeros(), RES)
+        );
+        let seen = wide.sample(&p, 0).unwrap();
+        assert!((seen.spacing - 0.8).abs() < 1e-12, "{seen:?}");
+        assert!(
+            seen.gradient.x < 0.0,
+            "M rises towards the occupied node: {seen:?}"
+        );
+        // Known leaves keep their level's spacing.
+        assert_eq!(
+            wide.sample(&Vec3::new(0.05, 0.05, 0.05), 1)
+                .unwrap()
+                .spacing,
+            2.0 * RES
+        );
+    }
+}
+
+mod basin {
+    //! What the unknown-space widening buys: convergence from far starts in an extruded room.
+    use super::super::*;
+    use crate::matching::test_world::World;
+    use crate::matching::{match_scan, MatcherConfig, PlanarPose, StabilizedScan};
+    use crate::octree::{InsertOptions, Point3f};
+
+    fn room_tree(world: &World, poses: &[PlanarPose]) -> OcTree {
+        let mut tree = OcTree::new(0.05).unwrap();
+        for pose in poses {
+            for z in [0.8, 0.9, 1.0, 1.1, 1.2] {
+                let cloud: Vec<Point3f> = world
+                    .scan(pose, 10.0)
+                    .iter()
+                    .map(|d| pose.transform(d, z))
+                    .map(|p| [p.x as f32, p.y as f32, p.z as f32])
+                    .collect();
+                let origin = [pose.x as f32, pose.y as f32, z as f32];
+                tree.insert_point_cloud(&cloud, origin, &InsertOptions::default());
+            }
+        }
+        tree
+    }
+
+    const STARTS: u32 = 8;
+
+    /// Damped GN: hector's undamped steps 2-cycle by centimetres on the octree (module docs).
+    fn config() -> MatcherConfig {
+        MatcherConfig {
+            backtracking: true,
+            fine_iterations: 10,
+            coarse_iterations: 6,
+            ..Default::default()
+        }
+    }
+
+    /// Successful matches (< 2 cm, < 0.01 rad) out of starts on rings of growing radius.
+    fn successes(tree: &OcTree, world: &World, widen: bool, radius: f64) -> usize {
+        let map = OctreeMap::new(tree, 3).unwrap();
+        let map = if widen {
+            map.with_widening(MAX_LATTICE_LEVEL)
+        } else {
+            map
+        };
+        let truth = PlanarPose::new(1.8, 1.2, 0.5);
+        let points = world.scan(&truth, 10.0);
+        let scan = StabilizedScan {
+            points_in_stabilized: &points,
+            z: 1.0,
+        };
+        (0..STARTS)
+            .filter(|i| {
+                let a = f64::from(*i) * std::f64::consts::TAU / f64::from(STARTS);
+                let dyaw = if i % 2 == 0 { 0.15 } else { -0.15 };
+                let start = PlanarPose::new(
+                    truth.x + radius * a.cos(),
+                    truth.y + radius * a.sin(),
+                    truth.yaw + dyaw,
+                );
+                let r = match_scan(&map, &scan, &start, &config()).unwrap();
+                let err = (r.pose.x - truth.x).hypot(r.pose.y - truth.y);
+                err < 0.025 && (r.pose.yaw - truth.yaw).abs() < 0.005
+            })
+            .count()
+    }
+
+    #[test]
+    fn widening_widens_the_basin_of_attraction() {
+        let world = World::l_room(crate::math::Vec2::new(-1.013, -1.021));
+        let poses = [
+            PlanarPose::new(1.0, 1.0, 0.3),
+            PlanarPose::new(4.0, 0.8, 2.0),
+            PlanarPose::new(1.2, 4.0, -1.2),
+        ];
+        let tree = room_tree(&world, &poses);
+        let mut table = String::new();
+        let (mut plain_total, mut wide_total) = (0, 0);
+        for radius in [0.3, 0.6, 0.8] {
+            let (plain, wide) = (
+                successes(&tree, &world, false, radius),
+                successes(&tree, &world, true, radius),
+            );
+            table += &format!("start offset {radius:.1} m, yaw ±0.15: plain {plain}/{STARTS}, widened {wide}/{STARTS}\n");
+            if radius <= 0.3 {
+                assert_eq!((plain, wide), (STARTS as usize, STARTS as usize), "{table}");
+            }
+            (plain_total, wide_total) = (plain_total + plain, wide_total + wide);
+        }
+        println!("{table}");
+        assert!(wide_total > plain_total, "{table}");
+    }
+}
