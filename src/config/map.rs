@@ -21,8 +21,10 @@ pub enum MapMode {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum MappingPolicy {
-    /// Every scan (needed to build a 3D map from a 2D scanner).
+    /// Constant in mode "3d" (OctoSLAM), threshold in mode "2d" (Hector's default; spec §5).
     #[default]
+    Auto,
+    /// Every scan (needed to build a 3D map from a 2D scanner).
     Constant,
     /// Only after moving more than `map_update_distance_thresh` or turning more than
     /// `map_update_angle_thresh` since the last insertion (hector_mapping's behaviour).
@@ -35,7 +37,7 @@ pub enum MappingPolicy {
 pub struct MapConfig {
     /// Registration target. Default: "3d".
     pub mode: MapMode,
-    /// Insertion policy. Default: "constant" (OctoSLAM's 3D maps need it).
+    /// Insertion policy. Default: "auto" (constant in 3D, threshold in 2D).
     pub mapping: MappingPolicy,
     /// Threshold policy: distance moved since the last insertion (m). hector: 0.4.
     pub map_update_distance_thresh: f64,
@@ -80,7 +82,7 @@ impl Default for MapConfig {
     fn default() -> Self {
         Self {
             mode: MapMode::ThreeD,
-            mapping: MappingPolicy::Constant,
+            mapping: MappingPolicy::Auto,
             map_update_distance_thresh: 0.4,
             map_update_angle_thresh: 0.9,
             map_resolution: 0.05,
@@ -101,6 +103,15 @@ impl Default for MapConfig {
 }
 
 impl MapConfig {
+    /// The policy in effect: [`MappingPolicy::Auto`] resolved by the mode.
+    pub fn effective_mapping(&self) -> MappingPolicy {
+        match (self.mapping, self.mode) {
+            (MappingPolicy::Auto, MapMode::ThreeD) => MappingPolicy::Constant,
+            (MappingPolicy::Auto, MapMode::TwoD) => MappingPolicy::Threshold,
+            (policy, _) => policy,
+        }
+    }
+
     /// Checks the map parameters.
     ///
     /// # Errors

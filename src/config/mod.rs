@@ -9,7 +9,8 @@
 //! ```toml
 //! [map]                       # what is mapped, when, and how (MapConfig)
 //! mode = "3d"                 # "3d": OctoSLAM on the octree; "2d": the Hector baseline
-//! mapping = "constant"        # or "threshold" (map_update_distance_thresh / _angle_thresh)
+//! mapping = "auto"            # "constant", "threshold" (map_update_*_thresh) or "auto":
+//!                             # constant in 3d, threshold in 2d
 //! map_resolution = 0.05
 //! [filter]                    # beam filter (crate::scan::FilterConfig)
 //! laser_max_dist = 5.6
@@ -188,10 +189,13 @@ mod tests {
         let c = SlamConfig::default();
         c.validate().unwrap();
         let m = &c.map;
-        assert_eq!(
-            (m.mode, m.mapping),
-            (MapMode::ThreeD, MappingPolicy::Constant)
-        );
+        assert_eq!((m.mode, m.mapping), (MapMode::ThreeD, MappingPolicy::Auto));
+        assert_eq!(m.effective_mapping(), MappingPolicy::Constant);
+        let two_d = MapConfig {
+            mode: MapMode::TwoD,
+            ..MapConfig::default()
+        };
+        assert_eq!(two_d.effective_mapping(), MappingPolicy::Threshold);
         assert_eq!(
             (m.map_update_distance_thresh, m.map_update_angle_thresh),
             (0.4, 0.9)

@@ -168,8 +168,8 @@ impl Slam {
     /// `map_update_distance_thresh` or turning more than `map_update_angle_thresh`.
     fn wants_map(&self, pose: &PlanarPose) -> bool {
         let map = &self.config.map;
-        match (map.mapping, self.track.last_mapped) {
-            (MappingPolicy::Constant, _) | (_, None) => true,
+        match (map.effective_mapping(), self.track.last_mapped) {
+            (MappingPolicy::Constant | MappingPolicy::Auto, _) | (_, None) => true,
             (MappingPolicy::Threshold, Some(last)) => {
                 let moved = (pose.x - last.x).hypot(pose.y - last.y);
                 let turned = wrap_angle(pose.yaw - last.yaw).abs();

@@ -28,6 +28,7 @@ fn altitude(value: f64) -> Altitude {
 fn slam(mode: MapMode) -> Slam {
     let mut config = SlamConfig::default();
     config.map.mode = mode;
+    config.map.mapping = MappingPolicy::Constant;
     Slam::new(config).unwrap()
 }
 
