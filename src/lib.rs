@@ -12,10 +12,13 @@
 //! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
 //! - [`sim`]: the simulator: worlds, a quadrotor trajectory, laser/IMU/altimeter models.
 //! - [`io`]: CARMEN logs, TUM trajectories, ROS 1 bags (read and write), stamp interpolation.
+//! - [`config`]: the one configuration tree ([`config::SlamConfig`]), TOML load/save.
+//! - [`slam`]: the pipeline: one scan in, one 6-DoF pose out ([`slam::Slam`]).
 //! - [`error`]: the crate's error type.
 //! - [`ffi`]: the C ABI behind `include/octoslam.h` (handles, status codes, panic boundary).
 #![deny(missing_docs)]
 
+pub mod config;
 pub mod error;
 pub mod ffi;
 pub mod grid2d;
@@ -28,5 +31,6 @@ pub mod octree;
 pub mod reference;
 pub mod scan;
 pub mod sim;
+pub mod slam;
 
 pub use error::{Error, Result};

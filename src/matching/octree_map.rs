@@ -1,0 +1,214 @@
+//! The octree as an [`InterpolatedMap`]: OctoSLAM's registration target (spec `slam.md` §3).
+//!
+//! Entry points: [`OctreeMap`] (borrow an [`OcTree`] for one match), [`OctreeMap::new`],
+//! [`OctreeMap::with_widening`], [`OctreeMap::deepest_existing_depth`].
+//!
+//! Level ℓ of the L matched levels is octree depth 16 − ℓ: an inner node stores the max of its
+//! children (OctoMap semantics), so the pyramid costs nothing. The cell value is
+//! `probability(log-odds)` of the node at that depth containing the cell, 0.5 for unknown space,
+//! interpolated bilinearly in x, y on the horizontal slice of nodes containing the endpoint's
+//! height, with the spec's formulas ([`super::bilinear_sample`] through [`sample_lattice`]).
+//!
+//! **Unknown space (the paper).** With `widen_unknown` on, an endpoint is sampled at spacing
+//! `s = 2ⁿ·resolution`, the edge of the deepest existing node that contains it, whenever that is
+//! coarser than the level's own spacing: an endpoint in unknown space (or in a pruned node) sees
+//! the max-aggregated occupancy of a larger neighbourhood, a wider basin of attraction, at no
+//! extra memory. [`MapSample::spacing`] reports the spacing used. The widening stops at depth 1
+//! (ℓ = 15): the root (depth 0) is centred on the origin and does not sit on the cell lattice.
+
+use super::map_access::{sample_lattice, CellLattice, InterpolatedMap, MapSample};
+use crate::math::Vec3;
+use crate::octree::{probability, OcTree, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
+use crate::{Error, Result};
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// Coarsest lattice level whose nodes (depth 1) sit on the cell lattice.
+pub const MAX_LATTICE_LEVEL: usize = TREE_DEPTH as usize - 1;
+
+/// An [`OcTree`] seen as L interpolated maps (level ℓ = depth 16 − ℓ), optionally with the
+/// paper's unknown-space widening. Borrows the tree and caches the cells it reads (a match
+/// revisits the same cells in every Gauss–Newton step): make one per match, on one thread.
+#[derive(Debug, Clone)]
+pub struct OctreeMap<'a> {
+    tree: &'a OcTree,
+    levels: usize,
+    widen_to: Option<usize>,
+    cache: RefCell<Cache>,
+}
+
+/// A multiplicative hash for the packed keys below (std's SipHash costs more than a search).
+#[derive(Default)]
+struct PackedKeyHasher(u64);
+
+impl Hasher for PackedKeyHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b) ^ self.0.rotate_left(8));
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (v ^ (v >> 31)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+type PackedMap<V> = HashMap<u64, V, BuildHasherDefault<PackedKeyHasher>>;
+
+/// Cell probabilities by (level, key) and deepest existing depths by key.
+#[derive(Debug, Clone, Default)]
+struct Cache {
+    cells: PackedMap<f64>,
+    deepest: PackedMap<Option<u8>>,
+}
+
+fn pack(level: usize, key: OcTreeKey) -> u64 {
+    (level as u64) << 48 | u64::from(key[0]) << 32 | u64::from(key[1]) << 16 | u64::from(key[2])
+}
+
+impl<'a> OctreeMap<'a> {
+    /// Views `tree` with `levels` matching levels (depths 16 … 17 − `levels`), no widening.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] unless `1 <= levels <= 16`.
+    pub fn new(tree: &'a OcTree, levels: usize) -> Result<Self> {
+        if !(1..=MAX_LATTICE_LEVEL + 1).contains(&levels) {
+            return Err(Error::invalid(format!(
+                "octree map: levels must be in 1..=16, got {levels}"
+            )));
+        }
+        Ok(Self {
+            tree,
+            levels,
+            widen_to: None,
+            cache: RefCell::default(),
+        })
+    }
+
+    /// Turns the unknown-space widening on, up to lattice level `max_level` (cells of
+    /// 2^`max_level`·resolution; [`MAX_LATTICE_LEVEL`] or more = the deepest existing node,
+    /// however coarse, as the paper reads).
+    pub fn with_widening(mut self, max_level: usize) -> Self {
+        self.widen_to = Some(max_level.min(MAX_LATTICE_LEVEL));
+        self
+    }
+
+    /// The tree being viewed.
+    pub fn tree(&self) -> &OcTree {
+        self.tree
+    }
+
+    /// Depth of the deepest existing node on `key`'s path (16 = a leaf at full resolution, less
+    /// for a pruned leaf or where the path ends in unknown space); `None` for an empty tree.
+    pub fn deepest_existing_depth(&self, key: OcTreeKey) -> Option<u8> {
+        if let Some(found) = self.tree.search(key, TREE_DEPTH) {
+            return Some(found.depth);
+        }
+        if self.tree.is_empty() {
+            return None;
+        }
+        // Existence is monotone along the path: the root exists, depth 16 does not.
+        let (mut lo, mut hi) = (0u8, TREE_DEPTH);
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if self.tree.search(key, mid).is_some() {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Some(lo)
+    }
+
+    /// The lattice level an endpoint is sampled on: `level`, or with widening the level of the
+    /// deepest existing node containing the endpoint when that is coarser (up to the cap).
+    fn sampling_level(&self, point_in_map: &Vec3, level: usize) -> Option<usize> {
+        let keys = self.tree.key_space();
+        let key = OcTreeKey([
+            keys.coord_to_key_checked(point_in_map.x).ok()?,
+            keys.coord_to_key_checked(point_in_map.y).ok()?,
+            keys.coord_to_key_checked(point_in_map.z).ok()?,
+        ]);
+        let Some(cap) = self.widen_to else {
+            return Some(level);
+        };
+        let cached = self.cache.borrow().deepest.get(&pack(0, key)).copied();
+        let deepest = cached.unwrap_or_else(|| {
+            let depth = self.deepest_existing_depth(key);
+            self.cache.borrow_mut().deepest.insert(pack(0, key), depth);
+            depth
+        });
+        let widened = deepest.map_or(level, |depth| usize::from(TREE_DEPTH - depth));
+        Some(level.max(widened.min(cap)))
+    }
+
+    /// Occupancy probability of the node at `level` holding depth-16 key `key` (0.5 if unknown).
+    fn node_probability(&self, key: OcTreeKey, level: usize) -> f64 {
+        let packed = pack(level, key);
+        if let Some(&p) = self.cache.borrow().cells.get(&packed) {
+            return p;
+        }
+        let p = self
+            .tree
+            .search(key, TREE_DEPTH - level as u8)
+            .map_or(0.5, |found| probability(f64::from(found.value)));
+        self.cache.borrow_mut().cells.insert(packed, p);
+        p
+    }
+}
+
+/// Key of lattice cell `index` at `level` on one axis, if inside the tree's extent.
+fn cell_key(index: i64, level: usize) -> Option<u16> {
+    let key = index.checked_mul(1i64 << level)? + i64::from(TREE_MAX_VAL);
+    u16::try_from(key).ok()
+}
+
+impl CellLattice for OctreeMap<'_> {
+    /// Levels 0 … 15 (depths 16 … 1): what the unknown-space widening may reach.
+    fn lattice_levels(&self) -> usize {
+        MAX_LATTICE_LEVEL + 1
+    }
+
+    fn cell_spacing(&self, level: usize) -> f64 {
+        if level > MAX_LATTICE_LEVEL {
+            return f64::NAN;
+        }
+        self.tree.key_space().node_size(TREE_DEPTH - level as u8)
+    }
+
+    fn cell_probability(&self, ix: i64, iy: i64, level: usize, z: f64) -> f64 {
+        if level > MAX_LATTICE_LEVEL {
+            return 0.5;
+        }
+        let Ok(kz) = self.tree.key_space().coord_to_key_checked(z) else {
+            return 0.5;
+        };
+        let (Some(kx), Some(ky)) = (cell_key(ix, level), cell_key(iy, level)) else {
+            return 0.5;
+        };
+        // The z key is not aligned to the level: search() finds the node containing it.
+        self.node_probability(OcTreeKey([kx, ky, kz]), level)
+    }
+}
+
+impl InterpolatedMap for OctreeMap<'_> {
+    fn levels(&self) -> usize {
+        self.levels
+    }
+
+    /// `None` for a level ≥ L, a non-finite point or one beyond the tree's extent.
+    fn sample(&self, point_in_map: &Vec3, level: usize) -> Option<MapSample> {
+        if level >= self.levels {
+            return None;
+        }
+        let used = self.sampling_level(point_in_map, level)?;
+        sample_lattice(self, point_in_map, used)
+    }
+}
+
+#[cfg(test)]
+#[path = "octree_map_tests.rs"]
+mod tests;
