@@ -7,7 +7,8 @@
 //! Locking: the octree lives in an `Arc<RwLock<OcTree>>`. [`super::Slam::process`] holds the
 //! read lock while matching (other readers may hold it too) and the write lock only while
 //! inserting a mapped scan. A reader should hold [`MapHandle::read`]'s guard briefly (copy or
-//! serialise, then drop it): while it is held, the next insertion waits.
+//! serialise, then drop it): while it is held, the next insertion waits. Never hold a guard
+//! across a call to `process`, `reset` or `load_map` on the same thread: that deadlocks.
 
 use super::projection::StabilizedBeams;
 use crate::config::{MapConfig, MapMode, SlamConfig};

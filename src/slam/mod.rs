@@ -83,8 +83,10 @@ impl Slam {
         })
     }
 
-    /// One step of the paper's loop: predict, filter, project with roll, pitch and z, register,
-    /// map. `prior` (odometry increment or yaw rate) moves the start of the match.
+    /// One step of the paper's loop: filter, project with roll, pitch and z, predict, register,
+    /// map. `prior` (odometry increment or yaw rate) moves the start of the match; without one
+    /// the match starts from the last pose, as hector's does (`attitude.yaw_rate` is not used
+    /// unless passed as a prior). Stamps may repeat but not go back.
     ///
     /// # Errors
     /// [`Error::Rejected`] for a stamp going backwards, a non-finite attitude, altitude or prior,

@@ -227,3 +227,62 @@ fn a_publisher_thread_reads_while_the_pipeline_maps() {
     let largest = publisher.join().unwrap();
     assert_eq!(largest, s.map_bytes_bt().len());
 }
+
+#[test]
+fn no_return_beams_clear_up_to_the_distance_but_never_hit() {
+    let hit_free_unknown = |clear: Option<f64>| {
+        let mut config = SlamConfig::default();
+        config.map.no_return_clear_distance = clear;
+        let mut s = Slam::new(config).unwrap();
+        let mut beams = scan(1.0);
+        beams.angle_min = 0.0;
+        beams.angle_increment = 0.002;
+        beams.ranges = vec![0.8, f32::INFINITY, 12.0]; // 12 m ≥ range_max: no return either
+        let z = Altitude {
+            stamp: 1.0,
+            value: 1.02,
+            kind: AltitudeKind::Z,
+        };
+        let e = s.process(&beams, &Attitude::default(), &z, None).unwrap();
+        assert_eq!(
+            e.diagnostics.skipped.no_return + e.diagnostics.skipped.at_range_max,
+            2
+        );
+        let tree = s.map_handle().read().clone();
+        let value = |x: f32| {
+            tree.search_point([x, 0.003, 1.02], 0)
+                .unwrap()
+                .map(|f| f.value)
+        };
+        let params = *tree.params();
+        // Occupied wins: the clearing rays pass through the hit cell but leave one hit in it.
+        assert_eq!(value(0.8), Some(params.prob_hit_log));
+        (value(1.5), value(2.2), params.prob_miss_log)
+    };
+    let (cleared, beyond, miss) = hit_free_unknown(Some(2.0));
+    assert_eq!((cleared, beyond), (Some(miss), None));
+    assert_eq!(hit_free_unknown(None).0, None);
+}
+
+#[test]
+fn endpoints_beyond_max_range_only_clear() {
+    let mut config = SlamConfig::default();
+    config.map.max_range = Some(0.5);
+    let mut s = Slam::new(config).unwrap();
+    let z = Altitude {
+        stamp: 1.0,
+        value: 1.02,
+        kind: AltitudeKind::Z,
+    };
+    s.process(&scan(1.0), &Attitude::default(), &z, None)
+        .unwrap();
+    let tree = s.map_handle().read().clone();
+    let at = |r: f32| {
+        tree.search_point([r, 0.001, 1.02], 0)
+            .unwrap()
+            .map(|f| f.value)
+    };
+    let (hit, miss) = (tree.params().prob_hit_log, tree.params().prob_miss_log);
+    assert_eq!((at(0.3), at(1.0), at(3.0)), (Some(miss), None, None));
+    assert_ne!(at(0.3), Some(hit));
+}
