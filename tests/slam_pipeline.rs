@@ -178,6 +178,8 @@ fn config(mode: MapMode, mapping: MappingPolicy) -> SlamConfig {
     c.map.mode = mode;
     c.map.mapping = mapping;
     c.initial_pose = world::truth(0.0).0;
+    // The 3D map that 2D mode also records (paper Fig. 3) does not change the track: skip it.
+    c.map.octree_in_2d_mode = mode == MapMode::ThreeD;
     c
 }
 
@@ -318,6 +320,7 @@ fn rejected_inputs_leave_pose_and_map_untouched() {
 fn a_config_file_reproduces_the_run() {
     let mut c = config(MapMode::TwoD, MappingPolicy::Threshold);
     c.filter.laser_max_dist = 15.0;
+    c.map.octree_in_2d_mode = true;
     let path = std::env::temp_dir().join(format!("octoslam-pipeline-{}.toml", std::process::id()));
     c.save(&path).unwrap();
     let loaded = SlamConfig::load(&path).unwrap();
