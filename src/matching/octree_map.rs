@@ -9,12 +9,19 @@
 //! interpolated bilinearly in x, y on the horizontal slice of nodes containing the endpoint's
 //! height, with the spec's formulas ([`super::bilinear_sample`] through [`sample_lattice`]).
 //!
-//! **Unknown space (the paper).** With `widen_unknown` on, an endpoint is sampled at spacing
-//! `s = 2ⁿ·resolution`, the edge of the deepest existing node that contains it, whenever that is
-//! coarser than the level's own spacing: an endpoint in unknown space (or in a pruned node) sees
-//! the max-aggregated occupancy of a larger neighbourhood, a wider basin of attraction, at no
-//! extra memory. [`MapSample::spacing`] reports the spacing used. The widening stops at depth 1
-//! (ℓ = 15): the root (depth 0) is centred on the origin and does not sit on the cell lattice.
+//! **Unknown space (the paper).** With [`OctreeMap::with_widening`], an endpoint is sampled at
+//! spacing `s = 2ⁿ·resolution`, the edge of the deepest existing node that contains it, whenever
+//! that is coarser than the level's own spacing (up to a cap): an endpoint in unknown space (or
+//! in a pruned node) sees the max-aggregated occupancy of a larger neighbourhood, a wider basin
+//! of attraction, at no extra memory. [`MapSample::spacing`] reports the spacing used. The
+//! widening stops at depth 1 (ℓ = 15): the root (depth 0) is centred on the origin and does not
+//! sit on the cell lattice. Measured (tests here and in `tests/slam_pipeline.rs`): starts 0.6 m
+//! off converge 8/8 instead of 6/8, but while mapping from a 2D scanner the coarse cells pull
+//! endpoints towards their centres (and adjacent heights can share only a very coarse ancestor),
+//! so the tracking error grows; `SlamConfig` leaves it off by default.
+//!
+//! The cells read are cached for the life of the `OctreeMap` (std's hashing costs more than a
+//! search, so the cache uses a multiplicative hash): a match took ≈4× less time with it.
 
 use super::map_access::{sample_lattice, CellLattice, InterpolatedMap, MapSample};
 use crate::math::Vec3;
