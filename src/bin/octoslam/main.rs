@@ -3,13 +3,16 @@
 //! Subcommands mirroring Debian's octomap-tools (same arguments, same output files):
 //! `graph2tree`, `convert` (= `convert_octree`), `compare` (= `compare_octrees`), plus `info`.
 //!
-//! SLAM subcommands: `sim` (a simulated flight → bag), `eval` (trajectory metrics).
+//! SLAM subcommands: `sim` (a simulated flight → bag), `run` (replay a bag or CARMEN log),
+//! `eval` (trajectory metrics), `demo` (the paper's Fig. 2 experiment with a report folder).
 
 mod compare;
 mod convert;
+mod demo;
 mod eval;
 mod graph2tree;
 mod info;
+mod run;
 mod sim;
 mod tree_file;
 
@@ -37,6 +40,10 @@ enum Command {
     Sim(sim::Args),
     /// Score an estimated trajectory against a ground truth or a CARMEN corrected log.
     Eval(eval::Args),
+    /// Replay a bag or a CARMEN log through the SLAM: trajectory, map, summary.
+    Run(run::Args),
+    /// The paper's simulated experiment (Fig. 2) on built-in data: table and report folder.
+    Demo(demo::Args),
 }
 
 fn main() {
@@ -49,6 +56,8 @@ fn main() {
         Command::Info(a) => info::run(&a),
         Command::Sim(a) => sim::run(&a),
         Command::Eval(a) => eval::run(&a),
+        Command::Run(a) => run::run(&a),
+        Command::Demo(a) => demo::run(&a),
     };
     if let Err(e) = result {
         eprintln!("octoslam: error: {e}");

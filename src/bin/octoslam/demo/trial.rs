@@ -29,11 +29,11 @@ pub fn mode_name(mode: MapMode) -> &'static str {
     }
 }
 
-/// "threshold" / "constant".
+/// "threshold" / "constant" (the demo always names its policy; `Auto` never occurs there).
 pub fn mapping_name(mapping: MappingPolicy) -> &'static str {
     match mapping {
         MappingPolicy::Threshold => "threshold",
-        MappingPolicy::Constant => "constant",
+        MappingPolicy::Constant | MappingPolicy::Auto => "constant",
     }
 }
 

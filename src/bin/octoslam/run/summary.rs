@@ -16,8 +16,8 @@ pub fn describe(config: &SlamConfig) -> String {
         MapMode::ThreeD => "3D map",
         MapMode::TwoD => "2D map",
     };
-    let mapping = match config.map.mapping {
-        MappingPolicy::Constant => "constant mapping",
+    let mapping = match config.map.effective_mapping() {
+        MappingPolicy::Constant | MappingPolicy::Auto => "constant mapping",
         MappingPolicy::Threshold => "threshold mapping",
     };
     format!("{mode}, {mapping}")
