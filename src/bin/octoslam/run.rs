@@ -107,6 +107,15 @@ fn optional(topic: &str) -> Option<String> {
     (!topic.is_empty()).then(|| topic.to_string())
 }
 
+/// "no IMU data on \"/imu\"", or "no IMU topic" when the topic was switched off with "".
+fn missing(what: &str, topic: &str) -> String {
+    if topic.is_empty() {
+        format!("no {what} topic")
+    } else {
+        format!("no {what} data on {topic:?}")
+    }
+}
+
 fn read_bag_input(a: &Args) -> Result<Input> {
     let topics = BagTopics {
         scan: a.scan_topic.clone(),
@@ -120,14 +129,14 @@ fn read_bag_input(a: &Args) -> Result<Input> {
     let mut notes = log.notes.clone();
     if log.attitudes.is_empty() {
         notes.push(format!(
-            "no IMU data on {:?}: roll = pitch = 0 assumed",
-            a.imu_topic
+            "{}: roll = pitch = 0 assumed",
+            missing("IMU", &a.imu_topic)
         ));
     }
     if log.altitudes.is_empty() {
         notes.push(format!(
-            "no altitude data on {:?}: z = 0 assumed",
-            a.altitude_topic
+            "{}: z = 0 assumed",
+            missing("altitude", &a.altitude_topic)
         ));
     }
     let priors = match (&a.odom_topic, log.odometry.is_empty()) {
