@@ -38,10 +38,18 @@ fn box_plot_in_fig2_style() {
             ),
             group("(B) constant mapping", &[0.09], &[0.02, 0.025]),
         ],
+        log_y: false,
     };
     let path = dir.join("box.png");
     write_box_plot(&path, &plot, (800, 600)).unwrap();
     assert_png(&path, (800, 600));
+    assert!(!plot.spans_decades());
+    let log = BoxPlot {
+        log_y: true,
+        ..plot.clone()
+    };
+    write_box_plot(&dir.join("log.png"), &log, (800, 600)).unwrap();
+    assert_png(&dir.join("log.png"), (800, 600));
     let empty = BoxPlot {
         groups: vec![],
         ..plot

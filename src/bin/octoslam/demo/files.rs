@@ -63,14 +63,19 @@ fn box_plot(c: &Context<'_>, world: &str, path: &Path) -> Result<()> {
             })
             .collect(),
     };
-    let plot = BoxPlot {
+    let mut plot = BoxPlot {
         title: format!("{world} world: position RMSE over {} trials", c.args.trials),
         y_label: "position RMSE (m)".into(),
         groups: vec![
             group("(A) threshold mapping", MappingPolicy::Threshold),
             group("(B) constant mapping", MappingPolicy::Constant),
         ],
+        log_y: false,
     };
+    if plot.spans_decades() {
+        plot.log_y = true;
+        plot.y_label = "position RMSE (m, log scale)".into();
+    }
     write_box_plot(path, &plot, (900, 650))
 }
 
