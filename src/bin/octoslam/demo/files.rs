@@ -101,15 +101,66 @@ fn trajectories(c: &Context<'_>, flight: &Flight, mapping: MappingPolicy) -> Vec
     series
 }
 
+/// Position error over time of the first trial, all four methods.
+fn error_plot(c: &Context<'_>, world: &str, seed: u64, path: &Path) -> Result<()> {
+    let errors = METHODS
+        .iter()
+        .filter_map(|&m| find(c, world, 0, m))
+        .map(|r| Series {
+            label: format!("{}, {}", mode_name(r.mode), mapping_name(r.mapping)),
+            points: r.errors.clone(),
+        });
+    let mut series = vec![Series::default()]; // palette colour 0 (black) stays for ground truth
+    series.extend(errors);
+    let plot = LinePlot {
+        title: format!("{world}, seed {seed}: position error over time"),
+        x_label: "time (s)".into(),
+        y_label: "position error (m)".into(),
+        series,
+        equal_aspect: false,
+    };
+    write_line_plot(path, &plot, (1000, 500))
+}
+
+/// The octree of the first trial's constant-mapping run in `mode` at [`SLICE_BAND`], with the
+/// ground truth and the estimate; `false` when that run kept no map.
+fn map_slice_plot(c: &Context<'_>, flight: &Flight, mode: MapMode, path: &Path) -> Result<bool> {
+    let Some(run) = find(c, &flight.world, 0, (mode, MappingPolicy::Constant)) else {
+        return Ok(false);
+    };
+    let Some(bytes) = run.map_bt.as_ref() else {
+        return Ok(false);
+    };
+    let tree = OcTree::from_bt(bytes)?;
+    let (lo, hi) = SLICE_BAND;
+    let slice = MapSlice {
+        title: format!(
+            "{}: octree from {} SLAM, occupied at z {lo:.2}–{hi:.2} m",
+            flight.world,
+            mode_name(mode)
+        ),
+        tree: &tree,
+        z_band: SLICE_BAND,
+        overlay: vec![
+            Series {
+                label: "ground truth".into(),
+                points: xy(flight.ground_truth.iter().map(|g| g.1)),
+            },
+            Series {
+                label: format!("{} estimate", mode_name(mode)),
+                points: xy(run.trajectory.iter().map(|p| p.pose)),
+            },
+        ],
+    };
+    write_map_slice(path, &slice, (1000, 800))?;
+    Ok(true)
+}
+
 /// The plots of one world; returns the files written (relative to the report folder).
 fn world_plots(c: &Context<'_>, flight: &Flight, seed: u64) -> Result<Vec<String>> {
     let (out, world) = (&c.args.out, flight.world.as_str());
-    let mut written = Vec::new();
-    let mut emit = |name: String| -> String {
-        written.push(name.clone());
-        name
-    };
-    box_plot(c, world, &out.join(emit(format!("plots/fig2_{world}.png"))))?;
+    let fig2 = format!("plots/fig2_{world}.png");
+    box_plot(c, world, &out.join(&fig2))?;
     let top = LinePlot {
         title: format!("{world}, seed {seed}: top view, constant mapping"),
         x_label: "x (m)".into(),
@@ -117,67 +168,19 @@ fn world_plots(c: &Context<'_>, flight: &Flight, seed: u64) -> Result<Vec<String
         series: trajectories(c, flight, MappingPolicy::Constant),
         equal_aspect: true,
     };
-    write_line_plot(
-        &out.join(emit(format!("plots/trajectories_{world}.png"))),
-        &top,
-        (1000, 800),
-    )?;
-    let errors = METHODS
-        .iter()
-        .filter_map(|&m| find(c, world, 0, m))
-        .map(|r| Series {
-            label: format!("{}, {}", mode_name(r.mode), mapping_name(r.mapping)),
-            points: r.errors.clone(),
-        })
-        .collect::<Vec<_>>();
-    let mut series = vec![Series::default()]; // palette colour 0 (black) stays for ground truth
-    series.extend(errors);
-    let over_time = LinePlot {
-        title: format!("{world}, seed {seed}: position error over time"),
-        x_label: "time (s)".into(),
-        y_label: "position error (m)".into(),
-        series,
-        equal_aspect: false,
-    };
-    write_line_plot(
-        &out.join(emit(format!("plots/error_{world}.png"))),
-        &over_time,
-        (1000, 500),
-    )?;
+    let traj = format!("plots/trajectories_{world}.png");
+    write_line_plot(&out.join(&traj), &top, (1000, 800))?;
+    let errors = format!("plots/error_{world}.png");
+    error_plot(c, world, seed, &out.join(&errors))?;
+    let mut written = vec![fig2, traj, errors];
     for mode in [MapMode::ThreeD, MapMode::TwoD] {
-        let Some(run) = find(c, world, 0, (mode, MappingPolicy::Constant)) else {
-            continue;
-        };
-        let Some(bytes) = run.map_bt.as_ref() else {
-            continue;
-        };
-        let tree = OcTree::from_bt(bytes)?;
-        let tag = method_tag(mode, MappingPolicy::Constant);
-        let slice = MapSlice {
-            title: format!(
-                "{world}: octree from {} SLAM, occupied at z {:.2}–{:.2} m",
-                mode_name(mode),
-                SLICE_BAND.0,
-                SLICE_BAND.1
-            ),
-            tree: &tree,
-            z_band: SLICE_BAND,
-            overlay: vec![
-                Series {
-                    label: "ground truth".into(),
-                    points: xy(flight.ground_truth.iter().map(|g| g.1)),
-                },
-                Series {
-                    label: format!("{} estimate", mode_name(mode)),
-                    points: xy(run.trajectory.iter().map(|p| p.pose)),
-                },
-            ],
-        };
-        write_map_slice(
-            &out.join(emit(format!("plots/map_slice_{world}_{tag}.png"))),
-            &slice,
-            (1000, 800),
-        )?;
+        let name = format!(
+            "plots/map_slice_{world}_{}.png",
+            method_tag(mode, MappingPolicy::Constant)
+        );
+        if map_slice_plot(c, flight, mode, &out.join(&name))? {
+            written.push(name);
+        }
     }
     Ok(written)
 }
