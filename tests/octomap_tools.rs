@@ -136,3 +136,37 @@ fn convert_matches_convert_octree() {
         assert!(std::fs::read(&theirs).unwrap() == std::fs::read(&ours).unwrap(), "convert {input} -> .{out_ext}");
     }
 }
+
+#[test]
+fn compare_prints_the_same_kld_as_compare_octrees() {
+    if !have_tool("compare_octrees") {
+        return;
+    }
+    let data = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
+    for (a, b) in [("spherical_scan_res0.1.bt.ot", "spherical_scan_res0.1.bt_ml.ot"), ("spherical_scan_res0.05.bt.ot", "spherical_scan_res0.05.bt_ml.ot")] {
+        let (a, b) = (format!("{data}/{a}"), format!("{data}/{b}"));
+        let theirs = run(Command::new("compare_octrees").arg(&a).arg(&b));
+        let ours = run(Command::new(env!("CARGO_BIN_EXE_octoslam")).arg("compare").arg(&a).arg(&b));
+        let kld = |s: &str| s.lines().find(|l| l.starts_with("KLD: ")).map(str::to_string);
+        assert!(kld(&theirs).is_some(), "compare_octrees printed no KLD: {theirs}");
+        assert_eq!(kld(&ours), kld(&theirs), "{a} vs {b}");
+        let leafs = |s: &str| s.lines().find(|l| l.starts_with("Expanded num. leafs")).map(str::to_string);
+        assert_eq!(leafs(&ours), leafs(&theirs));
+    }
+}
+
+#[test]
+fn info_prints_the_statistics() {
+    let geb = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/geb079.bt");
+    let out = run(Command::new(env!("CARGO_BIN_EXE_octoslam")).args(["info", geb]));
+    for needle in [
+        "nodes: 532566 (428144 leafs, 104422 inner)",
+        "leafs: 143729 occupied, 284415 free",
+        "depth 13",
+        "depth 16 (0.08 m): 381096",
+        "memoryUsage (OctoMap formula): 15204384 byte",
+        "octoslam real memory:",
+    ] {
+        assert!(out.contains(needle), "missing {needle:?} in:\n{out}");
+    }
+}
