@@ -1,0 +1,173 @@
+//! Per-stage cost of one OctoSLAM step (issue #4): a simulated UTM-30LX flight (1081 beams,
+//! 270°, 40 Hz) through the office world, 3D mode at 5 cm with constant mapping. Prints the
+//! median time per scan of preprocessing (filter + projection), registration (all levels), map
+//! insertion and the whole `Slam::process` step, and — when built with
+//! `--features octomap-reference` — a plain liboctomap `insertPointCloud` of the same scans'
+//! endpoints (and our own `OcTree::insert_point_cloud` of them) as the reference.
+//!
+//! `cargo bench --features octomap-reference --bench slam_stages`. `OCTOSLAM_BENCH_SCANS=N`
+//! changes the number of scans (default 300), `OCTOSLAM_BENCH_WORLD=corridor` the world.
+
+use std::time::{Duration, Instant};
+
+use octoslam::config::{MapMode, MappingPolicy, MountPose, SlamConfig};
+use octoslam::math::Iso3;
+use octoslam::octree::{InsertOptions, OcTree, Point3f};
+use octoslam::scan::PlanarPose;
+use octoslam::sim::{simulate, Flight, SensorModel, SimConfig};
+use octoslam::slam::Slam;
+
+#[cfg(feature = "octomap-reference")]
+use octoslam::reference::RefOcTree;
+
+/// Per-scan times of the pipeline's stages.
+#[derive(Default)]
+struct Samples {
+    filter: Vec<Duration>,
+    matching: Vec<Duration>,
+    mapping: Vec<Duration>,
+    step: Vec<Duration>,
+}
+
+fn median_ms(v: &[Duration]) -> f64 {
+    let mut s: Vec<f64> = v.iter().map(|d| d.as_secs_f64() * 1e3).collect();
+    s.sort_by(f64::total_cmp);
+    match s.len() {
+        0 => f64::NAN,
+        n if n % 2 == 1 => s[n / 2],
+        n => 0.5 * (s[n / 2 - 1] + s[n / 2]),
+    }
+}
+
+fn p90_ms(v: &[Duration]) -> f64 {
+    let mut s: Vec<f64> = v.iter().map(|d| d.as_secs_f64() * 1e3).collect();
+    s.sort_by(f64::total_cmp);
+    s.get((s.len() * 9) / 10).copied().unwrap_or(f64::NAN)
+}
+
+fn mount_pose(iso: &Iso3) -> MountPose {
+    let (roll, pitch, yaw) = iso.rotation.euler_angles();
+    let t = iso.translation.vector;
+    MountPose { x: t.x, y: t.y, z: t.z, roll, pitch, yaw }
+}
+
+fn planar(iso: &Iso3) -> PlanarPose {
+    let t = iso.translation.vector;
+    PlanarPose::new(t.x, t.y, iso.rotation.euler_angles().2)
+}
+
+/// (origin, endpoints in the map frame, from the ground truth) per scan, as a mapper gets them.
+fn clouds(flight: &Flight) -> Vec<(Point3f, Vec<Point3f>)> {
+    let f = |v: f64| v as f32;
+    flight
+        .scans
+        .iter()
+        .zip(&flight.ground_truth)
+        .map(|(scan, (_, map_from_base))| {
+            let map_from_laser = map_from_base * flight.base_from_laser;
+            let o = map_from_laser.translation.vector;
+            let pts = (0..scan.ranges.len())
+                .filter_map(|i| {
+                    let r = f64::from(scan.ranges[i]);
+                    let ok = r.is_finite() && r >= scan.range_min && r < scan.range_max;
+                    let a = scan.beam_angle(i);
+                    let p = map_from_laser * nalgebra::Point3::new(r * a.cos(), r * a.sin(), 0.0);
+                    ok.then(|| [f(p.x), f(p.y), f(p.z)])
+                })
+                .collect();
+            ([f(o.x), f(o.y), f(o.z)], pts)
+        })
+        .collect()
+}
+
+fn run_slam(flight: &Flight) -> (Samples, Vec<f64>) {
+    let mut config = SlamConfig::default();
+    config.map.mode = MapMode::ThreeD;
+    config.map.mapping = MappingPolicy::Constant;
+    config.map.map_resolution = 0.05;
+    config.frames.base_from_laser = mount_pose(&flight.base_from_laser);
+    let mut slam = Slam::new(config).expect("default config");
+    slam.set_initial_pose(planar(&flight.ground_truth[0].1)).expect("finite pose");
+    let (mut s, mut errors) = (Samples::default(), Vec::new());
+    for (i, scan) in flight.scans.iter().enumerate() {
+        let prior = flight.motion_priors.get(i).copied();
+        let t = Instant::now();
+        let est = slam.process(scan, &flight.attitudes[i], &flight.altitudes[i], prior);
+        let step = t.elapsed();
+        let Ok(est) = est else { continue };
+        let times = est.diagnostics.times;
+        s.filter.push(times.filter);
+        s.matching.push(times.matching);
+        s.mapping.push(times.mapping);
+        s.step.push(step);
+        let truth = planar(&flight.ground_truth[i].1);
+        errors.push((est.pose.x - truth.x).hypot(est.pose.y - truth.y));
+    }
+    (s, errors)
+}
+
+fn time_ours(clouds: &[(Point3f, Vec<Point3f>)]) -> Vec<Duration> {
+    let mut tree = OcTree::new(0.05).expect("resolution");
+    let opts = InsertOptions::default();
+    clouds
+        .iter()
+        .map(|(o, pts)| {
+            let t = Instant::now();
+            tree.insert_point_cloud(pts, *o, &opts);
+            t.elapsed()
+        })
+        .collect()
+}
+
+#[cfg(feature = "octomap-reference")]
+fn time_octomap(clouds: &[(Point3f, Vec<Point3f>)]) -> Option<Vec<Duration>> {
+    let mut tree = RefOcTree::new(0.05);
+    let v = clouds
+        .iter()
+        .map(|(o, pts)| {
+            let t = Instant::now();
+            tree.insert_point_cloud(pts, *o, -1.0, false, false);
+            t.elapsed()
+        })
+        .collect();
+    Some(v)
+}
+
+#[cfg(not(feature = "octomap-reference"))]
+fn time_octomap(_: &[(Point3f, Vec<Point3f>)]) -> Option<Vec<Duration>> {
+    None
+}
+
+fn row(name: &str, v: &[Duration]) {
+    println!("{name:<52} {:>10.3} {:>10.3} {:>6}", median_ms(v), p90_ms(v), v.len());
+}
+
+fn main() {
+    let n: usize = std::env::var("OCTOSLAM_BENCH_SCANS").ok().and_then(|v| v.parse().ok()).unwrap_or(300);
+    let world = std::env::var("OCTOSLAM_BENCH_WORLD").unwrap_or_else(|_| "office".into());
+    let cfg = SimConfig {
+        world: world.clone(),
+        seed: 7,
+        sensor: SensorModel::Utm30lx,
+        duration_s: n as f64 / 40.0 + 0.01,
+        ..Default::default()
+    };
+    let mut flight = simulate(&cfg).expect("simulated flight");
+    flight.scans.truncate(n);
+    let beams = flight.scans.first().map_or(0, |s| s.ranges.len());
+    println!("slam_stages: world {world}, {} scans of {beams} beams, 3D mode, 5 cm, constant mapping", flight.scans.len());
+    let clouds = clouds(&flight);
+    let (s, errors) = run_slam(&flight);
+    let rmse = (errors.iter().map(|e| e * e).sum::<f64>() / errors.len().max(1) as f64).sqrt();
+    println!("{:<52} {:>10} {:>10} {:>6}", "stage (per scan)", "median ms", "p90 ms", "scans");
+    row("preprocessing (filter + projection)", &s.filter);
+    row("registration (all levels)", &s.matching);
+    row("map insertion (octree, constant mapping)", &s.mapping);
+    row("whole step (Slam::process, wall clock)", &s.step);
+    row("reference: our OcTree::insert_point_cloud", &time_ours(&clouds));
+    match time_octomap(&clouds) {
+        Some(v) => row("reference: liboctomap insertPointCloud", &v),
+        None => println!("reference: liboctomap not built (run with --features octomap-reference)"),
+    }
+    println!("tracking: {} scans registered, xy RMSE vs ground truth {rmse:.3} m", errors.len());
+}
