@@ -11,6 +11,7 @@
 use std::time::{Duration, Instant};
 
 use octoslam::config::{MapMode, MappingPolicy, MountPose, SlamConfig};
+use octoslam::io::{altitude_at, attitude_at};
 use octoslam::math::Iso3;
 use octoslam::octree::{InsertOptions, OcTree, Point3f};
 use octoslam::scan::PlanarPose;
@@ -48,7 +49,14 @@ fn p90_ms(v: &[Duration]) -> f64 {
 fn mount_pose(iso: &Iso3) -> MountPose {
     let (roll, pitch, yaw) = iso.rotation.euler_angles();
     let t = iso.translation.vector;
-    MountPose { x: t.x, y: t.y, z: t.z, roll, pitch, yaw }
+    MountPose {
+        x: t.x,
+        y: t.y,
+        z: t.z,
+        roll,
+        pitch,
+        yaw,
+    }
 }
 
 fn planar(iso: &Iso3) -> PlanarPose {
@@ -87,14 +95,25 @@ fn run_slam(flight: &Flight) -> (Samples, Vec<f64>) {
     config.map.map_resolution = 0.05;
     config.frames.base_from_laser = mount_pose(&flight.base_from_laser);
     let mut slam = Slam::new(config).expect("default config");
-    slam.set_initial_pose(planar(&flight.ground_truth[0].1)).expect("finite pose");
-    let (mut s, mut errors) = (Samples::default(), Vec::new());
+    slam.set_initial_pose(planar(&flight.ground_truth[0].1))
+        .expect("finite pose");
+    let (mut s, mut errors, mut rejected) = (Samples::default(), Vec::new(), 0usize);
     for (i, scan) in flight.scans.iter().enumerate() {
         let prior = flight.motion_priors.get(i).copied();
+        // The IMU and altimeter run on their own clocks: interpolate to the scan's stamp.
+        let (Some(attitude), Some(altitude)) = (
+            attitude_at(&flight.attitudes, scan.stamp),
+            altitude_at(&flight.altitudes, scan.stamp),
+        ) else {
+            continue;
+        };
         let t = Instant::now();
-        let est = slam.process(scan, &flight.attitudes[i], &flight.altitudes[i], prior);
+        let est = slam.process(scan, &attitude, &altitude, prior);
         let step = t.elapsed();
-        let Ok(est) = est else { continue };
+        let Ok(est) = est else {
+            rejected += 1;
+            continue;
+        };
         let times = est.diagnostics.times;
         s.filter.push(times.filter);
         s.matching.push(times.matching);
@@ -102,6 +121,9 @@ fn run_slam(flight: &Flight) -> (Samples, Vec<f64>) {
         s.step.push(step);
         let truth = planar(&flight.ground_truth[i].1);
         errors.push((est.pose.x - truth.x).hypot(est.pose.y - truth.y));
+    }
+    if rejected > 0 {
+        println!("{rejected} scans rejected by Slam::process");
     }
     (s, errors)
 }
@@ -139,11 +161,19 @@ fn time_octomap(_: &[(Point3f, Vec<Point3f>)]) -> Option<Vec<Duration>> {
 }
 
 fn row(name: &str, v: &[Duration]) {
-    println!("{name:<52} {:>10.3} {:>10.3} {:>6}", median_ms(v), p90_ms(v), v.len());
+    println!(
+        "{name:<52} {:>10.3} {:>10.3} {:>6}",
+        median_ms(v),
+        p90_ms(v),
+        v.len()
+    );
 }
 
 fn main() {
-    let n: usize = std::env::var("OCTOSLAM_BENCH_SCANS").ok().and_then(|v| v.parse().ok()).unwrap_or(300);
+    let n: usize = std::env::var("OCTOSLAM_BENCH_SCANS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(300);
     let world = std::env::var("OCTOSLAM_BENCH_WORLD").unwrap_or_else(|_| "office".into());
     let cfg = SimConfig {
         world: world.clone(),
@@ -155,19 +185,31 @@ fn main() {
     let mut flight = simulate(&cfg).expect("simulated flight");
     flight.scans.truncate(n);
     let beams = flight.scans.first().map_or(0, |s| s.ranges.len());
-    println!("slam_stages: world {world}, {} scans of {beams} beams, 3D mode, 5 cm, constant mapping", flight.scans.len());
+    println!(
+        "slam_stages: world {world}, {} scans of {beams} beams, 3D mode, 5 cm, constant mapping",
+        flight.scans.len()
+    );
     let clouds = clouds(&flight);
     let (s, errors) = run_slam(&flight);
     let rmse = (errors.iter().map(|e| e * e).sum::<f64>() / errors.len().max(1) as f64).sqrt();
-    println!("{:<52} {:>10} {:>10} {:>6}", "stage (per scan)", "median ms", "p90 ms", "scans");
+    println!(
+        "{:<52} {:>10} {:>10} {:>6}",
+        "stage (per scan)", "median ms", "p90 ms", "scans"
+    );
     row("preprocessing (filter + projection)", &s.filter);
     row("registration (all levels)", &s.matching);
     row("map insertion (octree, constant mapping)", &s.mapping);
     row("whole step (Slam::process, wall clock)", &s.step);
-    row("reference: our OcTree::insert_point_cloud", &time_ours(&clouds));
+    row(
+        "reference: our OcTree::insert_point_cloud",
+        &time_ours(&clouds),
+    );
     match time_octomap(&clouds) {
         Some(v) => row("reference: liboctomap insertPointCloud", &v),
         None => println!("reference: liboctomap not built (run with --features octomap-reference)"),
     }
-    println!("tracking: {} scans registered, xy RMSE vs ground truth {rmse:.3} m", errors.len());
+    println!(
+        "tracking: {} scans registered, xy RMSE vs ground truth {rmse:.3} m",
+        errors.len()
+    );
 }
