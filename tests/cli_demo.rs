@@ -1,6 +1,7 @@
 //! The SLAM subcommands end to end through the real binary: a small `demo` (one trial, short
-//! flights) and its report folder; `sim` → bag → `run` → `eval`; a bag with a missing topic;
-//! a CARMEN replay scored against the corrected poses.
+//! flights) and its report folder; `sim` → bag (checked by Debian's `rosbag info` when installed)
+//! → `run` → `eval`; a bag with a missing topic; a CARMEN replay scored against the corrected
+//! poses.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -37,6 +38,27 @@ fn scratch(name: &str) -> PathBuf {
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()
+}
+
+/// `rosbag info` from Debian's python3-rosbag, or `None` (skipped with a note; a failure when
+/// `OCTOSLAM_REQUIRE_REFERENCE=1`, as CI sets it) when it is not installed.
+fn debian_rosbag_info(bag: &Path) -> Option<String> {
+    let path = format!("/usr/bin:{}", std::env::var("PATH").unwrap_or_default());
+    let out = Command::new("/usr/bin/python3")
+        .args(["/usr/bin/rosbag", "info", s(bag)])
+        .env("PATH", path)
+        .output();
+    match out {
+        Ok(o) if o.status.success() => Some(String::from_utf8_lossy(&o.stdout).into_owned()),
+        other => {
+            let why = format!("Debian's rosbag info did not run: {other:?}");
+            if std::env::var_os("OCTOSLAM_REQUIRE_REFERENCE").is_some_and(|v| v == "1") {
+                panic!("{why}");
+            }
+            println!("note: skipping the rosbag check: {why}");
+            None
+        }
+    }
 }
 
 #[test]
@@ -131,6 +153,22 @@ fn sim_bag_run_eval_round_trip() {
         s(&gt),
     ]);
     assert!(stdout.contains("40 scans"), "{stdout}");
+    if let Some(info) = debian_rosbag_info(&bag) {
+        for (topic, kind) in [
+            ("/scan", "sensor_msgs/LaserScan"),
+            ("/imu", "sensor_msgs/Imu"),
+            ("/altitude", "sensor_msgs/Range"),
+            ("/ground_truth", "geometry_msgs/PoseStamped"),
+            ("/tf_static", "tf2_msgs/TFMessage"),
+        ] {
+            let line = info.lines().find(|l| l.contains(topic) && l.contains(kind));
+            assert!(
+                line.is_some(),
+                "{topic} {kind} missing from rosbag info:\n{info}"
+            );
+        }
+        assert!(info.contains("40 msgs"), "{info}");
+    }
     let stdout = ok(&[
         "run",
         "--bag",
