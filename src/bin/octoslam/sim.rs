@@ -21,6 +21,14 @@ pub enum Sensor {
 }
 
 impl Sensor {
+    /// The spelling on the command line.
+    pub fn cli_name(self) -> &'static str {
+        match self {
+            Sensor::Urg04lx => "urg04lx",
+            Sensor::Utm30lx => "utm30lx",
+        }
+    }
+
     /// The simulator's model.
     pub fn model(self) -> SensorModel {
         match self {
