@@ -34,6 +34,17 @@ pub struct Args {
     rpe_delta: f64,
 }
 
+/// Names the file in an I/O error ("x.bag: No such file or directory"); other errors pass.
+pub fn with_path(path: &Path) -> impl Fn(Error) -> Error + '_ {
+    move |e| match e {
+        Error::Io(io) => Error::Io(std::io::Error::new(
+            io.kind(),
+            format!("{}: {io}", path.display()),
+        )),
+        other => other,
+    }
+}
+
 /// A planar pose as a 3D one (z = 0, yaw about z).
 pub fn iso2_to_iso3(p: &Iso2) -> Iso3 {
     let t = p.translation.vector;
@@ -64,7 +75,7 @@ pub fn carmen_reference(log: &CarmenLog) -> Vec<StampedPose> {
 /// # Errors
 /// As [`read_carmen_file`]; [`Error::Format`] if no laser line carries a pose.
 pub fn read_carmen_reference(path: &Path) -> Result<Vec<StampedPose>> {
-    let log = read_carmen_file(path, &CarmenOptions::default())?;
+    let log = read_carmen_file(path, &CarmenOptions::default()).map_err(with_path(path))?;
     let reference = carmen_reference(&log);
     if reference.is_empty() {
         return Err(Error::format(format!(
@@ -140,13 +151,9 @@ fn print_trajectory_metrics(matched: &[Matched], rpe_delta: f64) -> Result<()> {
 
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
-    let estimate = read_tum_file(&a.estimate)
-        .map_err(|e| Error::invalid(format!("{}: {e}", a.estimate.display())))?;
+    let estimate = read_tum_file(&a.estimate).map_err(with_path(&a.estimate))?;
     let (reference, name) = match (&a.ground_truth, &a.carmen_corrected) {
-        (Some(gt), _) => (
-            read_tum_file(gt).map_err(|e| Error::invalid(format!("{}: {e}", gt.display())))?,
-            gt,
-        ),
+        (Some(gt), _) => (read_tum_file(gt).map_err(with_path(gt))?, gt),
         (None, Some(log)) => (read_carmen_reference(log)?, log),
         (None, None) => return Err(Error::invalid("give --ground-truth or --carmen-corrected")),
     };

@@ -21,7 +21,7 @@ use octoslam::scan::PlanarPose;
 use octoslam::slam::Slam;
 use octoslam::{Error, Result};
 
-use crate::eval::carmen_reference;
+use crate::eval::{carmen_reference, with_path};
 use replay::{replay, Priors, ReplayOutput, Streams};
 
 /// `--mode`.
@@ -125,7 +125,10 @@ fn read_bag_input(a: &Args) -> Result<Input> {
         ground_truth: optional(&a.ground_truth_topic),
         base_frame: "base_link".into(),
     };
-    let log = read_sensor_log(&a.bag, &topics)?;
+    let log = read_sensor_log(&a.bag, &topics).map_err(|e| match a.bag.as_slice() {
+        [one] => with_path(one)(e),
+        _ => e,
+    })?;
     let mut notes = log.notes.clone();
     if log.attitudes.is_empty() {
         notes.push(format!(
@@ -158,7 +161,7 @@ fn read_bag_input(a: &Args) -> Result<Input> {
 }
 
 fn read_carmen_input(path: &Path) -> Result<Input> {
-    let carmen = read_carmen_file(path, &CarmenOptions::default())?;
+    let carmen = read_carmen_file(path, &CarmenOptions::default()).map_err(with_path(path))?;
     let t = carmen.base_from_laser.translation.vector;
     let log = octoslam::io::SensorLog {
         scans: carmen.scans.iter().map(|s| s.scan.clone()).collect(),
@@ -211,7 +214,7 @@ pub fn planar(t: &Iso3) -> PlanarPose {
 /// Builds the configuration: file, then command-line overrides, then the laser mounting.
 fn configure(a: &Args, input: &mut Input) -> Result<SlamConfig> {
     let mut config = match &a.config {
-        Some(path) => SlamConfig::load(path)?,
+        Some(path) => SlamConfig::load(path).map_err(with_path(path))?,
         None => SlamConfig::default(),
     };
     match a.mode {
@@ -277,7 +280,7 @@ pub fn run(a: &Args) -> Result<()> {
     let ReplayOutput { trajectory, stats } = replay(&mut slam, &streams, &|| bar.inc(1));
     bar.finish_and_clear();
     if let Some(path) = &a.trajectory {
-        write_tum_file(path, &trajectory)?;
+        write_tum_file(path, &trajectory).map_err(with_path(path))?;
         input.notes.push(format!(
             "trajectory: {} poses → {}",
             trajectory.len(),
@@ -285,7 +288,7 @@ pub fn run(a: &Args) -> Result<()> {
         ));
     }
     if let Some(path) = &a.map {
-        slam.save_map(path)?;
+        slam.save_map(path).map_err(with_path(path))?;
         input.notes.push(format!("map: {}", path.display()));
     }
     summary::print(&config, &stats, &input.notes);

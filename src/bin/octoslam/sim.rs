@@ -11,6 +11,8 @@ use octoslam::io::{write_sensor_log, write_tum_file, BagTopics, SensorLog, Stamp
 use octoslam::sim::{simulate, Flight, SensorModel, SimConfig, World};
 use octoslam::{Error, Result};
 
+use crate::eval::with_path;
+
 /// The laser models on the command line.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Sensor {
@@ -126,11 +128,11 @@ pub fn run(a: &Args) -> Result<()> {
         ..Default::default()
     };
     let flight = simulate(&config)?;
-    let file = std::fs::File::create(&a.out)?;
+    let file = std::fs::File::create(&a.out).map_err(|e| with_path(&a.out)(e.into()))?;
     let mut out = write_sensor_log(BufWriter::new(file), &flight_to_log(&flight), &sim_topics())?;
     out.flush()?;
     if let Some(path) = &a.ground_truth_tum {
-        write_tum_file(path, &ground_truth(&flight))?;
+        write_tum_file(path, &ground_truth(&flight)).map_err(with_path(path))?;
     }
     let bytes = std::fs::metadata(&a.out)?.len();
     println!(

@@ -18,6 +18,7 @@ use octoslam::Result;
 
 use super::trial::{mapping_name, method_tag, mode_name, TrialResult, METHODS};
 use super::{table_cells, Args, Row};
+use crate::eval::with_path;
 
 /// Altitude band of the map slices (m).
 const SLICE_BAND: (f64, f64) = (1.0, 1.1);
@@ -277,7 +278,8 @@ fn summary(c: &Context<'_>, plots: &[String]) -> Markdown {
 pub fn write_report(c: &Context<'_>) -> Result<usize> {
     let out = &c.args.out;
     for dir in ["plots", "maps", "trajectories"] {
-        std::fs::create_dir_all(out.join(dir))?;
+        let dir = out.join(dir);
+        std::fs::create_dir_all(&dir).map_err(|e| with_path(&dir)(e.into()))?;
     }
     let mut plots = Vec::new();
     for (trial, seed, flight) in c.flights.iter().filter(|f| f.0 == 0) {
