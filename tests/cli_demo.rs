@@ -227,6 +227,41 @@ fn sim_bag_run_eval_round_trip() {
 }
 
 #[test]
+fn bag_without_laser_transform_assumes_identity() {
+    use octoslam::io::{write_sensor_log, BagTopics, SensorLog};
+    use octoslam::sim::{simulate, SimConfig};
+    let dir = scratch("notf");
+    let flight = simulate(&SimConfig {
+        world: "corridor".into(),
+        seed: 4,
+        duration_s: 2.0,
+        ..Default::default()
+    })
+    .unwrap();
+    let log = SensorLog {
+        scans: flight.scans.clone(),
+        attitudes: flight.attitudes.clone(),
+        altitudes: flight.altitudes.clone(),
+        laser_frame: "laser".into(),
+        base_from_laser: None,
+        ..Default::default()
+    };
+    let topics = BagTopics {
+        imu: Some("/imu".into()),
+        ..Default::default()
+    };
+    let bag = dir.join("notf.bag");
+    write_sensor_log(std::fs::File::create(&bag).unwrap(), &log, &topics).unwrap();
+    let stdout = ok(&["run", "--bag", s(&bag)]);
+    assert!(
+        stdout.contains("laser transform: none found for frame \"laser\": identity assumed"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("scans: 20 total, 20 used"), "{stdout}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
 fn carmen_replay_scored_by_keyframe_error() {
     let dir = scratch("carmen");
     let log = concat!(
