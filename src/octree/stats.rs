@@ -9,6 +9,8 @@ use super::tree::OcTree;
 pub const OCTOMAP_TREE_SIZEOF: usize = 320;
 /// OctoMap's `sizeof(OcTreeNode)` on 64-bit (pointer + float + padding).
 pub const OCTOMAP_NODE_SIZEOF: usize = 16;
+/// OctoMap's child-pointer array per inner node: 8 pointers of 8 bytes.
+const OCTOMAP_CHILD_ARRAY_SIZEOF: usize = 8 * 8;
 
 impl OcTree {
     /// Metric bounding box of all leaves, `(min, max)` in m, as OctoMap's cached `calcMinMax`
@@ -102,7 +104,7 @@ impl OcTree {
     pub fn memory_usage(&self) -> usize {
         let n = self.size();
         let inner = n - self.num_leaf_nodes().min(n);
-        OCTOMAP_TREE_SIZEOF + OCTOMAP_NODE_SIZEOF * n + 8 * OCTOMAP_NODE_SIZEOF / 2 * inner
+        OCTOMAP_TREE_SIZEOF + OCTOMAP_NODE_SIZEOF * n + OCTOMAP_CHILD_ARRAY_SIZEOF * inner
     }
 
     /// OctoMap `memoryUsageNode()`.
