@@ -39,10 +39,21 @@ fn print_header() {
 
 fn print_row(r: &Row) {
     let theirs = r.theirs_s.map_or("-".to_string(), |t| format!("{t:.4}"));
-    let ratio = r.theirs_s.map_or("-".to_string(), |t| format!("{:.1}x", t / r.ours_s));
-    let tb = r.theirs_bytes_per_node.map_or("-".to_string(), |(f, h)| format!("{f:.1} / {h:.1}"));
-    let ob = if r.ours_bytes_per_node > 0.0 { format!("{:.2}", r.ours_bytes_per_node) } else { "-".into() };
-    println!("{:<44} {:>10.4} {:>10} {:>7} {:>10} {:>8} {:>16}", r.name, r.ours_s, theirs, ratio, r.nodes, ob, tb);
+    let ratio = r
+        .theirs_s
+        .map_or("-".to_string(), |t| format!("{:.1}x", t / r.ours_s));
+    let tb = r
+        .theirs_bytes_per_node
+        .map_or("-".to_string(), |(f, h)| format!("{f:.1} / {h:.1}"));
+    let ob = if r.ours_bytes_per_node > 0.0 {
+        format!("{:.2}", r.ours_bytes_per_node)
+    } else {
+        "-".into()
+    };
+    println!(
+        "{:<44} {:>10.4} {:>10} {:>7} {:>10} {:>8} {:>16}",
+        r.name, r.ours_s, theirs, ratio, r.nodes, ob, tb
+    );
 }
 
 fn time<T>(f: impl FnOnce() -> T) -> (T, f64) {
@@ -57,7 +68,10 @@ fn scan_dat() -> Vec<Point3f> {
     bzip2::read::BzDecoder::new(std::fs::File::open(path).expect("tests/data/scan.dat.bz2"))
         .read_to_string(&mut text)
         .expect("bz2");
-    let v: Vec<f32> = text.split_whitespace().map_while(|t| t.parse().ok()).collect();
+    let v: Vec<f32> = text
+        .split_whitespace()
+        .map_while(|t| t.parse().ok())
+        .collect();
     v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect()
 }
 
@@ -96,7 +110,10 @@ fn reference_bytes(t: &RefOcTree) -> (f64, f64) {
     let n = t.size();
     let inner = n - t.num_leaf_nodes();
     // glibc's real heap for OctoMap's layout: 32 B per node, 80 B per child array (spec §8.3)
-    (t.memory_usage() as f64 / n as f64, (32 * n + 80 * inner) as f64 / n as f64)
+    (
+        t.memory_usage() as f64 / n as f64,
+        (32 * n + 80 * inner) as f64 / n as f64,
+    )
 }
 
 fn insert_workload(name: &str, res: f64, scans: &[(Point3f, Vec<Point3f>)]) -> (Row, OcTree) {
@@ -124,7 +141,10 @@ fn insert_workload(name: &str, res: f64, scans: &[(Point3f, Vec<Point3f>)]) -> (
             }
         });
         assert_eq!(theirs.size(), ours.size(), "{name}: node counts differ");
-        assert!(theirs.write_binary_const() == ours.write_bt_const(), "{name}: trees differ");
+        assert!(
+            theirs.write_binary_const() == ours.write_bt_const(),
+            "{name}: trees differ"
+        );
         row.theirs_s = Some(t);
         row.theirs_bytes_per_node = Some(reference_bytes(&theirs));
     }
@@ -134,25 +154,63 @@ fn insert_workload(name: &str, res: f64, scans: &[(Point3f, Vec<Point3f>)]) -> (
 fn random_points(t: &OcTree, n: usize, seed: u64) -> Vec<Point3f> {
     let (lo, hi) = t.metric_bounds();
     let mut r = StdRng::seed_from_u64(seed);
-    (0..n).map(|_| std::array::from_fn(|i| r.random_range(lo[i]..hi[i]) as f32)).collect()
+    (0..n)
+        .map(|_| std::array::from_fn(|i| r.random_range(lo[i]..hi[i]) as f32))
+        .collect()
 }
 
 fn query_workloads(label: &str, ours: &OcTree, scans: &[(Point3f, Vec<Point3f>)]) -> Vec<Row> {
     let pts = random_points(ours, 1_000_000, 1);
-    let (hits, ours_s) = time(|| pts.iter().filter(|&&p| matches!(ours.search_point(p, 0), Ok(Some(_)))).count());
-    let mut search = Row { name: format!("{label}: 1M random search"), ours_s, theirs_s: None, nodes: hits, ours_bytes_per_node: 0.0, theirs_bytes_per_node: None };
+    let (hits, ours_s) = time(|| {
+        pts.iter()
+            .filter(|&&p| matches!(ours.search_point(p, 0), Ok(Some(_))))
+            .count()
+    });
+    let mut search = Row {
+        name: format!("{label}: 1M random search"),
+        ours_s,
+        theirs_s: None,
+        nodes: hits,
+        ours_bytes_per_node: 0.0,
+        theirs_bytes_per_node: None,
+    };
     let mut r = StdRng::seed_from_u64(2);
-    let rays: Vec<(Point3f, Point3f)> =
-        (0..20_000).map(|_| (scans[r.random_range(0..scans.len())].0, std::array::from_fn(|_| r.random_range(-1.0f32..1.0)))).collect();
-    let (n_hit, ours_s) = time(|| rays.iter().filter(|(o, d)| ours.cast_ray(*o, *d, true, 30.0).is_ok_and(|c| c.hit)).count());
-    let mut cast = Row { name: format!("{label}: 20k castRay (30 m)"), ours_s, theirs_s: None, nodes: n_hit, ours_bytes_per_node: 0.0, theirs_bytes_per_node: None };
+    let rays: Vec<(Point3f, Point3f)> = (0..20_000)
+        .map(|_| {
+            (
+                scans[r.random_range(0..scans.len())].0,
+                std::array::from_fn(|_| r.random_range(-1.0f32..1.0)),
+            )
+        })
+        .collect();
+    let (n_hit, ours_s) = time(|| {
+        rays.iter()
+            .filter(|(o, d)| ours.cast_ray(*o, *d, true, 30.0).is_ok_and(|c| c.hit))
+            .count()
+    });
+    let mut cast = Row {
+        name: format!("{label}: 20k castRay (30 m)"),
+        ours_s,
+        theirs_s: None,
+        nodes: n_hit,
+        ours_bytes_per_node: 0.0,
+        theirs_bytes_per_node: None,
+    };
     #[cfg(feature = "octomap-reference")]
     {
         let theirs = RefOcTree::read_ot(&ours.write_ot()).unwrap();
-        let (h, t) = time(|| pts.iter().filter(|&&p| theirs.search_point(p, 0).is_some()).count());
+        let (h, t) = time(|| {
+            pts.iter()
+                .filter(|&&p| theirs.search_point(p, 0).is_some())
+                .count()
+        });
         assert_eq!(h, hits);
         search.theirs_s = Some(t);
-        let (h, t) = time(|| rays.iter().filter(|(o, d)| theirs.cast_ray(*o, *d, true, 30.0).0).count());
+        let (h, t) = time(|| {
+            rays.iter()
+                .filter(|(o, d)| theirs.cast_ray(*o, *d, true, 30.0).0)
+                .count()
+        });
         assert_eq!(h, n_hit);
         cast.theirs_s = Some(t);
     }
@@ -166,8 +224,20 @@ fn io_workloads(label: &str, ours: &OcTree) -> Vec<Row> {
     let (_, r_bt) = time(|| OcTree::from_bt(&bt).unwrap());
     let (_, r_ot) = time(|| OcTree::from_ot(&ot).unwrap());
     let n = ours.size();
-    for (what, s) in [("write .bt", w_bt), ("write .ot", w_ot), ("read .bt", r_bt), ("read .ot", r_ot)] {
-        rows.push(Row { name: format!("{label}: {what}"), ours_s: s, theirs_s: None, nodes: n, ours_bytes_per_node: 0.0, theirs_bytes_per_node: None });
+    for (what, s) in [
+        ("write .bt", w_bt),
+        ("write .ot", w_ot),
+        ("read .bt", r_bt),
+        ("read .ot", r_ot),
+    ] {
+        rows.push(Row {
+            name: format!("{label}: {what}"),
+            ours_s: s,
+            theirs_s: None,
+            nodes: n,
+            ours_bytes_per_node: 0.0,
+            theirs_bytes_per_node: None,
+        });
     }
     #[cfg(feature = "octomap-reference")]
     {
@@ -185,21 +255,39 @@ fn main() {
     if cfg!(not(feature = "octomap-reference")) {
         println!("note: built without --features octomap-reference: no OctoMap column (needs liboctomap-dev)");
     }
-    let n_scans: usize = std::env::var("OCTOSLAM_BENCH_SCANS").ok().and_then(|s| s.parse().ok()).unwrap_or(1000);
+    let n_scans: usize = std::env::var("OCTOSLAM_BENCH_SCANS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1000);
     let quick = std::env::var("OCTOSLAM_BENCH_QUICK").is_ok();
     print_header();
     let cloud = vec![([0.0f32; 3], scan_dat())];
     let mut largest = None;
     for res in [0.2, 0.1, 0.05] {
-        let (row, tree) = insert_workload(&format!("(a) scan.dat insertPointCloud @ {res} m"), res, &cloud);
+        let (row, tree) = insert_workload(
+            &format!("(a) scan.dat insertPointCloud @ {res} m"),
+            res,
+            &cloud,
+        );
         print_row(&row);
         largest = Some(tree);
     }
     let stream = scan_stream(n_scans);
     for res in if quick { vec![0.05] } else { vec![0.05, 0.025] } {
-        let (row, tree) = insert_workload(&format!("(b) {n_scans} UTM-30LX scans @ {res} m"), res, &stream);
+        let (row, tree) = insert_workload(
+            &format!("(b) {n_scans} UTM-30LX scans @ {res} m"),
+            res,
+            &stream,
+        );
         print_row(&row);
-        println!("    per scan: ours {:.3} ms{}", 1e3 * row.ours_s / n_scans as f64, row.theirs_s.map_or(String::new(), |t| format!(", OctoMap {:.3} ms", 1e3 * t / n_scans as f64)));
+        println!(
+            "    per scan: ours {:.3} ms{}",
+            1e3 * row.ours_s / n_scans as f64,
+            row.theirs_s.map_or(String::new(), |t| format!(
+                ", OctoMap {:.3} ms",
+                1e3 * t / n_scans as f64
+            ))
+        );
         for q in query_workloads(&format!("(c) {res} m map"), &tree, &stream) {
             print_row(&q);
         }

@@ -9,11 +9,18 @@ use std::time::Instant;
 use octoslam::octree::{InsertOptions, OcTree, Point3f};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let res: f64 = std::env::args().nth(1).map(|s| s.parse()).transpose()?.unwrap_or(0.1);
+    let res: f64 = std::env::args()
+        .nth(1)
+        .map(|s| s.parse())
+        .transpose()?
+        .unwrap_or(0.1);
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/scan.dat.bz2");
     let mut text = String::new();
     bzip2::read::BzDecoder::new(std::fs::File::open(path)?).read_to_string(&mut text)?;
-    let v: Vec<f32> = text.split_whitespace().map_while(|t| t.parse().ok()).collect();
+    let v: Vec<f32> = text
+        .split_whitespace()
+        .map_while(|t| t.parse().ok())
+        .collect();
     let cloud: Vec<Point3f> = v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
     let mut tree = OcTree::new(res)?;
     let t0 = Instant::now();

@@ -12,7 +12,8 @@ fn data(name: &str) -> Vec<u8> {
 fn tiny_bt_and_ot_bytes() {
     let mut t = OcTree::new(0.1).unwrap();
     t.integrate_point([0.05, 0.05, 0.05], true, false).unwrap();
-    t.integrate_point([-0.05, 0.05, 0.05], false, false).unwrap();
+    t.integrate_point([-0.05, 0.05, 0.05], false, false)
+        .unwrap();
     assert_eq!(t.size(), 33);
     assert_eq!(t.write_bt_const(), data("tiny.bt"));
     assert_eq!(t.write_ot(), data("tiny.ot"));
@@ -29,7 +30,11 @@ fn prune_early_break() {
     assert_eq!(t.size(), 23);
     assert_eq!(t.write_ot(), input);
     assert_eq!(t.write_bt(), data("prune_earlybreak_writeBinary.bt"));
-    assert_eq!(t.size(), 23, "the early exit keeps the equal depth-15 blocks");
+    assert_eq!(
+        t.size(),
+        23,
+        "the early exit keeps the equal depth-15 blocks"
+    );
     assert_eq!(t.write_ot(), data("prune_earlybreak_after.ot"));
 }
 
@@ -43,7 +48,11 @@ fn geb079_round_trip_and_stats() {
     let h = t.leaf_depth_histogram();
     assert_eq!(&h[13..], &[232, 4_679, 42_137, 381_096]);
     assert_eq!(t.memory_usage(), 15_204_384);
-    assert_eq!(t.root_value().unwrap(), t.params().clamping_thres_max, "reader root quirk");
+    assert_eq!(
+        t.root_value().unwrap(),
+        t.params().clamping_thres_max,
+        "reader root quirk"
+    );
     let (lo, hi) = t.metric_bounds();
     for (a, b) in lo.iter().zip([-8.0, -7.52, -0.32]) {
         assert!((a - b).abs() < 1e-9, "{lo:?}");
@@ -85,7 +94,10 @@ fn unit_tests_insert_scan_golden() {
     t.insert_point_cloud(&unit_test_sphere(), [0.01, 0.01, 0.02], &Default::default());
     assert_eq!(t.size(), 53_959);
     assert!(t.write_ot() == data("insertscan.ot"), "insertscan.ot");
-    assert!(t.write_bt_const() == data("insertscan_const.bt"), "insertscan_const.bt");
+    assert!(
+        t.write_bt_const() == data("insertscan_const.bt"),
+        "insertscan_const.bt"
+    );
 }
 
 #[test]
@@ -160,5 +172,8 @@ fn test_scans_golden() {
     let mut t = OcTree::new(0.05).unwrap();
     t.insert_point_cloud(&cloud, [1.0, 0.0, -0.5], &Default::default());
     assert_eq!(t.size(), 21_438);
-    assert!(t.write_bt() == data("spherical_scan_test.bt"), "spherical_scan_test.bt");
+    assert!(
+        t.write_bt() == data("spherical_scan_test.bt"),
+        "spherical_scan_test.bt"
+    );
 }

@@ -39,7 +39,8 @@ fn mutate(r: &mut StdRng, file: &[u8]) -> Vec<u8> {
             // inflate the header's size field
             let text = String::from_utf8_lossy(&m).into_owned();
             if let Some(pos) = text.find("size ") {
-                let huge = ["4294967295", "99999999999999999999", "-1", "0", "1"][r.random_range(0..5)];
+                let huge =
+                    ["4294967295", "99999999999999999999", "-1", "0", "1"][r.random_range(0..5)];
                 let end = pos + 5 + text[pos + 5..].find('\n').unwrap_or(0);
                 m.splice(pos + 5..end, huge.bytes());
             }
@@ -58,7 +59,12 @@ fn mutate(r: &mut StdRng, file: &[u8]) -> Vec<u8> {
 
 #[test]
 fn truncations_at_every_offset() {
-    for name in ["tiny.bt", "tiny.ot", "prune_earlybreak_input.ot", "prune_earlybreak_writeBinary.bt"] {
+    for name in [
+        "tiny.bt",
+        "tiny.ot",
+        "prune_earlybreak_input.ot",
+        "prune_earlybreak_writeBinary.bt",
+    ] {
         let file = data(name);
         for cut in 0..file.len() {
             read_any(&file[..cut]);
@@ -69,10 +75,16 @@ fn truncations_at_every_offset() {
 
 #[test]
 fn ten_thousand_mutations() {
-    let files: Vec<Vec<u8>> = ["tiny.bt", "tiny.ot", "prune_earlybreak_input.ot", "spherical_scan_res0.1.bt", "spherical_scan_res0.1.bt.ot"]
-        .iter()
-        .map(|n| data(n))
-        .collect();
+    let files: Vec<Vec<u8>> = [
+        "tiny.bt",
+        "tiny.ot",
+        "prune_earlybreak_input.ot",
+        "spherical_scan_res0.1.bt",
+        "spherical_scan_res0.1.bt.ot",
+    ]
+    .iter()
+    .map(|n| data(n))
+    .collect();
     let mut r = StdRng::seed_from_u64(7);
     let mut read_ok = 0;
     let n = 12_000;
@@ -89,20 +101,31 @@ fn bad_resolution_and_coordinates_are_errors() {
         assert!(OcTree::new(res).is_err());
     }
     let mut t = OcTree::new(0.1).unwrap();
-    assert!(t.integrate_point([f32::NAN, 0.0, 0.0], true, false).is_err());
-    assert!(t.integrate_point([0.0, f32::INFINITY, 0.0], true, false).is_err());
+    assert!(t
+        .integrate_point([f32::NAN, 0.0, 0.0], true, false)
+        .is_err());
+    assert!(t
+        .integrate_point([0.0, f32::INFINITY, 0.0], true, false)
+        .is_err());
     assert!(t.integrate_point([0.0, 0.0, 3276.8], true, false).is_err());
     assert!(t.integrate_point([0.0, 0.0, -3276.9], true, false).is_err());
     assert!(t.is_empty(), "rejected input leaves the tree untouched");
     assert!(t.search_point([f32::NAN, 0.0, 0.0], 0).is_err());
     let good = t.clone();
-    assert!(t.read_bt_into(b"# Octomap OcTree binary file\nid OcTree\nsize 5\nres 0.1\ndata\n\x03").is_err());
+    assert!(t
+        .read_bt_into(b"# Octomap OcTree binary file\nid OcTree\nsize 5\nres 0.1\ndata\n\x03")
+        .is_err());
     assert!(t == good, "a failed read keeps the tree");
 }
 
 #[test]
 fn other_tree_types_are_a_clear_error() {
-    for id in ["ColorOcTree", "OcTreeStamped", "CountingOcTree", "SomethingElse"] {
+    for id in [
+        "ColorOcTree",
+        "OcTreeStamped",
+        "CountingOcTree",
+        "SomethingElse",
+    ] {
         let file = format!("# Octomap OcTree file\nid {id}\nsize 1\nres 0.1\ndata\n\0\0\0\0\0\0\0");
         match OcTree::from_ot(file.as_bytes()) {
             Err(octoslam::Error::UnsupportedTreeType(msg)) => assert!(msg.contains(id), "{msg}"),

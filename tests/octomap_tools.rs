@@ -11,9 +11,16 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
 fn have_tool(name: &str) -> bool {
-    let found = Command::new("sh").arg("-c").arg(format!("command -v {name}")).output().is_ok_and(|o| o.status.success());
+    let found = Command::new("sh")
+        .arg("-c")
+        .arg(format!("command -v {name}"))
+        .output()
+        .is_ok_and(|o| o.status.success());
     if !found {
-        assert!(std::env::var("OCTOSLAM_REQUIRE_REFERENCE").is_err(), "{name} (octomap-tools) is required but missing");
+        assert!(
+            std::env::var("OCTOSLAM_REQUIRE_REFERENCE").is_err(),
+            "{name} (octomap-tools) is required but missing"
+        );
         eprintln!("skipping: {name} not installed (apt-get install octomap-tools)");
     }
     found
@@ -27,7 +34,11 @@ fn tmp(name: &str) -> PathBuf {
 
 fn run(cmd: &mut Command) -> String {
     let out = cmd.output().expect("run");
-    assert!(out.status.success(), "{cmd:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
@@ -35,7 +46,12 @@ fn run(cmd: &mut Command) -> String {
 fn stats(stdout: &str) -> Vec<String> {
     stdout
         .lines()
-        .filter(|l| l.starts_with("Tree size") || l.starts_with("Memory") || l.starts_with("Full grid") || l.starts_with("Size"))
+        .filter(|l| {
+            l.starts_with("Tree size")
+                || l.starts_with("Memory")
+                || l.starts_with("Full grid")
+                || l.starts_with("Size")
+        })
         .map(str::to_string)
         .collect()
 }
@@ -43,23 +59,49 @@ fn stats(stdout: &str) -> Vec<String> {
 fn graph2tree_both(graph: &Path, args: &[String], tag: &str) {
     let theirs = tmp(&format!("{tag}_theirs.bt"));
     let ours = tmp(&format!("{tag}_ours.bt"));
-    let out_t = run(Command::new("graph2tree").arg("-i").arg(graph).arg("-o").arg(&theirs).args(args));
-    let out_o = run(Command::new(env!("CARGO_BIN_EXE_octoslam")).arg("graph2tree").arg("-i").arg(graph).arg("-o").arg(&ours).args(args));
+    let out_t = run(Command::new("graph2tree")
+        .arg("-i")
+        .arg(graph)
+        .arg("-o")
+        .arg(&theirs)
+        .args(args));
+    let out_o = run(Command::new(env!("CARGO_BIN_EXE_octoslam"))
+        .arg("graph2tree")
+        .arg("-i")
+        .arg(graph)
+        .arg("-o")
+        .arg(&ours)
+        .args(args));
     for suffix in ["", ".ot", "_ml.ot"] {
         let a = std::fs::read(format!("{}{suffix}", theirs.display())).unwrap();
         let b = std::fs::read(format!("{}{suffix}", ours.display())).unwrap();
-        assert!(a == b, "{tag} {args:?}: output{suffix} differs ({} vs {} bytes)", a.len(), b.len());
+        assert!(
+            a == b,
+            "{tag} {args:?}: output{suffix} differs ({} vs {} bytes)",
+            a.len(),
+            b.len()
+        );
     }
-    assert_eq!(stats(&out_t), stats(&out_o), "{tag} {args:?}: printed statistics");
+    assert_eq!(
+        stats(&out_t),
+        stats(&out_o),
+        "{tag} {args:?}: printed statistics"
+    );
 }
 
 fn random_graph(r: &mut StdRng, path: &Path) {
     let mut g = ScanGraph::new();
     for _ in 0..r.random_range(1..4) {
         let n = r.random_range(50..400);
-        let points = (0..n).map(|_| std::array::from_fn(|_| r.random_range(-4.0f32..4.0))).collect();
+        let points = (0..n)
+            .map(|_| std::array::from_fn(|_| r.random_range(-4.0f32..4.0)))
+            .collect();
         let trans = std::array::from_fn(|_| r.random_range(-1.0f32..1.0));
-        let rot = Quaternion::from_rpy(r.random_range(-0.5..0.5), r.random_range(-0.5..0.5), r.random_range(-3.0..3.0));
+        let rot = Quaternion::from_rpy(
+            r.random_range(-0.5..0.5),
+            r.random_range(-0.5..0.5),
+            r.random_range(-3.0..3.0),
+        );
         g.add_node(points, Pose6D::new(trans, rot));
     }
     g.connect_previous();
@@ -67,7 +109,10 @@ fn random_graph(r: &mut StdRng, path: &Path) {
 }
 
 fn random_args(r: &mut StdRng) -> Vec<String> {
-    let mut a = vec!["-res".to_string(), ["0.1", "0.05", "0.2", "0.08", "0.03333"][r.random_range(0..5)].to_string()];
+    let mut a = vec![
+        "-res".to_string(),
+        ["0.1", "0.05", "0.2", "0.08", "0.03333"][r.random_range(0..5)].to_string(),
+    ];
     let mut flag = |on: bool, f: &[&str]| {
         if on {
             a.extend(f.iter().map(|s| s.to_string()));
@@ -89,10 +134,18 @@ fn graph2tree_matches_debian_on_the_sample_and_random_graphs() {
     if !have_tool("graph2tree") {
         return;
     }
-    let sample = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/spherical_scan.graph"));
-    for (i, args) in [&["-res", "0.1"][..], &["-res", "0.05", "-m", "3.0"], &["-res", "0.05", "-discretize"], &["-res", "0.1", "-simple"]]
-        .iter()
-        .enumerate()
+    let sample = PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/spherical_scan.graph"
+    ));
+    for (i, args) in [
+        &["-res", "0.1"][..],
+        &["-res", "0.05", "-m", "3.0"],
+        &["-res", "0.05", "-discretize"],
+        &["-res", "0.1", "-simple"],
+    ]
+    .iter()
+    .enumerate()
     {
         let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
         graph2tree_both(&sample, &args, &format!("sample{i}"));
@@ -109,14 +162,27 @@ fn graph2tree_matches_debian_on_the_sample_and_random_graphs() {
 
 #[test]
 fn graph2tree_reproduces_the_golden_files() {
-    let sample = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/spherical_scan.graph");
+    let sample = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/spherical_scan.graph"
+    );
     for res in ["0.1", "0.05"] {
         let out = tmp(&format!("golden{res}.bt"));
-        run(Command::new(env!("CARGO_BIN_EXE_octoslam")).args(["graph2tree", "-i", sample, "-o"]).arg(&out).args(["-res", res]));
+        run(Command::new(env!("CARGO_BIN_EXE_octoslam"))
+            .args(["graph2tree", "-i", sample, "-o"])
+            .arg(&out)
+            .args(["-res", res]));
         for suffix in ["", ".ot", "_ml.ot"] {
-            let golden = std::fs::read(format!("{}/tests/data/spherical_scan_res{res}.bt{suffix}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+            let golden = std::fs::read(format!(
+                "{}/tests/data/spherical_scan_res{res}.bt{suffix}",
+                env!("CARGO_MANIFEST_DIR")
+            ))
+            .unwrap();
             let ours = std::fs::read(format!("{}{suffix}", out.display())).unwrap();
-            assert!(golden == ours, "res {res}: {suffix} differs from the golden file");
+            assert!(
+                golden == ours,
+                "res {res}: {suffix} differs from the golden file"
+            );
         }
     }
 }
@@ -127,13 +193,25 @@ fn convert_matches_convert_octree() {
         return;
     }
     let data = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
-    for (input, out_ext) in [("geb079.bt", "ot"), ("geb079.bt", "bt"), ("insertscan.ot", "bt"), ("insertscan.ot", "ot"), ("tiny.ot", "bt")] {
+    for (input, out_ext) in [
+        ("geb079.bt", "ot"),
+        ("geb079.bt", "bt"),
+        ("insertscan.ot", "bt"),
+        ("insertscan.ot", "ot"),
+        ("tiny.ot", "bt"),
+    ] {
         let src = format!("{data}/{input}");
         let theirs = tmp(&format!("conv_theirs_{input}.{out_ext}"));
         let ours = tmp(&format!("conv_ours_{input}.{out_ext}"));
         run(Command::new("convert_octree").arg(&src).arg(&theirs));
-        run(Command::new(env!("CARGO_BIN_EXE_octoslam")).arg("convert").arg(&src).arg(&ours));
-        assert!(std::fs::read(&theirs).unwrap() == std::fs::read(&ours).unwrap(), "convert {input} -> .{out_ext}");
+        run(Command::new(env!("CARGO_BIN_EXE_octoslam"))
+            .arg("convert")
+            .arg(&src)
+            .arg(&ours));
+        assert!(
+            std::fs::read(&theirs).unwrap() == std::fs::read(&ours).unwrap(),
+            "convert {input} -> .{out_ext}"
+        );
     }
 }
 
@@ -143,14 +221,37 @@ fn compare_prints_the_same_kld_as_compare_octrees() {
         return;
     }
     let data = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
-    for (a, b) in [("spherical_scan_res0.1.bt.ot", "spherical_scan_res0.1.bt_ml.ot"), ("spherical_scan_res0.05.bt.ot", "spherical_scan_res0.05.bt_ml.ot")] {
+    for (a, b) in [
+        (
+            "spherical_scan_res0.1.bt.ot",
+            "spherical_scan_res0.1.bt_ml.ot",
+        ),
+        (
+            "spherical_scan_res0.05.bt.ot",
+            "spherical_scan_res0.05.bt_ml.ot",
+        ),
+    ] {
         let (a, b) = (format!("{data}/{a}"), format!("{data}/{b}"));
         let theirs = run(Command::new("compare_octrees").arg(&a).arg(&b));
-        let ours = run(Command::new(env!("CARGO_BIN_EXE_octoslam")).arg("compare").arg(&a).arg(&b));
-        let kld = |s: &str| s.lines().find(|l| l.starts_with("KLD: ")).map(str::to_string);
-        assert!(kld(&theirs).is_some(), "compare_octrees printed no KLD: {theirs}");
+        let ours = run(Command::new(env!("CARGO_BIN_EXE_octoslam"))
+            .arg("compare")
+            .arg(&a)
+            .arg(&b));
+        let kld = |s: &str| {
+            s.lines()
+                .find(|l| l.starts_with("KLD: "))
+                .map(str::to_string)
+        };
+        assert!(
+            kld(&theirs).is_some(),
+            "compare_octrees printed no KLD: {theirs}"
+        );
         assert_eq!(kld(&ours), kld(&theirs), "{a} vs {b}");
-        let leafs = |s: &str| s.lines().find(|l| l.starts_with("Expanded num. leafs")).map(str::to_string);
+        let leafs = |s: &str| {
+            s.lines()
+                .find(|l| l.starts_with("Expanded num. leafs"))
+                .map(str::to_string)
+        };
         assert_eq!(leafs(&ours), leafs(&theirs));
     }
 }

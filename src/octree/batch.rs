@@ -70,7 +70,10 @@ impl OcTree {
         if items.is_empty() {
             return;
         }
-        debug_assert!(items.windows(2).all(|w| w[0].code < w[1].code), "batch must be sorted and distinct");
+        debug_assert!(
+            items.windows(2).all(|w| w[0].code < w[1].code),
+            "batch must be sorted and distinct"
+        );
         let mut root_is_new = false;
         if !self.store.has_root {
             self.store.create_root();
@@ -82,7 +85,8 @@ impl OcTree {
     /// True when `updateNode(_, delta)` would stop early on a node of log-odds `v`.
     #[inline]
     fn aborts(&self, v: f32, delta: f32) -> bool {
-        (delta >= 0.0 && v >= self.params.clamping_thres_max) || (delta <= 0.0 && v <= self.params.clamping_thres_min)
+        (delta >= 0.0 && v >= self.params.clamping_thres_max)
+            || (delta <= 0.0 && v <= self.params.clamping_thres_min)
     }
 
     fn batch_recurs(&mut self, node: NodeRef, is_new: bool, items: &[BatchItem], lazy: bool) {

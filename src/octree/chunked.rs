@@ -18,7 +18,10 @@ pub(crate) struct Chunked<T> {
 
 impl<T> Default for Chunked<T> {
     fn default() -> Self {
-        Chunked { chunks: Vec::new(), len: 0 }
+        Chunked {
+            chunks: Vec::new(),
+            len: 0,
+        }
     }
 }
 
@@ -47,7 +50,8 @@ impl<T> Chunked<T> {
 
     /// Bytes allocated (chunks and the chunk table).
     pub fn heap_bytes(&self) -> usize {
-        self.chunks.len() * CHUNK * std::mem::size_of::<T>() + self.chunks.capacity() * std::mem::size_of::<Vec<T>>()
+        self.chunks.len() * CHUNK * std::mem::size_of::<T>()
+            + self.chunks.capacity() * std::mem::size_of::<Vec<T>>()
     }
 }
 
@@ -81,7 +85,10 @@ mod tests {
         assert_eq!(c[4096], 4096);
         c[9999] = 7;
         assert_eq!(c[9999], 7);
-        assert_eq!(c.heap_bytes(), 3 * 4096 * 4 + c.chunks.capacity() * std::mem::size_of::<Vec<u32>>());
+        assert_eq!(
+            c.heap_bytes(),
+            3 * 4096 * 4 + c.chunks.capacity() * std::mem::size_of::<Vec<u32>>()
+        );
         c.clear();
         assert_eq!(c.len(), 0);
     }

@@ -9,9 +9,9 @@
 //! [`OcTree::insert_point_cloud_rays`], [`OcTree::insert_ray`], [`InsertOptions`].
 
 use super::batch::{morton, unmorton, BatchItem};
-use super::keyset::{radix_sort48, ScanKeySets, Set};
 use super::key::{OcTreeKey, Point3f};
-use super::ray::{normalized, norm, sub, trace_ray};
+use super::keyset::{radix_sort48, ScanKeySets, Set};
+use super::ray::{norm, normalized, sub, trace_ray};
 use super::tree::OcTree;
 use crate::Result;
 
@@ -29,7 +29,11 @@ pub struct InsertOptions {
 
 impl Default for InsertOptions {
     fn default() -> Self {
-        InsertOptions { max_range: -1.0, lazy: false, discretize: false }
+        InsertOptions {
+            max_range: -1.0,
+            lazy: false,
+            discretize: false,
+        }
     }
 }
 
@@ -54,7 +58,6 @@ pub struct KeyUpdate {
     /// Points skipped because a coordinate was NaN or infinite.
     pub skipped_non_finite: usize,
 }
-
 
 fn sort_dedup(codes: &mut Vec<u64>) {
     codes.sort_unstable();
@@ -83,7 +86,11 @@ struct RawCodes {
 fn cut_at_range(origin: Point3f, p: Point3f, max_range: f64) -> Point3f {
     let d = normalized(sub(p, origin));
     let r = max_range as f32;
-    [origin[0] + d[0] * r, origin[1] + d[1] * r, origin[2] + d[2] * r]
+    [
+        origin[0] + d[0] * r,
+        origin[1] + d[1] * r,
+        origin[2] + d[2] * r,
+    ]
 }
 
 fn is_finite(p: &Point3f) -> bool {
@@ -95,7 +102,12 @@ impl OcTree {
     /// occupied key sets of a scan from `origin` (m, map frame). Non-finite points are skipped
     /// and counted (OctoMap drops them too, except that its discretized path maps them to the
     /// origin cell through an undefined cast — we do not copy that).
-    pub fn compute_update(&self, points: &[Point3f], origin: Point3f, opts: &InsertOptions) -> KeyUpdate {
+    pub fn compute_update(
+        &self,
+        points: &[Point3f],
+        origin: Point3f,
+        opts: &InsertOptions,
+    ) -> KeyUpdate {
         let (codes, skipped) = self.compute_codes(points, origin, opts);
         KeyUpdate {
             free: codes.free.iter().map(|&c| unmorton(c)).collect(),
@@ -105,7 +117,12 @@ impl OcTree {
     }
 
     /// The two sets as sorted Morton codes, and the number of non-finite points skipped.
-    fn compute_codes(&self, points: &[Point3f], origin: Point3f, opts: &InsertOptions) -> (RawCodes, usize) {
+    fn compute_codes(
+        &self,
+        points: &[Point3f],
+        origin: Point3f,
+        opts: &InsertOptions,
+    ) -> (RawCodes, usize) {
         let finite: Vec<Point3f>;
         let mut cloud: &[Point3f] = points;
         let mut skipped = 0;
@@ -148,7 +165,11 @@ impl OcTree {
         };
         for &p in cloud {
             let in_range = max_range < 0.0 || norm(sub(p, origin)) <= max_range;
-            let end = if in_range { p } else { cut_at_range(origin, p, max_range) };
+            let end = if in_range {
+                p
+            } else {
+                cut_at_range(origin, p, max_range)
+            };
             if in_range {
                 if let Ok(k) = self.keys.point_to_key_checked(p) {
                     ends.push(k);
@@ -165,7 +186,10 @@ impl OcTree {
             return raw;
         }
         let pad = |v: u16, d: i32| (i32::from(v) + d).clamp(0, 65535) as u16;
-        let (lo, hi) = (OcTreeKey(lo.map(|v| pad(v, -1))), OcTreeKey(hi.map(|v| pad(v, 1))));
+        let (lo, hi) = (
+            OcTreeKey(lo.map(|v| pad(v, -1))),
+            OcTreeKey(hi.map(|v| pad(v, 1))),
+        );
         let mut sets = ScanKeySets::new(lo, hi);
         for k in ends {
             if sets.insert(Set::Occupied, k) {
@@ -226,7 +250,10 @@ impl OcTree {
 
     /// Appends computeRayKeys(origin, end) to `out`; nothing if either end is invalid.
     fn push_ray(&self, origin: Point3f, end: Point3f, out: &mut Vec<u64>) {
-        let (Ok(ko), Ok(ke)) = (self.keys.point_to_key_checked(origin), self.keys.point_to_key_checked(end)) else {
+        let (Ok(ko), Ok(ke)) = (
+            self.keys.point_to_key_checked(origin),
+            self.keys.point_to_key_checked(end),
+        ) else {
             return;
         };
         trace_ray(&self.keys, origin, end, ko, ke, |k| out.push(morton(k)));
@@ -234,9 +261,18 @@ impl OcTree {
 
     /// OctoMap `insertPointCloud(scan, sensor_origin, maxrange, lazy_eval, discretize)`: every
     /// free cell gets one miss, every endpoint cell one hit. Returns the key sets used.
-    pub fn insert_point_cloud(&mut self, points: &[Point3f], origin: Point3f, opts: &InsertOptions) -> InsertStats {
+    pub fn insert_point_cloud(
+        &mut self,
+        points: &[Point3f],
+        origin: Point3f,
+        opts: &InsertOptions,
+    ) -> InsertStats {
         let (codes, skipped) = self.compute_codes(points, origin, opts);
-        let stats = InsertStats { free: codes.free.len(), occupied: codes.occupied.len(), skipped_non_finite: skipped };
+        let stats = InsertStats {
+            free: codes.free.len(),
+            occupied: codes.occupied.len(),
+            skipped_non_finite: skipped,
+        };
         let items = self.merge_items(&codes.free, &codes.occupied);
         self.update_batch(&items, opts.lazy);
         stats
@@ -249,10 +285,16 @@ impl OcTree {
         let (mut i, mut j) = (0, 0);
         while i < free.len() || j < occupied.len() {
             if j == occupied.len() || (i < free.len() && free[i] < occupied[j]) {
-                items.push(BatchItem { code: free[i], delta: miss });
+                items.push(BatchItem {
+                    code: free[i],
+                    delta: miss,
+                });
                 i += 1;
             } else {
-                items.push(BatchItem { code: occupied[j], delta: hit });
+                items.push(BatchItem {
+                    code: occupied[j],
+                    delta: hit,
+                });
                 j += 1;
             }
         }
@@ -274,7 +316,12 @@ impl OcTree {
     /// OctoMap `insertPointCloudRays`: per point, a miss for every ray cell and a hit for the
     /// endpoint, without de-duplication (so later rays can clear earlier endpoints). OctoMap
     /// ignores `maxrange` here, so this takes none. Returns the number of rays that failed.
-    pub fn insert_point_cloud_rays(&mut self, points: &[Point3f], origin: Point3f, lazy: bool) -> usize {
+    pub fn insert_point_cloud_rays(
+        &mut self,
+        points: &[Point3f],
+        origin: Point3f,
+        lazy: bool,
+    ) -> usize {
         let mut ray = Vec::new();
         let mut failed = 0;
         for &p in points {
@@ -297,13 +344,23 @@ impl OcTree {
     ///
     /// # Errors
     /// An endpoint that is non-finite or out of bounds (nothing is inserted).
-    pub fn insert_ray(&mut self, origin: Point3f, end: Point3f, max_range: f64, lazy: bool) -> Result<()> {
+    pub fn insert_ray(
+        &mut self,
+        origin: Point3f,
+        end: Point3f,
+        max_range: f64,
+        lazy: bool,
+    ) -> Result<()> {
         let v = sub(end, origin);
         let mut ray = Vec::new();
         if max_range > 0.0 && norm(v) > max_range {
             let d = normalized(v);
             let r = max_range as f32;
-            let cut = [origin[0] + d[0] * r, origin[1] + d[1] * r, origin[2] + d[2] * r];
+            let cut = [
+                origin[0] + d[0] * r,
+                origin[1] + d[1] * r,
+                origin[2] + d[2] * r,
+            ];
             self.compute_ray_keys(origin, cut, &mut ray)?;
             ray.iter().for_each(|&k| {
                 self.integrate(k, false, lazy);
@@ -336,12 +393,20 @@ mod tests {
             let mut b = a.clone();
             for _ in 0..r.random_range(1..5) {
                 let origin: Point3f = std::array::from_fn(|_| r.random_range(-0.5..0.5));
-                let cloud: Vec<Point3f> =
-                    (0..r.random_range(1..80)).map(|_| std::array::from_fn(|_| r.random_range(-2.0..2.0))).collect();
-                let opts = InsertOptions { max_range: [-1.0, 1.5][case % 2], lazy: case % 7 == 0, discretize: case % 5 == 0 };
+                let cloud: Vec<Point3f> = (0..r.random_range(1..80))
+                    .map(|_| std::array::from_fn(|_| r.random_range(-2.0..2.0)))
+                    .collect();
+                let opts = InsertOptions {
+                    max_range: [-1.0, 1.5][case % 2],
+                    lazy: case % 7 == 0,
+                    discretize: case % 5 == 0,
+                };
                 let up = a.compute_update(&cloud, origin, &opts);
                 let stats = a.insert_point_cloud(&cloud, origin, &opts);
-                assert_eq!((stats.free, stats.occupied), (up.free.len(), up.occupied.len()));
+                assert_eq!(
+                    (stats.free, stats.occupied),
+                    (up.free.len(), up.occupied.len())
+                );
                 for &k in &up.free {
                     b.integrate(k, false, opts.lazy);
                 }

@@ -84,7 +84,12 @@ impl OcTree {
     ///
     /// # Errors
     /// A corner that is non-finite or out of bounds (OctoMap returns an end iterator).
-    pub fn iter_leafs_bbx_points(&self, min: Point3f, max: Point3f, max_depth: u8) -> Result<Iter<'_>> {
+    pub fn iter_leafs_bbx_points(
+        &self,
+        min: Point3f,
+        max: Point3f,
+        max_depth: u8,
+    ) -> Result<Iter<'_>> {
         let lo = self.keys.point_to_key_checked(min)?;
         let hi = self.keys.point_to_key_checked(max)?;
         Ok(self.iter_leafs_bbx(lo, hi, max_depth))
@@ -93,12 +98,24 @@ impl OcTree {
 
 impl<'a> Iter<'a> {
     fn new(tree: &'a OcTree, max_depth: u8, mode: Mode) -> Self {
-        let max_depth = if max_depth == 0 || max_depth > 16 { 16 } else { max_depth };
+        let max_depth = if max_depth == 0 || max_depth > 16 {
+            16
+        } else {
+            max_depth
+        };
         let mut stack = Vec::with_capacity(8 * 17);
         if tree.store.has_root {
-            stack.push(Entry { node: NodeRef::ROOT, key: OcTreeKey::ROOT });
+            stack.push(Entry {
+                node: NodeRef::ROOT,
+                key: OcTreeKey::ROOT,
+            });
         }
-        Iter { tree, stack, max_depth, mode }
+        Iter {
+            tree,
+            stack,
+            max_depth,
+            mode,
+        }
     }
 
     fn is_leaf(&self, e: &Entry) -> bool {
@@ -125,7 +142,11 @@ impl<'a> Iter<'a> {
                     continue;
                 }
             }
-            let node = NodeRef { depth: child_depth, slot: i as u8, block: b };
+            let node = NodeRef {
+                depth: child_depth,
+                slot: i as u8,
+                block: b,
+            };
             self.stack.push(Entry { node, key });
         }
     }

@@ -56,13 +56,19 @@ impl KeySpace {
     /// [`Error::InvalidArgument`] if `resolution` is not finite and > 0.
     pub fn new(resolution: f64) -> Result<Self> {
         if !(resolution.is_finite() && resolution > 0.0) {
-            return Err(Error::invalid(format!("resolution must be finite and > 0, got {resolution}")));
+            return Err(Error::invalid(format!(
+                "resolution must be finite and > 0, got {resolution}"
+            )));
         }
         let mut size_lookup = [0.0; 17];
         for (d, s) in size_lookup.iter_mut().enumerate() {
             *s = resolution * (1u32 << (16 - d)) as f64;
         }
-        Ok(KeySpace { resolution, resolution_factor: 1.0 / resolution, size_lookup })
+        Ok(KeySpace {
+            resolution,
+            resolution_factor: 1.0 / resolution,
+            size_lookup,
+        })
     }
 
     /// Edge of a depth-16 cell (m).
@@ -93,7 +99,10 @@ impl KeySpace {
         if (0..65536).contains(&s) {
             Ok(s as u16)
         } else {
-            Err(Error::OutOfBounds(format!("coordinate {c} m at resolution {}", self.resolution)))
+            Err(Error::OutOfBounds(format!(
+                "coordinate {c} m at resolution {}",
+                self.resolution
+            )))
         }
     }
 
@@ -221,7 +230,9 @@ pub fn compute_child_key(pos: usize, center_offset: u16, parent: OcTreeKey) -> O
         child[axis] = if pos & (1 << axis) != 0 {
             parent[axis].wrapping_add(center_offset)
         } else {
-            parent[axis].wrapping_sub(center_offset).wrapping_sub((center_offset == 0) as u16)
+            parent[axis]
+                .wrapping_sub(center_offset)
+                .wrapping_sub((center_offset == 0) as u16)
         };
     }
     child
@@ -251,7 +262,10 @@ mod tests {
     fn spec_examples_at_0_05() {
         let ks = KeySpace::new(0.05).unwrap();
         let k = |c: f32| ks.coord_to_key_checked(c as f64).unwrap();
-        assert_eq!([k(0.05), k(0.15), k(0.35), k(-0.05)], [32769, 32771, 32774, 32766]);
+        assert_eq!(
+            [k(0.05), k(0.15), k(0.35), k(-0.05)],
+            [32769, 32771, 32774, 32766]
+        );
         assert_eq!(ks.key_to_coord(32768), 0.025);
     }
 
@@ -271,8 +285,14 @@ mod tests {
         let k15 = OcTreeKey([101, 101, 101]);
         assert_eq!(compute_child_key(0, 0, k15), OcTreeKey([100; 3]));
         assert_eq!(compute_child_key(7, 0, k15), k15);
-        assert_eq!(adjust_key_at_depth(OcTreeKey([100, 101, 32768]), 15).0, [101, 101, 32769]);
-        assert_eq!(compute_index_key(1, OcTreeKey([101, 100, 7])).0, [100, 100, 6]);
+        assert_eq!(
+            adjust_key_at_depth(OcTreeKey([100, 101, 32768]), 15).0,
+            [101, 101, 32769]
+        );
+        assert_eq!(
+            compute_index_key(1, OcTreeKey([101, 100, 7])).0,
+            [100, 100, 6]
+        );
     }
 
     #[test]

@@ -34,18 +34,25 @@ pub(crate) enum Set {
 impl ScanKeySets {
     /// Sets for keys in the inclusive box `[lo, hi]` (keys outside still work, more slowly).
     pub fn new(lo: OcTreeKey, hi: OcTreeKey) -> Self {
-        let bricks: [u64; 3] = std::array::from_fn(|i| (u64::from(hi[i]) - u64::from(lo[i])) / 4 + 1);
+        let bricks: [u64; 3] =
+            std::array::from_fn(|i| (u64::from(hi[i]) - u64::from(lo[i])) / 4 + 1);
         let n = bricks[0] * bricks[1] * bricks[2];
         let bricks = if n <= MAX_WORDS { bricks } else { [0; 3] };
         let words = vec![0; 2 * (bricks[0] * bricks[1] * bricks[2]) as usize];
         let lo = std::array::from_fn(|i| u32::from(lo[i]));
-        ScanKeySets { lo, bricks, words, outside: [HashSet::new(), HashSet::new()] }
+        ScanKeySets {
+            lo,
+            bricks,
+            words,
+            outside: [HashSet::new(), HashSet::new()],
+        }
     }
 
     /// Word index (of the occupied word) and bit of `k`, if inside the box.
     #[inline]
     fn locate(&self, k: OcTreeKey) -> Option<(usize, u64)> {
-        let rel: [u64; 3] = std::array::from_fn(|i| u64::from(u32::from(k[i]).wrapping_sub(self.lo[i])));
+        let rel: [u64; 3] =
+            std::array::from_fn(|i| u64::from(u32::from(k[i]).wrapping_sub(self.lo[i])));
         let b: [u64; 3] = std::array::from_fn(|i| rel[i] >> 2);
         if b[0] < self.bricks[0] && b[1] < self.bricks[1] && b[2] < self.bricks[2] {
             let brick = (b[2] * self.bricks[1] + b[1]) * self.bricks[0] + b[0];
@@ -126,7 +133,9 @@ mod tests {
     #[test]
     fn radix_sort_sorts() {
         let mut r = rand::rngs::StdRng::seed_from_u64(1);
-        let mut v: Vec<u64> = (0..10_000).map(|_| r.random::<u64>() & ((1 << 48) - 1)).collect();
+        let mut v: Vec<u64> = (0..10_000)
+            .map(|_| r.random::<u64>() & ((1 << 48) - 1))
+            .collect();
         let mut w = v.clone();
         radix_sort48(&mut v);
         w.sort_unstable();

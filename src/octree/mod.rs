@@ -25,10 +25,10 @@ pub(crate) mod storage;
 mod tree;
 mod update;
 
-pub use key::{KeySpace, OcTreeKey, Point3f, TREE_DEPTH, TREE_MAX_VAL};
-pub use params::{logodds, probability, OccupancyParams};
 pub use insert::{InsertOptions, InsertStats, KeyUpdate};
 pub use iter::{Iter, NodeInfo};
+pub use key::{KeySpace, OcTreeKey, Point3f, TREE_DEPTH, TREE_MAX_VAL};
+pub use params::{logodds, probability, OccupancyParams};
 pub use ray::{RayCast, RayStop};
 pub use search::Found;
 pub use stats::{OCTOMAP_NODE_SIZEOF, OCTOMAP_TREE_SIZEOF};

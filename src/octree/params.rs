@@ -46,7 +46,9 @@ fn check_probability(name: &str, p: f64) -> Result<f64> {
     if p.is_finite() && p > 0.0 && p < 1.0 {
         Ok(p)
     } else {
-        Err(Error::invalid(format!("{name} must be a probability in (0, 1), got {p}")))
+        Err(Error::invalid(format!(
+            "{name} must be a probability in (0, 1), got {p}"
+        )))
     }
 }
 
@@ -138,8 +140,10 @@ mod tests {
     fn resetting_getters_round_trips() {
         let mut p = OccupancyParams::default();
         let q = p;
-        p.set_clamping_thres_min(q.clamping_thres_min_prob()).unwrap();
-        p.set_clamping_thres_max(q.clamping_thres_max_prob()).unwrap();
+        p.set_clamping_thres_min(q.clamping_thres_min_prob())
+            .unwrap();
+        p.set_clamping_thres_max(q.clamping_thres_max_prob())
+            .unwrap();
         p.set_prob_hit(q.prob_hit()).unwrap();
         p.set_prob_miss(q.prob_miss()).unwrap();
         assert_eq!(p, q);

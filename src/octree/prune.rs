@@ -65,7 +65,11 @@ impl OcTree {
     fn max_likelihood_recurs(&mut self, node: NodeRef) {
         let p = self.params;
         let v = self.store.value(node);
-        let ml = if p.is_occupied(v) { p.clamping_thres_max } else { p.clamping_thres_min };
+        let ml = if p.is_occupied(v) {
+            p.clamping_thres_max
+        } else {
+            p.clamping_thres_min
+        };
         self.store.set_value(node, ml);
         for i in 0..8 {
             if let Some(c) = self.store.child(node, i) {
@@ -103,7 +107,10 @@ impl OcTree {
                 return false;
             }
         }
-        let child = self.store.child(node, pos).expect("child exists or was expanded");
+        let child = self
+            .store
+            .child(node, pos)
+            .expect("child exists or was expanded");
         if self.delete_recurs(child, max_depth, key) {
             self.store.delete_child(node, pos);
             if !self.store.has_children(node) {

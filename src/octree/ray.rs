@@ -40,9 +40,19 @@ struct Dda {
 
 impl Dda {
     /// `half_cell_f32`: computeRayKeys rounds the half-cell offset to f32, castRay does not.
-    fn new(keys: &KeySpace, origin: Point3f, dir: Point3f, start: OcTreeKey, half_cell_f32: bool) -> Self {
+    fn new(
+        keys: &KeySpace,
+        origin: Point3f,
+        dir: Point3f,
+        start: OcTreeKey,
+        half_cell_f32: bool,
+    ) -> Self {
         let res = keys.resolution();
-        let mut d = Dda { step: [0; 3], t_max: [f64::MAX; 3], t_delta: [f64::MAX; 3] };
+        let mut d = Dda {
+            step: [0; 3],
+            t_max: [f64::MAX; 3],
+            t_delta: [f64::MAX; 3],
+        };
         for i in 0..3 {
             d.step[i] = if dir[i] > 0.0 {
                 1
@@ -53,7 +63,11 @@ impl Dda {
             };
             if d.step[i] != 0 {
                 let half = f64::from(d.step[i]) * res * 0.5;
-                let half = if half_cell_f32 { f64::from(half as f32) } else { half };
+                let half = if half_cell_f32 {
+                    f64::from(half as f32)
+                } else {
+                    half
+                };
                 let border = keys.key_to_coord(start[i]) + half;
                 d.t_max[i] = (border - f64::from(origin[i])) / f64::from(dir[i]);
                 d.t_delta[i] = res / f64::from(dir[i].abs());
@@ -116,7 +130,12 @@ impl OcTree {
     ///
     /// # Errors
     /// An endpoint that is non-finite or outside the map (`ray` is left empty).
-    pub fn compute_ray_keys(&self, origin: Point3f, end: Point3f, ray: &mut Vec<OcTreeKey>) -> Result<()> {
+    pub fn compute_ray_keys(
+        &self,
+        origin: Point3f,
+        end: Point3f,
+        ray: &mut Vec<OcTreeKey>,
+    ) -> Result<()> {
         ray.clear();
         let ko = self.keys.point_to_key_checked(origin)?;
         let ke = self.keys.point_to_key_checked(end)?;
@@ -130,15 +149,29 @@ impl OcTree {
     ///
     /// # Errors
     /// Non-finite/out-of-bounds origin, non-finite or zero direction.
-    pub fn cast_ray(&self, origin: Point3f, direction: Point3f, ignore_unknown: bool, max_range: f64) -> Result<RayCast> {
+    pub fn cast_ray(
+        &self,
+        origin: Point3f,
+        direction: Point3f,
+        ignore_unknown: bool,
+        max_range: f64,
+    ) -> Result<RayCast> {
         let mut key = self.keys.point_to_key_checked(origin)?;
         if direction.iter().any(|c| !c.is_finite()) {
             return Err(Error::NonFinite(format!("castRay direction {direction:?}")));
         }
-        let here = |key| RayCast { hit: false, end: self.keys.key_to_point(key), stop: RayStop::Unknown };
+        let here = |key| RayCast {
+            hit: false,
+            end: self.keys.key_to_point(key),
+            stop: RayStop::Unknown,
+        };
         match self.search(key, 0) {
             Some(n) if self.params.is_occupied(n.value) => {
-                return Ok(RayCast { hit: true, stop: RayStop::Occupied, ..here(key) });
+                return Ok(RayCast {
+                    hit: true,
+                    stop: RayStop::Occupied,
+                    ..here(key)
+                });
             }
             None if !ignore_unknown => return Ok(here(key)),
             _ => {}
@@ -154,19 +187,36 @@ impl OcTree {
             let dim = dda.next_dim();
             let s = dda.step[dim];
             if (s < 0 && key[dim] == 0) || (s > 0 && key[dim] == 65535) {
-                return Ok(RayCast { stop: RayStop::MapBorder, ..here(key) });
+                return Ok(RayCast {
+                    stop: RayStop::MapBorder,
+                    ..here(key)
+                });
             }
             key[dim] = key[dim].wrapping_add(s as u16);
             dda.t_max[dim] += dda.t_delta[dim];
             let end = self.keys.key_to_point(key);
             if limited && dist_sq(end, origin) > max_range_sq {
-                return Ok(RayCast { hit: false, end, stop: RayStop::MaxRange });
+                return Ok(RayCast {
+                    hit: false,
+                    end,
+                    stop: RayStop::MaxRange,
+                });
             }
             match self.search(key, 0) {
                 Some(n) if self.params.is_occupied(n.value) => {
-                    return Ok(RayCast { hit: true, end, stop: RayStop::Occupied });
+                    return Ok(RayCast {
+                        hit: true,
+                        end,
+                        stop: RayStop::Occupied,
+                    });
                 }
-                None if !ignore_unknown => return Ok(RayCast { hit: false, end, stop: RayStop::Unknown }),
+                None if !ignore_unknown => {
+                    return Ok(RayCast {
+                        hit: false,
+                        end,
+                        stop: RayStop::Unknown,
+                    })
+                }
                 _ => {}
             }
         }
@@ -175,7 +225,9 @@ impl OcTree {
 
 /// castRay's distance test: f32 differences squared in f32, summed in f64.
 fn dist_sq(a: Point3f, b: Point3f) -> f64 {
-    (0..3).map(|j| f64::from((a[j] - b[j]) * (a[j] - b[j]))).fold(0.0, |acc, x| acc + x)
+    (0..3)
+        .map(|j| f64::from((a[j] - b[j]) * (a[j] - b[j])))
+        .fold(0.0, |acc, x| acc + x)
 }
 
 /// computeRayKeys' loop on already checked keys; calls `emit` for each key of the ray.
@@ -212,34 +264,81 @@ mod tests {
     use super::*;
 
     fn rel(keys: &[OcTreeKey]) -> Vec<[i32; 3]> {
-        keys.iter().map(|k| std::array::from_fn(|i| i32::from(k[i]) - 32768)).collect()
+        keys.iter()
+            .map(|k| std::array::from_fn(|i| i32::from(k[i]) - 32768))
+            .collect()
     }
 
     #[test]
     fn spec_ray_vectors() {
         let t = OcTree::new(0.1).unwrap();
         let mut ray = Vec::new();
-        t.compute_ray_keys([0.05, 0.05, 0.05], [0.55, 0.25, 0.05], &mut ray).unwrap();
-        assert_eq!(rel(&ray), [[0, 0, 0], [1, 0, 0], [1, 1, 0], [2, 1, 0], [3, 1, 0], [4, 1, 0], [4, 2, 0]]);
-        t.compute_ray_keys([0.0, 0.0, 0.0], [0.3, 0.3, 0.0], &mut ray).unwrap();
-        assert_eq!(rel(&ray), [[0, 0, 0], [0, 1, 0], [1, 1, 0], [1, 2, 0], [2, 2, 0], [2, 3, 0]]);
-        t.compute_ray_keys([0.55, -0.25, 0.12], [-0.31, 0.44, -0.2], &mut ray).unwrap();
+        t.compute_ray_keys([0.05, 0.05, 0.05], [0.55, 0.25, 0.05], &mut ray)
+            .unwrap();
+        assert_eq!(
+            rel(&ray),
+            [
+                [0, 0, 0],
+                [1, 0, 0],
+                [1, 1, 0],
+                [2, 1, 0],
+                [3, 1, 0],
+                [4, 1, 0],
+                [4, 2, 0]
+            ]
+        );
+        t.compute_ray_keys([0.0, 0.0, 0.0], [0.3, 0.3, 0.0], &mut ray)
+            .unwrap();
+        assert_eq!(
+            rel(&ray),
+            [
+                [0, 0, 0],
+                [0, 1, 0],
+                [1, 1, 0],
+                [1, 2, 0],
+                [2, 2, 0],
+                [2, 3, 0]
+            ]
+        );
+        t.compute_ray_keys([0.55, -0.25, 0.12], [-0.31, 0.44, -0.2], &mut ray)
+            .unwrap();
         let expect = [
-            [5, -3, 1], [4, -3, 1], [4, -3, 0], [4, -2, 0], [3, -2, 0], [3, -1, 0], [2, -1, 0],
-            [2, 0, 0], [2, 0, -1], [1, 0, -1], [1, 1, -1], [0, 1, -1], [-1, 1, -1], [-1, 2, -1],
-            [-1, 2, -2], [-2, 2, -2], [-2, 3, -2], [-3, 3, -2], [-3, 4, -2],
+            [5, -3, 1],
+            [4, -3, 1],
+            [4, -3, 0],
+            [4, -2, 0],
+            [3, -2, 0],
+            [3, -1, 0],
+            [2, -1, 0],
+            [2, 0, 0],
+            [2, 0, -1],
+            [1, 0, -1],
+            [1, 1, -1],
+            [0, 1, -1],
+            [-1, 1, -1],
+            [-1, 2, -1],
+            [-1, 2, -2],
+            [-2, 2, -2],
+            [-2, 3, -2],
+            [-3, 3, -2],
+            [-3, 4, -2],
         ];
         assert_eq!(rel(&ray), expect);
-        assert!(t.compute_ray_keys([f32::NAN, 0.0, 0.0], [1.0, 0.0, 0.0], &mut ray).is_err());
+        assert!(t
+            .compute_ray_keys([f32::NAN, 0.0, 0.0], [1.0, 0.0, 0.0], &mut ray)
+            .is_err());
         assert!(ray.is_empty());
-        assert!(t.compute_ray_keys([0.0; 3], [1e6, 0.0, 0.0], &mut ray).is_err());
+        assert!(t
+            .compute_ray_keys([0.0; 3], [1e6, 0.0, 0.0], &mut ray)
+            .is_err());
     }
 
     #[test]
     fn spec_cast_ray_example() {
         let mut t = OcTree::new(0.1).unwrap();
         for x in 0..9 {
-            t.integrate_point([x as f32 * 0.1 + 0.05, 0.05, 0.05], false, false).unwrap();
+            t.integrate_point([x as f32 * 0.1 + 0.05, 0.05, 0.05], false, false)
+                .unwrap();
         }
         t.integrate_point([0.95, 0.05, 0.05], true, false).unwrap();
         let o = [0.05, 0.05, 0.05];
@@ -247,9 +346,15 @@ mod tests {
         assert!(r.hit);
         assert_eq!(r.end, [0.95, 0.05, 0.05]);
         let r = t.cast_ray(o, [1.0, 0.0, 0.0], false, 0.5).unwrap();
-        assert_eq!((r.hit, r.stop, r.end), (false, RayStop::MaxRange, [0.65, 0.05, 0.05]));
+        assert_eq!(
+            (r.hit, r.stop, r.end),
+            (false, RayStop::MaxRange, [0.65, 0.05, 0.05])
+        );
         let r = t.cast_ray(o, [0.0, 1.0, 0.0], false, -1.0).unwrap();
-        assert_eq!((r.hit, r.stop, r.end), (false, RayStop::Unknown, [0.05, 0.15, 0.05]));
+        assert_eq!(
+            (r.hit, r.stop, r.end),
+            (false, RayStop::Unknown, [0.05, 0.15, 0.05])
+        );
         assert!(t.cast_ray(o, [0.0; 3], true, -1.0).is_err());
         assert!(t.cast_ray(o, [f32::NAN, 0.0, 0.0], true, -1.0).is_err());
     }

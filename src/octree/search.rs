@@ -38,7 +38,8 @@ impl OcTree {
 
     /// True when the node covering `key` exists and is occupied (log-odds ≥ threshold).
     pub fn is_occupied(&self, key: OcTreeKey) -> Option<bool> {
-        self.search(key, 0).map(|f| self.params.is_occupied(f.value))
+        self.search(key, 0)
+            .map(|f| self.params.is_occupied(f.value))
     }
 
     pub(crate) fn search_node(&self, key: OcTreeKey, depth: u8) -> Option<NodeRef> {
@@ -47,7 +48,11 @@ impl OcTree {
             return None;
         }
         let depth = if depth == 0 || depth > 16 { 16 } else { depth };
-        let key = if depth < 16 { adjust_key_at_depth(key, depth) } else { key };
+        let key = if depth < 16 {
+            adjust_key_at_depth(key, depth)
+        } else {
+            key
+        };
         // Walk block to block: `node` is the current node, `block` its children's block.
         let mut node = NodeRef::ROOT;
         let mut block = st.root_children;
@@ -59,13 +64,21 @@ impl OcTree {
             let child_depth = node.depth + 1;
             if child_depth == 16 {
                 let blk = &st.leaf[block as usize];
-                return (blk.mask & (1 << i) != 0).then_some(NodeRef { depth: 16, slot: i as u8, block });
+                return (blk.mask & (1 << i) != 0).then_some(NodeRef {
+                    depth: 16,
+                    slot: i as u8,
+                    block,
+                });
             }
             let blk = &st.inner[block as usize];
             if blk.mask & (1 << i) == 0 {
                 return None;
             }
-            node = NodeRef { depth: child_depth, slot: i as u8, block };
+            node = NodeRef {
+                depth: child_depth,
+                slot: i as u8,
+                block,
+            };
             block = blk.child[i];
         }
         Some(node)

@@ -85,7 +85,10 @@ impl OcTree {
 
     /// `(occupied, free)` leaf counts under the tree's occupancy threshold.
     pub fn occupied_free_leafs(&self) -> (usize, usize) {
-        let occ = self.iter_leafs(0).filter(|l| self.params.is_occupied(l.value)).count();
+        let occ = self
+            .iter_leafs(0)
+            .filter(|l| self.params.is_occupied(l.value))
+            .count();
         (occ, self.num_leaf_nodes() - occ)
     }
 

@@ -42,7 +42,11 @@ pub(crate) struct NodeRef {
 
 impl NodeRef {
     /// The root node.
-    pub const ROOT: NodeRef = NodeRef { depth: 0, slot: 0, block: 0 };
+    pub const ROOT: NodeRef = NodeRef {
+        depth: 0,
+        slot: 0,
+        block: 0,
+    };
 }
 
 /// The arena. `has_root == false` is OctoMap's `root == NULL`.
@@ -62,7 +66,10 @@ pub(crate) struct Storage {
 impl Storage {
     /// An empty tree (no root).
     pub fn new() -> Self {
-        Storage { root_children: NONE, ..Default::default() }
+        Storage {
+            root_children: NONE,
+            ..Default::default()
+        }
     }
 
     /// Drops every node (OctoMap `clear()`), keeping the arenas' capacity.
@@ -147,12 +154,19 @@ impl Storage {
         if b == NONE || self.mask(b, n.depth + 1) & (1 << i) == 0 {
             return None;
         }
-        Some(NodeRef { depth: n.depth + 1, slot: i as u8, block: b })
+        Some(NodeRef {
+            depth: n.depth + 1,
+            slot: i as u8,
+            block: b,
+        })
     }
 
     fn alloc_block(&mut self, child_depth: u8, mask: u8, value: f32) -> u32 {
         if child_depth == 16 {
-            let blk = LeafBlock { value: [value; 8], mask };
+            let blk = LeafBlock {
+                value: [value; 8],
+                mask,
+            };
             match self.leaf_free.pop() {
                 Some(b) => {
                     self.leaf[b as usize] = blk;
@@ -161,7 +175,11 @@ impl Storage {
                 None => push_index(&mut self.leaf, blk),
             }
         } else {
-            let blk = InnerBlock { value: [value; 8], child: [NONE; 8], mask };
+            let blk = InnerBlock {
+                value: [value; 8],
+                child: [NONE; 8],
+                mask,
+            };
             match self.inner_free.pop() {
                 Some(b) => {
                     self.inner[b as usize] = blk;
@@ -201,7 +219,11 @@ impl Storage {
             blk.child[i] = NONE;
         }
         self.size += 1;
-        NodeRef { depth: cd, slot: i as u8, block: b }
+        NodeRef {
+            depth: cd,
+            slot: i as u8,
+            block: b,
+        }
     }
 
     /// OctoMap `expandNode`: eight children copying the (childless) node's value.
@@ -295,7 +317,11 @@ impl Storage {
         let mask = self.mask(b, cd);
         for i in 0..8 {
             if mask & (1 << i) != 0 {
-                self.delete_descendants(NodeRef { depth: cd, slot: i as u8, block: b });
+                self.delete_descendants(NodeRef {
+                    depth: cd,
+                    slot: i as u8,
+                    block: b,
+                });
                 self.size -= 1;
             }
         }

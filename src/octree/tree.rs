@@ -143,7 +143,12 @@ impl OcTree {
     pub fn set_bbx(&mut self, min: Point3f, max: Point3f) -> Result<()> {
         let min_key = self.keys.point_to_key_checked(min)?;
         let max_key = self.keys.point_to_key_checked(max)?;
-        self.bbx = Some(BoundingBox { min, max, min_key, max_key });
+        self.bbx = Some(BoundingBox {
+            min,
+            max,
+            min_key,
+            max_key,
+        });
         Ok(())
     }
 

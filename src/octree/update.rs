@@ -35,7 +35,11 @@ impl OcTree {
 
     /// OctoMap `updateNode(key, occupied, lazy_eval)`: a hit (`prob_hit`) or a miss (`prob_miss`).
     pub fn integrate(&mut self, key: OcTreeKey, occupied: bool, lazy: bool) -> f32 {
-        let d = if occupied { self.params.prob_hit_log } else { self.params.prob_miss_log };
+        let d = if occupied {
+            self.params.prob_hit_log
+        } else {
+            self.params.prob_miss_log
+        };
         self.update_node(key, d, lazy)
     }
 
@@ -58,7 +62,10 @@ impl OcTree {
             return Err(Error::NonFinite("setNodeValue log-odds is NaN".into()));
         }
         let p = &self.params;
-        let v = cpp_min(cpp_max(log_odds, p.clamping_thres_min), p.clamping_thres_max);
+        let v = cpp_min(
+            cpp_max(log_odds, p.clamping_thres_min),
+            p.clamping_thres_max,
+        );
         Ok(self.descend_and_apply(key, LeafOp::Set(v), lazy))
     }
 
@@ -89,7 +96,12 @@ impl OcTree {
             Some(c) => (c, false),
             None if !self.store.has_children(node) && !node_is_new => {
                 self.store.expand_node(node);
-                (self.store.child(node, i).expect("expanded node has all children"), false)
+                (
+                    self.store
+                        .child(node, i)
+                        .expect("expanded node has all children"),
+                    false,
+                )
             }
             None => (self.store.create_child(node, i), true),
         };
@@ -188,10 +200,17 @@ mod tests {
         t.integrate_point([0.05, 0.05, 0.15], true, false).unwrap();
         assert_eq!(t.size(), 18);
         // fill the other siblings of the depth-15 node holding (0.05,0.05,0.05)
-        let k = t.key_space().point_to_key_checked([0.05, 0.05, 0.05]).unwrap();
+        let k = t
+            .key_space()
+            .point_to_key_checked([0.05, 0.05, 0.05])
+            .unwrap();
         let base = OcTreeKey([k[0] & !1, k[1] & !1, k[2] & !1]);
         for i in 0..8u16 {
-            let key = OcTreeKey([base[0] + (i & 1), base[1] + ((i >> 1) & 1), base[2] + ((i >> 2) & 1)]);
+            let key = OcTreeKey([
+                base[0] + (i & 1),
+                base[1] + ((i >> 1) & 1),
+                base[2] + ((i >> 2) & 1),
+            ]);
             if t.search(key, 0).is_none() {
                 t.integrate(key, true, false);
             }
@@ -209,7 +228,10 @@ mod tests {
         let seq: Vec<f32> = (0..6).map(|_| t.integrate(k, true, false)).collect();
         assert_eq!(seq[4], t.params().clamping_thres_max);
         assert_eq!(seq[5], t.params().clamping_thres_max);
-        assert_eq!(t.set_node_value(k, 100.0, false).unwrap(), t.params().clamping_thres_max);
+        assert_eq!(
+            t.set_node_value(k, 100.0, false).unwrap(),
+            t.params().clamping_thres_max
+        );
         assert!(t.set_node_value(k, f32::NAN, false).is_err());
         t.enable_change_detection(true);
         let k2 = OcTreeKey([1, 2, 3]);

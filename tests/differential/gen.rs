@@ -33,7 +33,11 @@ pub fn coord(r: &mut StdRng, res: f64, span: f32) -> f32 {
 
 /// A point in ±`span` m with awkward coordinates mixed in.
 pub fn point(r: &mut StdRng, res: f64, span: f32) -> Point3f {
-    [coord(r, res, span), coord(r, res, span), coord(r, res, span)]
+    [
+        coord(r, res, span),
+        coord(r, res, span),
+        coord(r, res, span),
+    ]
 }
 
 /// A point that may be non-finite, far (5–30 % of the map extent on one axis: rays of thousands
@@ -86,14 +90,22 @@ pub fn odd_point(r: &mut StdRng, res: f64, span: f32) -> Point3f {
 /// A cloud of `n` points around `center`.
 pub fn cloud(r: &mut StdRng, res: f64, n: usize, span: f32, wild: bool) -> Vec<Point3f> {
     (0..n)
-        .map(|_| if wild { wild_point(r, res, span) } else { point(r, res, span) })
+        .map(|_| {
+            if wild {
+                wild_point(r, res, span)
+            } else {
+                point(r, res, span)
+            }
+        })
         .collect()
 }
 
 /// A key near the map center.
 pub fn key(r: &mut StdRng, spread: u16) -> OcTreeKey {
     let c = 32768u16;
-    OcTreeKey(std::array::from_fn(|_| c - spread + r.random_range(0..2 * spread)))
+    OcTreeKey(std::array::from_fn(|_| {
+        c - spread + r.random_range(0..2 * spread)
+    }))
 }
 
 /// A max range: unlimited, zero or a random distance.

@@ -29,7 +29,11 @@ fn pair(res: f64, r: &mut StdRng) -> (OcTree, RefOcTree) {
 }
 
 fn finite_only(points: &[Point3f]) -> Vec<Point3f> {
-    points.iter().copied().filter(|p| p.iter().all(|c| c.is_finite())).collect()
+    points
+        .iter()
+        .copied()
+        .filter(|p| p.iter().all(|c| c.is_finite()))
+        .collect()
 }
 
 fn sorted_changes(t: &OcTree) -> Vec<([u16; 3], bool)> {
@@ -46,18 +50,36 @@ fn one_cloud_case(case: usize) {
     ours.enable_change_detection(detect);
     theirs.enable_change_detection(detect);
     for scan in 0..r.random_range(1..4) {
-        let origin = if r.random_bool(0.1) { gen::odd_point(&mut r, res, 2.0) } else { gen::point(&mut r, res, 1.0) };
+        let origin = if r.random_bool(0.1) {
+            gen::odd_point(&mut r, res, 2.0)
+        } else {
+            gen::point(&mut r, res, 1.0)
+        };
         let n = r.random_range(1..40);
         let span = if r.random_bool(0.6) { 1.0 } else { 3.0 };
         let wild = r.random_bool(0.5);
         let cloud = gen::cloud(&mut r, res, n, span, wild);
         let max_range = gen::max_range(&mut r);
-        let opts = InsertOptions { max_range, lazy: r.random_bool(0.2), discretize: r.random_bool(0.3) };
+        let opts = InsertOptions {
+            max_range,
+            lazy: r.random_bool(0.2),
+            discretize: r.random_bool(0.3),
+        };
         ours.insert_point_cloud(&cloud, origin, &opts);
         // OctoMap's discretized path turns NaN/inf points into the origin cell (an undefined
         // cast); we skip them, so the reference gets the finite points only there.
-        let theirs_cloud = if opts.discretize { finite_only(&cloud) } else { cloud.clone() };
-        theirs.insert_point_cloud(&theirs_cloud, origin, opts.max_range, opts.lazy, opts.discretize);
+        let theirs_cloud = if opts.discretize {
+            finite_only(&cloud)
+        } else {
+            cloud.clone()
+        };
+        theirs.insert_point_cloud(
+            &theirs_cloud,
+            origin,
+            opts.max_range,
+            opts.lazy,
+            opts.discretize,
+        );
         if opts.lazy {
             ours.update_inner_occupancy();
             theirs.update_inner_occupancy();
@@ -70,16 +92,31 @@ fn one_cloud_case(case: usize) {
         assert_eq!(ours.size(), theirs.size(), "{ctx}: size");
         assert_same_nodes(&ours, &theirs, &ctx);
         if detect {
-            assert_eq!(sorted_changes(&ours), theirs.changed_keys(), "{ctx}: changed keys");
+            assert_eq!(
+                sorted_changes(&ours),
+                theirs.changed_keys(),
+                "{ctx}: changed keys"
+            );
             if r.random_bool(0.5) {
                 ours.reset_change_detection();
                 theirs.reset_change_detection();
             }
         }
     }
-    assert_same(&ours, &theirs, &format!("cloud case {case} before writeBinary"));
-    assert!(ours.write_bt() == theirs.write_binary(), "cloud case {case}: writeBinary bytes");
-    assert_same(&ours, &theirs, &format!("cloud case {case} after writeBinary"));
+    assert_same(
+        &ours,
+        &theirs,
+        &format!("cloud case {case} before writeBinary"),
+    );
+    assert!(
+        ours.write_bt() == theirs.write_binary(),
+        "cloud case {case}: writeBinary bytes"
+    );
+    assert_same(
+        &ours,
+        &theirs,
+        &format!("cloud case {case} after writeBinary"),
+    );
 }
 
 fn bbx_case(case: usize) {
@@ -90,7 +127,10 @@ fn bbx_case(case: usize) {
     // a box around the origin most of the time (so rays cross its faces), anywhere otherwise
     let (a, b) = if r.random_bool(0.8) {
         let s: [f32; 6] = std::array::from_fn(|_| r.random_range(0.05..2.0));
-        (std::array::from_fn(|i| origin[i] - s[i]), std::array::from_fn(|i| origin[i] + s[i + 3]))
+        (
+            std::array::from_fn(|i| origin[i] - s[i]),
+            std::array::from_fn(|i| origin[i] + s[i + 3]),
+        )
     } else {
         (gen::point(&mut r, res, 1.5), gen::point(&mut r, res, 1.5))
     };
@@ -100,11 +140,25 @@ fn bbx_case(case: usize) {
     theirs.set_bbx_min(lo);
     theirs.set_bbx_max(hi);
     theirs.use_bbx_limit(true);
-    let cloud = { let n = r.random_range(1..50); gen::cloud(&mut r, res, n, 3.0, false) };
+    let cloud = {
+        let n = r.random_range(1..50);
+        gen::cloud(&mut r, res, n, 3.0, false)
+    };
     let max_range = gen::max_range(&mut r);
-    ours.insert_point_cloud(&cloud, origin, &InsertOptions { max_range, ..Default::default() });
+    ours.insert_point_cloud(
+        &cloud,
+        origin,
+        &InsertOptions {
+            max_range,
+            ..Default::default()
+        },
+    );
     theirs.insert_point_cloud(&cloud, origin, max_range, false, false);
-    assert_same(&ours, &theirs, &format!("bbx case {case} res {res} box {lo:?}..{hi:?}"));
+    assert_same(
+        &ours,
+        &theirs,
+        &format!("bbx case {case} res {res} box {lo:?}..{hi:?}"),
+    );
 }
 
 fn rays_case(case: usize) {
@@ -112,7 +166,14 @@ fn rays_case(case: usize) {
     let res = gen::resolution(&mut r);
     let (mut ours, mut theirs) = pair(res, &mut r);
     let origin = gen::point(&mut r, res, 1.0);
-    let cloud = { let n = r.random_range(1..30); let mut c = gen::cloud(&mut r, res, n, 2.0, false); if r.random_bool(0.3) { c.push(gen::odd_point(&mut r, res, 2.0)); } c };
+    let cloud = {
+        let n = r.random_range(1..30);
+        let mut c = gen::cloud(&mut r, res, n, 2.0, false);
+        if r.random_bool(0.3) {
+            c.push(gen::odd_point(&mut r, res, 2.0));
+        }
+        c
+    };
     ours.insert_point_cloud_rays(&cloud, origin, false);
     theirs.insert_point_cloud_rays(&cloud, origin, -1.0, false);
     for _ in 0..r.random_range(0..10) {
@@ -120,7 +181,10 @@ fn rays_case(case: usize) {
         let max_range = gen::max_range(&mut r);
         let ok_ours = ours.insert_ray(origin, end, max_range, false).is_ok();
         let ok_theirs = theirs.insert_ray(origin, end, max_range, false);
-        assert_eq!(ok_ours, ok_theirs, "rays case {case}: insertRay result for {end:?}");
+        assert_eq!(
+            ok_ours, ok_theirs,
+            "rays case {case}: insertRay result for {end:?}"
+        );
     }
     assert_same(&ours, &theirs, &format!("rays case {case} res {res}"));
 }
@@ -151,12 +215,26 @@ fn far_case(case: usize) {
     let res = gen::resolution(&mut r);
     let (mut ours, mut theirs) = pair(res, &mut r);
     let origin = gen::point(&mut r, res, 1.0);
-    let cloud: Vec<Point3f> = (0..r.random_range(1..4)).map(|_| gen::wild_point_far(&mut r, res, 3.0, 1)).collect();
+    let cloud: Vec<Point3f> = (0..r.random_range(1..4))
+        .map(|_| gen::wild_point_far(&mut r, res, 3.0, 1))
+        .collect();
     let max_range = gen::max_range(&mut r);
     let discretize = r.random_bool(0.3);
-    ours.insert_point_cloud(&cloud, origin, &InsertOptions { max_range, lazy: false, discretize });
+    ours.insert_point_cloud(
+        &cloud,
+        origin,
+        &InsertOptions {
+            max_range,
+            lazy: false,
+            discretize,
+        },
+    );
     theirs.insert_point_cloud(&cloud, origin, max_range, false, discretize);
-    assert_same(&ours, &theirs, &format!("far case {case} res {res} {cloud:?}"));
+    assert_same(
+        &ours,
+        &theirs,
+        &format!("far case {case} res {res} {cloud:?}"),
+    );
 }
 
 #[test]

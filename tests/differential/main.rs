@@ -24,7 +24,10 @@ pub fn quiet() {
 /// Multiplier of the case counts (env `OCTOSLAM_DIFF_SCALE`, default 1).
 pub fn scale() -> usize {
     quiet();
-    std::env::var("OCTOSLAM_DIFF_SCALE").ok().and_then(|s| s.parse().ok()).unwrap_or(1)
+    std::env::var("OCTOSLAM_DIFF_SCALE")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1)
 }
 
 /// Prints how many cases a topic ran (the CI log shows the suite's size).

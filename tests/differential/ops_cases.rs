@@ -11,7 +11,11 @@ use crate::gen;
 
 /// Nodes `expand()` would create: Σ over leaves of 8^(16 - depth).
 fn expanded_size(t: &OcTree) -> u64 {
-    t.leaf_depth_histogram().iter().enumerate().map(|(d, &n)| n as u64 * 8u64.pow(16 - d as u32)).sum()
+    t.leaf_depth_histogram()
+        .iter()
+        .enumerate()
+        .map(|(d, &n)| n as u64 * 8u64.pow(16 - d as u32))
+        .sum()
 }
 
 fn delta(r: &mut StdRng) -> f32 {
@@ -68,10 +72,16 @@ fn step(r: &mut StdRng, ours: &mut OcTree, theirs: &mut RefOcTree, spread: u16) 
             "clear".into()
         }
         _ => {
-            let (a, b) = (ours.search(key, 0).map(|f| f.value.to_bits()), theirs.search_key(key.0, 0).map(f32::to_bits));
+            let (a, b) = (
+                ours.search(key, 0).map(|f| f.value.to_bits()),
+                theirs.search_key(key.0, 0).map(f32::to_bits),
+            );
             assert_eq!(a, b, "search({key:?})");
             let d = r.random_range(1..=16);
-            let (a, b) = (ours.search(key, d).map(|f| f.value.to_bits()), theirs.search_key(key.0, d).map(f32::to_bits));
+            let (a, b) = (
+                ours.search(key, d).map(|f| f.value.to_bits()),
+                theirs.search_key(key.0, d).map(f32::to_bits),
+            );
             assert_eq!(a, b, "search({key:?}, {d})");
             "search".into()
         }
@@ -92,7 +102,9 @@ fn safe_to_delete(t: &OcTree, key: OcTreeKey, depth: u8) -> bool {
         Some(_) => {
             let bit = 16 - u32::from(d);
             let siblings = (0..8u16).filter(|i| {
-                let k = OcTreeKey(std::array::from_fn(|a| (key[a] & !(1 << bit)) | (((i >> a) & 1) << bit)));
+                let k = OcTreeKey(std::array::from_fn(|a| {
+                    (key[a] & !(1 << bit)) | (((i >> a) & 1) << bit)
+                }));
                 t.search(k, d).is_some_and(|g| g.depth == d)
             });
             siblings.count() >= 2
@@ -129,8 +141,16 @@ fn ops_case(case: usize) {
     for _ in 0..r.random_range(5..60) {
         log.push(step(&mut r, &mut ours, &mut theirs, spread));
         assert_eq!(ours.size(), theirs.size(), "ops case {case} after {log:?}");
-        assert_same_nodes(&ours, &theirs, &format!("ops case {case} after {}", log.last().unwrap()));
-        assert_eq!(sorted_changes(&ours), theirs.changed_keys(), "ops case {case}: changed keys after {log:?}");
+        assert_same_nodes(
+            &ours,
+            &theirs,
+            &format!("ops case {case} after {}", log.last().unwrap()),
+        );
+        assert_eq!(
+            sorted_changes(&ours),
+            theirs.changed_keys(),
+            "ops case {case}: changed keys after {log:?}"
+        );
     }
     assert_same(&ours, &theirs, &format!("ops case {case} res {res}"));
 }

@@ -43,17 +43,45 @@ fn pose_case(case: usize) {
     let mut r = gen::rng(9, case);
     let (roll, pitch, yaw) = (angle(&mut r), angle(&mut r), angle(&mut r));
     let q = Quaternion::from_rpy(roll, pitch, yaw);
-    assert_eq!(q4(q), refm::quaternion_from_rpy(roll, pitch, yaw).map(f32::to_bits), "case {case}: Quaternion({roll},{pitch},{yaw})");
+    assert_eq!(
+        q4(q),
+        refm::quaternion_from_rpy(roll, pitch, yaw).map(f32::to_bits),
+        "case {case}: Quaternion({roll},{pitch},{yaw})"
+    );
     let (a, b) = (pose(&mut r), pose(&mut r));
     let v = gen::point(&mut r, 0.05, 10.0);
-    assert_eq!(bits(a.transform(v)), bits(refm::pose_transform(a.trans, to_ref(a).1, v)), "case {case}: transform");
-    assert_eq!(q4(a.rot * b.rot), refm::quat_mul(to_ref(a).1, to_ref(b).1).map(f32::to_bits), "case {case}: quat mul");
-    assert_eq!(bits(a.rot.rotate(v)), bits(refm::quat_rotate(to_ref(a).1, v)), "case {case}: rotate");
-    assert_pose(a.inv(), refm::pose_inv(a.trans, to_ref(a).1), &format!("case {case}: inv"));
-    assert_pose(a * b, refm::pose_mul(to_ref(a), to_ref(b)), &format!("case {case}: mul"));
+    assert_eq!(
+        bits(a.transform(v)),
+        bits(refm::pose_transform(a.trans, to_ref(a).1, v)),
+        "case {case}: transform"
+    );
+    assert_eq!(
+        q4(a.rot * b.rot),
+        refm::quat_mul(to_ref(a).1, to_ref(b).1).map(f32::to_bits),
+        "case {case}: quat mul"
+    );
+    assert_eq!(
+        bits(a.rot.rotate(v)),
+        bits(refm::quat_rotate(to_ref(a).1, v)),
+        "case {case}: rotate"
+    );
+    assert_pose(
+        a.inv(),
+        refm::pose_inv(a.trans, to_ref(a).1),
+        &format!("case {case}: inv"),
+    );
+    assert_pose(
+        a * b,
+        refm::pose_mul(to_ref(a), to_ref(b)),
+        &format!("case {case}: mul"),
+    );
     let mut w = v;
     w.rotate_ip_as_debian(roll, pitch, yaw);
-    assert_eq!(bits(w), bits(refm::rotate_ip(v, roll, pitch, yaw)), "case {case}: rotate_IP");
+    assert_eq!(
+        bits(w),
+        bits(refm::rotate_ip(v, roll, pitch, yaw)),
+        "case {case}: rotate_IP"
+    );
 }
 
 fn graph_case(case: usize) {
@@ -65,14 +93,25 @@ fn graph_case(case: usize) {
         let points = gen::cloud(&mut r, 0.1, n, 5.0, false);
         let p = pose(&mut r);
         let id = ours.add_node(points.clone(), p);
-        theirs.nodes.push(RefScanNode { points, pose: to_ref(p), id });
+        theirs.nodes.push(RefScanNode {
+            points,
+            pose: to_ref(p),
+            id,
+        });
     }
     ours.connect_previous();
     let bytes = ours.to_bytes().unwrap();
     let back = refm::graph_read(&bytes).unwrap();
     assert_eq!(back.nodes.len(), theirs.nodes.len(), "graph case {case}");
-    assert!(refm::graph_write(&back) == bytes, "graph case {case}: OctoMap rewrites our bytes differently");
-    assert_eq!(ScanGraph::from_bytes(&bytes).unwrap().to_bytes().unwrap(), bytes, "graph case {case}: our round trip");
+    assert!(
+        refm::graph_write(&back) == bytes,
+        "graph case {case}: OctoMap rewrites our bytes differently"
+    );
+    assert_eq!(
+        ScanGraph::from_bytes(&bytes).unwrap().to_bytes().unwrap(),
+        bytes,
+        "graph case {case}: our round trip"
+    );
 }
 
 #[test]

@@ -32,12 +32,16 @@ pub fn run(a: &Args) -> Result<()> {
     t2.expand();
     let (n1, n2) = (t1.num_leaf_nodes(), t2.num_leaf_nodes());
     if n1 != n2 {
-        return Err(Error::invalid(format!("Octrees have different size: {n1}!={n2}")));
+        return Err(Error::invalid(format!(
+            "Octrees have different size: {n1}!={n2}"
+        )));
     }
     println!("Expanded num. leafs: {n1}");
     let (s1, s2) = (t1.metric_size(), t2.metric_size());
     if (0..3).any(|i| (s1[i] - s2[i]).abs() > 1e-6) {
-        return Err(Error::invalid("Trees span over different volumes, results may be wrong"));
+        return Err(Error::invalid(
+            "Trees span over different volumes, results may be wrong",
+        ));
     }
     println!("Comparing trees... ");
     println!("KLD: {}", format_g(kld_sum(&t1, &t2)?));

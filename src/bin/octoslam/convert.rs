@@ -20,13 +20,18 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
-    let output = a.output.clone().unwrap_or_else(|| PathBuf::from(format!("{}.ot", a.input.display())));
+    let output = a
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("{}.ot", a.input.display())));
     println!("\nReading OcTree file\n===========================");
     let bytes = std::fs::read(&a.input)?;
     let mut tree = if is_bt(&a.input) {
         let t = OcTree::from_bt(&bytes)?;
         if t.size() <= 1 {
-            return Err(Error::format("Could not detect binary OcTree format in file."));
+            return Err(Error::format(
+                "Could not detect binary OcTree format in file.",
+            ));
         }
         t
     } else {

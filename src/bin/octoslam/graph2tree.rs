@@ -58,8 +58,16 @@ pub struct Args {
     sensor: Option<Vec<f64>>,
 }
 
-const LONG_SPELLINGS: [&str; 8] =
-    ["-res", "-log", "-compressML", "-compress", "-simple", "-discretize", "-clamping", "-sensor"];
+const LONG_SPELLINGS: [&str; 8] = [
+    "-res",
+    "-log",
+    "-compressML",
+    "-compress",
+    "-simple",
+    "-discretize",
+    "-clamping",
+    "-sensor",
+];
 
 /// Turns graph2tree's `-res`-style options into clap's `--res` when the subcommand is
 /// `graph2tree`.
@@ -67,24 +75,39 @@ pub fn rewrite_single_dash_options(argv: Vec<String>) -> Vec<String> {
     if argv.get(1).map(String::as_str) != Some("graph2tree") {
         return argv;
     }
-    argv.into_iter().map(|a| if LONG_SPELLINGS.contains(&a.as_str()) { format!("-{a}") } else { a }).collect()
+    argv.into_iter()
+        .map(|a| {
+            if LONG_SPELLINGS.contains(&a.as_str()) {
+                format!("-{a}")
+            } else {
+                a
+            }
+        })
+        .collect()
 }
 
 fn sensor_params(a: &Args) -> Result<OccupancyParams> {
     let defaults = OccupancyParams::default();
     let (cmin, cmax) = match &a.clamping {
         Some(v) => (v[0], v[1]),
-        None => (defaults.clamping_thres_min_prob(), defaults.clamping_thres_max_prob()),
+        None => (
+            defaults.clamping_thres_min_prob(),
+            defaults.clamping_thres_max_prob(),
+        ),
     };
     let (miss, hit) = match &a.sensor {
         Some(v) => (v[0], v[1]),
         None => (defaults.prob_miss(), defaults.prob_hit()),
     };
     if cmin >= cmax || cmin < 0.0 || cmax > 1.0 {
-        return Err(Error::invalid(format!("Error in clamping values:  0.0 <= [{cmin}] < [{cmax}] <= 1.0")));
+        return Err(Error::invalid(format!(
+            "Error in clamping values:  0.0 <= [{cmin}] < [{cmax}] <= 1.0"
+        )));
     }
     if miss >= hit || miss < 0.0 || hit > 1.0 {
-        return Err(Error::invalid(format!("Error in sensor model (hit/miss prob.):  0.0 <= [{miss}] < [{hit}] <= 1.0")));
+        return Err(Error::invalid(format!(
+            "Error in sensor model (hit/miss prob.):  0.0 <= [{miss}] < [{hit}] <= 1.0"
+        )));
     }
     let mut p = defaults;
     p.set_clamping_thres_min(cmin)?;
@@ -153,7 +176,10 @@ pub fn run(a: &Args) -> Result<()> {
     println!("\nDone building tree.\n");
     println!("time to insert scans: {} sec", format_g(secs));
     let per = secs / (npoints as f64 / 100000.0);
-    println!("time to insert 100.000 points took: {} sec (avg)\n", format_g(per));
+    println!(
+        "time to insert 100.000 points took: {} sec (avg)\n",
+        format_g(per)
+    );
     write_outputs(a, &mut tree)
 }
 
@@ -167,10 +193,18 @@ fn insert_scans(a: &Args, graph: &ScanGraph, tree: &mut OcTree, npoints: usize) 
         )
     });
     let total = graph.nodes.len();
-    let opts = InsertOptions { max_range: a.max_range, lazy: false, discretize: a.discretize };
+    let opts = InsertOptions {
+        max_range: a.max_range,
+        lazy: false,
+        discretize: a.discretize,
+    };
     for (i, node) in graph.nodes.iter().enumerate() {
         let current = i + 1;
-        let of = if a.max_scans > 0 { a.max_scans as usize } else { total };
+        let of = if a.max_scans > 0 {
+            a.max_scans as usize
+        } else {
+            total
+        };
         print!("({current}/{of}) ");
         if a.simple {
             tree.insert_point_cloud_rays(&node.points, node.pose.trans, false);
@@ -182,7 +216,12 @@ fn insert_scans(a: &Args, graph: &ScanGraph, tree: &mut OcTree, npoints: usize) 
             tree.prune();
         }
         if let Some(l) = log.as_mut() {
-            let _ = writeln!(l, "{current} {} {}", tree.memory_usage(), tree.memory_full_grid());
+            let _ = writeln!(
+                l,
+                "{current} {} {}",
+                tree.memory_usage(),
+                tree.memory_full_grid()
+            );
         }
         if a.max_scans > 0 && current == a.max_scans as usize {
             break;
@@ -197,16 +236,28 @@ fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
 
 /// graph2tree's statistics block.
 pub fn print_statistics(tree: &OcTree) {
-    let thresholded = tree.iter_tree(0).filter(|n| tree.params().is_at_threshold(n.value)).count();
+    let thresholded = tree
+        .iter_tree(0)
+        .filter(|n| tree.params().is_at_threshold(n.value))
+        .count();
     let other = tree.size() - thresholded;
     let mem = tree.memory_usage();
     let grid = tree.memory_full_grid();
     let mb = |b: f64| format_g(b / (1024.0 * 1024.0));
-    println!("Tree size: {} nodes ({} leafs). {thresholded} nodes thresholded, {other} other", tree.size(), tree.num_leaf_nodes());
+    println!(
+        "Tree size: {} nodes ({} leafs). {thresholded} nodes thresholded, {other} other",
+        tree.size(),
+        tree.num_leaf_nodes()
+    );
     println!("Memory: {mem} byte ({} MB)", mb(mem as f64));
     println!("Full grid: {grid} byte ({} MB)", mb(grid as f64));
     let s = tree.metric_size();
-    println!("Size: {} x {} x {} m^3\n", format_g(s[0]), format_g(s[1]), format_g(s[2]));
+    println!(
+        "Size: {} x {} x {} m^3\n",
+        format_g(s[0]),
+        format_g(s[1]),
+        format_g(s[2])
+    );
 }
 
 fn write_outputs(a: &Args, tree: &mut OcTree) -> Result<()> {
@@ -222,7 +273,10 @@ fn write_outputs(a: &Args, tree: &mut OcTree) -> Result<()> {
     println!("\nWriting tree files\n===========================");
     write_file(&ml, &tree.write_ot())?;
     println!("Full Octree (pruned) written to {}", ot.display());
-    println!("Full Octree (max.likelihood, pruned) written to {}", ml.display());
+    println!(
+        "Full Octree (max.likelihood, pruned) written to {}",
+        ml.display()
+    );
     write_file(&a.output, &tree.write_bt())?;
     println!("Bonsai tree written to {}\n", a.output.display());
     Ok(())

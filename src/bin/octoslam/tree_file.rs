@@ -12,7 +12,12 @@ pub fn is_bt(path: &Path) -> bool {
 
 /// Reads a `.bt` (by extension) or `.ot` file.
 pub fn read_tree(path: &Path) -> Result<OcTree> {
-    let bytes = std::fs::read(path).map_err(|e| Error::Io(std::io::Error::new(e.kind(), format!("{}: {e}", path.display()))))?;
+    let bytes = std::fs::read(path).map_err(|e| {
+        Error::Io(std::io::Error::new(
+            e.kind(),
+            format!("{}: {e}", path.display()),
+        ))
+    })?;
     if is_bt(path) {
         OcTree::from_bt(&bytes)
     } else {
@@ -22,5 +27,10 @@ pub fn read_tree(path: &Path) -> Result<OcTree> {
 
 /// Writes bytes to a file, naming the file in the error.
 pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
-    std::fs::write(path, bytes).map_err(|e| Error::Io(std::io::Error::new(e.kind(), format!("{}: {e}", path.display()))))
+    std::fs::write(path, bytes).map_err(|e| {
+        Error::Io(std::io::Error::new(
+            e.kind(),
+            format!("{}: {e}", path.display()),
+        ))
+    })
 }

@@ -23,7 +23,13 @@ impl OcTree {
     /// threshold.
     pub fn write_bt_const(&self) -> Vec<u8> {
         let mut out = Vec::with_capacity(160 + 2 * self.size() / 4);
-        write_header(&mut out, BT_MAGIC, OCTREE_ID, self.size(), self.resolution());
+        write_header(
+            &mut out,
+            BT_MAGIC,
+            OCTREE_ID,
+            self.size(),
+            self.resolution(),
+        );
         if self.store.has_root {
             self.write_bt_node(NodeRef::ROOT, &mut out);
         }
@@ -85,12 +91,18 @@ impl OcTree {
         t.params = self.params;
         if size > 0 {
             t.store.create_root();
-            let mut rd = BtReader { data: payload, pos: 0 };
+            let mut rd = BtReader {
+                data: payload,
+                pos: 0,
+            };
             t.read_bt_node(NodeRef::ROOT, &mut rd)?;
             t.store.size = t.calc_num_nodes();
         }
         if t.size() != size as usize {
-            return Err(Error::format(format!("header says {size} nodes, payload holds {}", t.size())));
+            return Err(Error::format(format!(
+                "header says {size} nodes, payload holds {}",
+                t.size()
+            )));
         }
         self.keys = t.keys;
         self.store = t.store;
@@ -105,7 +117,9 @@ impl OcTree {
             let v = match (bits >> (2 * i)) & 3 {
                 1 => p.clamping_thres_min,
                 2 => p.clamping_thres_max,
-                3 if node.depth == 15 => return Err(Error::format(".bt tree is deeper than 16 levels")),
+                3 if node.depth == 15 => {
+                    return Err(Error::format(".bt tree is deeper than 16 levels"))
+                }
                 3 => INNER_MARK,
                 _ => continue,
             };
@@ -132,7 +146,9 @@ fn read_legacy_header(data: &[u8]) -> Result<(u32, f64, &[u8])> {
     }
     let kind = i32::from_le_bytes(data[0..4].try_into().expect("4 bytes"));
     if kind != 3 {
-        return Err(Error::format("not a .bt file (bad first line, no legacy header)"));
+        return Err(Error::format(
+            "not a .bt file (bad first line, no legacy header)",
+        ));
     }
     let res = f64::from_le_bytes(data[4..12].try_into().expect("8 bytes"));
     let size = u32::from_le_bytes(data[12..16].try_into().expect("4 bytes"));

@@ -26,10 +26,20 @@ pub struct Header {
 /// value half-to-even, so the digits agree.)
 pub fn format_g(v: f64) -> String {
     if v == 0.0 {
-        return if v.is_sign_negative() { "-0".into() } else { "0".into() };
+        return if v.is_sign_negative() {
+            "-0".into()
+        } else {
+            "0".into()
+        };
     }
     if !v.is_finite() {
-        return if v.is_nan() { "nan".into() } else if v > 0.0 { "inf".into() } else { "-inf".into() };
+        return if v.is_nan() {
+            "nan".into()
+        } else if v > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        };
     }
     let sci = format!("{v:.5e}");
     let (mantissa, exp) = sci.split_once('e').expect("`{:e}` always has an exponent");
@@ -54,7 +64,9 @@ fn strip_zeros(s: &str) -> &str {
 /// Writes the header lines, ending with `data\n`.
 pub fn write_header(out: &mut Vec<u8>, magic: &str, id: &str, size: usize, resolution: f64) {
     out.extend_from_slice(magic.as_bytes());
-    out.extend_from_slice(b"\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n");
+    out.extend_from_slice(
+        b"\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n",
+    );
     let res = format_g(resolution);
     out.extend_from_slice(format!("id {id}\nsize {size}\nres {res}\ndata\n").as_bytes());
 }
@@ -75,7 +87,8 @@ pub fn first_line(data: &[u8]) -> (&[u8], &[u8]) {
 pub fn read_header(mut rest: &[u8]) -> Result<(Header, &[u8])> {
     let (mut id, mut size, mut res) = (String::new(), 0u32, 0.0f64);
     loop {
-        let (tok, after) = next_token(rest).ok_or_else(|| Error::format("header has no `data` line"))?;
+        let (tok, after) =
+            next_token(rest).ok_or_else(|| Error::format("header has no `data` line"))?;
         rest = after;
         match tok {
             b"data" => {
@@ -98,13 +111,23 @@ pub fn read_header(mut rest: &[u8]) -> Result<(Header, &[u8])> {
     if id == "1" {
         id = OCTREE_ID.into();
     }
-    Ok((Header { id, size, resolution: res }, rest))
+    Ok((
+        Header {
+            id,
+            size,
+            resolution: res,
+        },
+        rest,
+    ))
 }
 
 fn next_token(data: &[u8]) -> Option<(&[u8], &[u8])> {
     let start = data.iter().position(|b| !b.is_ascii_whitespace())?;
     let d = &data[start..];
-    let end = d.iter().position(|b| b.is_ascii_whitespace()).unwrap_or(d.len());
+    let end = d
+        .iter()
+        .position(|b| b.is_ascii_whitespace())
+        .unwrap_or(d.len());
     Some((&d[..end], &d[end..]))
 }
 
@@ -113,7 +136,8 @@ fn skip_line(data: &[u8]) -> &[u8] {
 }
 
 fn parse_next<T: std::str::FromStr>(rest: &mut &[u8], what: &str) -> Result<T> {
-    let (tok, after) = next_token(rest).ok_or_else(|| Error::format(format!("header `{what}` has no value")))?;
+    let (tok, after) =
+        next_token(rest).ok_or_else(|| Error::format(format!("header `{what}` has no value")))?;
     *rest = after;
     std::str::from_utf8(tok)
         .ok()
@@ -157,7 +181,14 @@ mod tests {
         assert_eq!(out.len(), 130); // spec §9.1: tiny.ot header
         let (_, rest) = first_line(&out);
         let (h, payload) = read_header(rest).unwrap();
-        assert_eq!(h, Header { id: "OcTree".into(), size: 33, resolution: 0.1 });
+        assert_eq!(
+            h,
+            Header {
+                id: "OcTree".into(),
+                size: 33,
+                resolution: 0.1
+            }
+        );
         assert!(payload.is_empty());
         assert!(read_header(b"id OcTree\nsize 3\nres 0\ndata\n").is_err());
         assert!(read_header(b"id OcTree\nsize 3\nres 0.1\n").is_err());

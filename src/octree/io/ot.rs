@@ -7,13 +7,24 @@ use crate::octree::OcTree;
 use crate::{Error, Result};
 
 /// Tree types OctoMap registers in its `.ot` factory that this crate does not read.
-const KNOWN_OTHER_TYPES: [&str; 4] = ["ColorOcTree", "OcTreeStamped", "CountingOcTree", "OcTreeBase"];
+const KNOWN_OTHER_TYPES: [&str; 4] = [
+    "ColorOcTree",
+    "OcTreeStamped",
+    "CountingOcTree",
+    "OcTreeBase",
+];
 
 impl OcTree {
     /// OctoMap `write(ostream)`: the tree verbatim as `.ot` bytes (no ML conversion, no prune).
     pub fn write_ot(&self) -> Vec<u8> {
         let mut out = Vec::with_capacity(140 + 5 * self.size());
-        write_header(&mut out, OT_MAGIC, OCTREE_ID, self.size(), self.resolution());
+        write_header(
+            &mut out,
+            OT_MAGIC,
+            OCTREE_ID,
+            self.size(),
+            self.resolution(),
+        );
         if self.store.has_root {
             self.write_ot_node(NodeRef::ROOT, &mut out);
         }
@@ -23,7 +34,11 @@ impl OcTree {
     fn write_ot_node(&self, node: NodeRef, out: &mut Vec<u8>) {
         out.extend_from_slice(&self.store.value(node).to_le_bytes());
         let b = self.store.children(node);
-        let mask = if b == crate::octree::storage::NONE { 0 } else { self.store.mask(b, node.depth + 1) };
+        let mask = if b == crate::octree::storage::NONE {
+            0
+        } else {
+            self.store.mask(b, node.depth + 1)
+        };
         out.push(mask);
         for i in 0..8 {
             if let Some(c) = self.store.child(node, i) {
@@ -45,10 +60,18 @@ impl OcTree {
         let (h, payload) = read_header(rest)?;
         if h.id != OCTREE_ID {
             let known = KNOWN_OTHER_TYPES.contains(&h.id.as_str());
-            let what = if known { "an OctoMap type this crate does not read" } else { "unknown" };
-            return Err(Error::UnsupportedTreeType(format!("{} ({what}; only OcTree is supported)", h.id)));
+            let what = if known {
+                "an OctoMap type this crate does not read"
+            } else {
+                "unknown"
+            };
+            return Err(Error::UnsupportedTreeType(format!(
+                "{} ({what}; only OcTree is supported)",
+                h.id
+            )));
         }
-        let mut t = OcTree::new(h.resolution).map_err(|e| Error::format(format!("bad resolution: {e}")))?;
+        let mut t =
+            OcTree::new(h.resolution).map_err(|e| Error::format(format!("bad resolution: {e}")))?;
         if h.size > 0 {
             t.store.create_root();
             let mut pos = 0;
