@@ -130,6 +130,17 @@ typedef enum octoslam_status {
 typedef struct octoslam_octree octoslam_octree;
 
 /**
+ * An OctoSLAM pipeline: one laser scan in, one 6-DoF pose out, building an occupancy octree
+ * (opaque; only ever used through a pointer).
+ *
+ * Created by `octoslam_slam_new()` or `octoslam_slam_new_from_toml()`, released by
+ * `octoslam_slam_free()`. Functions that take `const octoslam_slam *` may run concurrently
+ * on one pipeline; a function that takes `octoslam_slam *` needs it alone. Its map is handed
+ * out only as a copy (`octoslam_slam_map_copy()`), which is independent of the pipeline.
+ */
+typedef struct octoslam_slam octoslam_slam;
+
+/**
  * Node counts of a tree (OctoMap's `size()`, `getNumLeafNodes()` and the leaf split by the
  * occupancy threshold).
  */
@@ -345,6 +356,341 @@ typedef struct octoslam_voxel {
 typedef void (*octoslam_voxel_callback)(void *user, float x, float y, float z, double size);
 
 /**
+ * Registration target: `OCTOSLAM_MAP_MODE_3D` or `OCTOSLAM_MAP_MODE_2D`.
+ */
+typedef uint32_t octoslam_map_mode;
+
+/**
+ * When a scan is inserted into the map: `OCTOSLAM_MAPPING_*`.
+ */
+typedef uint32_t octoslam_mapping_policy;
+
+/**
+ * A fixed mounting: translation (m) and roll, pitch, yaw (rad), composed as
+ * Trans(x, y, z) · Rz(yaw) · Ry(pitch) · Rx(roll).
+ */
+typedef struct octoslam_mount_pose {
+  /**
+   * Forward offset (m).
+   */
+  double x;
+  /**
+   * Leftward offset (m).
+   */
+  double y;
+  /**
+   * Upward offset (m).
+   */
+  double z;
+  /**
+   * Rotation about x (rad).
+   */
+  double roll;
+  /**
+   * Rotation about y (rad).
+   */
+  double pitch;
+  /**
+   * Rotation about z (rad).
+   */
+  double yaw;
+} octoslam_mount_pose;
+
+/**
+ * The registered part of a pose, T = (x, y, yaw): the base in the map frame (m, m, rad).
+ */
+typedef struct octoslam_planar_pose {
+  /**
+   * Base x in the map frame (m).
+   */
+  double x;
+  /**
+   * Base y in the map frame (m).
+   */
+  double y;
+  /**
+   * Yaw about the map z axis (rad).
+   */
+  double yaw;
+} octoslam_planar_pose;
+
+/**
+ * The SLAM configuration most callers need (names as in the TOML configuration; the other
+ * keys keep their defaults). Fill it with `octoslam_slam_config_default()`, change fields,
+ * pass it to `octoslam_slam_new()`.
+ */
+typedef struct octoslam_slam_config {
+  /**
+   * `sizeof(octoslam_slam_config)`, set by `octoslam_slam_config_default()` (ABI evolution:
+   * see the header's notes on `octoslam_slam_config_default()`).
+   */
+  size_t struct_size;
+  /**
+   * `OCTOSLAM_MAP_MODE_3D` (default) or `OCTOSLAM_MAP_MODE_2D`.
+   */
+  octoslam_map_mode mode;
+  /**
+   * `OCTOSLAM_MAPPING_AUTO` (default), `_CONSTANT` or `_THRESHOLD`.
+   */
+  octoslam_mapping_policy mapping;
+  /**
+   * Finest cell edge (m): the octree's leaf and the 2D grid's finest cell. Default 0.05.
+   */
+  double map_resolution;
+  /**
+   * Matching levels, 1–16. Default 3.
+   */
+  uint32_t map_multi_res_levels;
+  /**
+   * Threshold mapping: distance moved since the last insertion (m). Default 0.4.
+   */
+  double map_update_distance_thresh;
+  /**
+   * Threshold mapping: yaw turned since the last insertion (rad). Default 0.9.
+   */
+  double map_update_angle_thresh;
+  /**
+   * Endpoints at or below this range are dropped (m). Default 0.4.
+   */
+  double laser_min_dist;
+  /**
+   * Endpoints at or beyond this range are dropped (m). Default 30.
+   */
+  double laser_max_dist;
+  /**
+   * Mode 2d: lowest endpoint height relative to the laser kept (m). Default −1.
+   */
+  double laser_z_min_value;
+  /**
+   * Mode 2d: highest endpoint height relative to the laser kept (m). Default +1.
+   */
+  double laser_z_max_value;
+  /**
+   * The paper's unknown-space heuristic for matching on the octree. Default false.
+   */
+  bool widen_unknown_space;
+  /**
+   * The laser in the base frame. Default identity.
+   */
+  struct octoslam_mount_pose base_from_laser;
+  /**
+   * Added to a downward range's height (m). Default 0.
+   */
+  double altitude_offset;
+  /**
+   * Pose of the first scan (and after `octoslam_slam_reset()`). Default (0, 0, 0).
+   */
+  struct octoslam_planar_pose initial_pose;
+} octoslam_slam_config;
+
+/**
+ * A planar laser scan in the laser frame, as `sensor_msgs/LaserScan` carries it: beam `i`
+ * points at `angle_min + i * angle_increment` (rad) and measured `ranges[i]` (m). Ranges
+ * follow REP 117 (+inf = no return, -inf = too close, NaN = invalid); such beams and beams
+ * outside the limits are skipped and counted, never an error.
+ */
+typedef struct octoslam_laser_scan {
+  /**
+   * Acquisition time of the first beam (s); must not be older than the previous scan's.
+   */
+  double stamp;
+  /**
+   * Angle of the first beam (rad).
+   */
+  double angle_min;
+  /**
+   * Angle between consecutive beams (rad).
+   */
+  double angle_increment;
+  /**
+   * Smallest valid range (m).
+   */
+  double range_min;
+  /**
+   * Largest valid range (m).
+   */
+  double range_max;
+  /**
+   * `count` ranges (m); may be NULL only when `count` is 0 (such a scan is rejected: it has
+   * no usable beam).
+   */
+  const float *ranges;
+  /**
+   * Number of beams.
+   */
+  size_t count;
+} octoslam_laser_scan;
+
+/**
+ * Roll and pitch of the base frame w.r.t. gravity (rad), as an IMU estimates them.
+ */
+typedef struct octoslam_attitude {
+  /**
+   * Measurement time (s).
+   */
+  double stamp;
+  /**
+   * Rotation about the base x axis (rad).
+   */
+  double roll;
+  /**
+   * Rotation about the base y axis (rad).
+   */
+  double pitch;
+} octoslam_attitude;
+
+/**
+ * What an altitude reading measures: `OCTOSLAM_ALTITUDE_*`.
+ */
+typedef uint32_t octoslam_altitude_kind;
+
+/**
+ * One altitude reading.
+ */
+typedef struct octoslam_altitude {
+  /**
+   * Measurement time (s).
+   */
+  double stamp;
+  /**
+   * The reading (m); its meaning is given by `kind`.
+   */
+  double value;
+  /**
+   * `OCTOSLAM_ALTITUDE_DOWNWARD_RANGE` or `OCTOSLAM_ALTITUDE_Z`.
+   */
+  octoslam_altitude_kind kind;
+} octoslam_altitude;
+
+/**
+ * Which motion prior an [`octoslam_motion_prior`] holds: `OCTOSLAM_MOTION_PRIOR_*`.
+ */
+typedef uint32_t octoslam_motion_prior_kind;
+
+/**
+ * A prediction of the motion since the previous scan: it moves the start of the match.
+ */
+typedef struct octoslam_motion_prior {
+  /**
+   * `OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT` or `OCTOSLAM_MOTION_PRIOR_YAW_RATE`.
+   */
+  octoslam_motion_prior_kind kind;
+  /**
+   * Odometry increment: forward motion (m).
+   */
+  double dx;
+  /**
+   * Odometry increment: leftward motion (m).
+   */
+  double dy;
+  /**
+   * Odometry increment: yaw change (rad).
+   */
+  double dyaw;
+  /**
+   * Yaw rate about the map z axis (rad/s).
+   */
+  double yaw_rate;
+} octoslam_motion_prior;
+
+/**
+ * Everything one step needs.
+ */
+typedef struct octoslam_slam_input {
+  /**
+   * The laser scan.
+   */
+  struct octoslam_laser_scan scan;
+  /**
+   * Roll and pitch at the scan's time.
+   */
+  struct octoslam_attitude attitude;
+  /**
+   * Height at the scan's time.
+   */
+  struct octoslam_altitude altitude;
+  /**
+   * NULL (the match starts from the last pose) or a motion prior.
+   */
+  const struct octoslam_motion_prior *prior;
+} octoslam_slam_input;
+
+/**
+ * The pose of the base at one scan, its uncertainty and what the pipeline did on the way.
+ *
+ * `map_from_base` = Trans(x, y, z) · Rz(yaw) · Ry(pitch) · Rx(roll): (x, y, yaw) registered,
+ * z from the altitude reading, roll and pitch from the attitude. It is given twice: as a
+ * translation and a unit quaternion, and as a 4×4 homogeneous matrix.
+ *
+ * Output structs keep their layout within a major version (`OCTOSLAM_VERSION_MAJOR`).
+ */
+typedef struct octoslam_estimate {
+  /**
+   * The scan's stamp (s).
+   */
+  double stamp;
+  /**
+   * Translation of `map_from_base`: x, y, z (m).
+   */
+  double map_from_base_xyz[3];
+  /**
+   * Rotation of `map_from_base` as a unit quaternion x, y, z, w.
+   */
+  double map_from_base_quat_xyzw[4];
+  /**
+   * `map_from_base` as a 4×4 homogeneous matrix, row-major: element (r, c) at `4 * r + c`;
+   * a point in the base frame p maps to `M · (p, 1)`.
+   */
+  double map_from_base_matrix[16];
+  /**
+   * The registered part T = (x, y, yaw) (m, m, rad; yaw in (−π, π]).
+   */
+  struct octoslam_planar_pose pose;
+  /**
+   * Covariance of (x, y, yaw), row-major 3×3 (m², m·rad, rad²): σ²·H⁻¹ of the match.
+   */
+  double covariance[9];
+  /**
+   * Eigenvalues of the match's Hessian H, ascending; a near-zero one marks a direction the
+   * scan does not constrain (a corridor).
+   */
+  double hessian_eigenvalues[3];
+  /**
+   * Whether this scan was inserted into the map.
+   */
+  bool mapped;
+  /**
+   * Endpoints given to the matcher.
+   */
+  size_t points_matched;
+  /**
+   * Endpoints that constrained the match (non-zero map gradient).
+   */
+  size_t points_used;
+  /**
+   * Beams that did not become endpoints (NaN, ±inf, outside the scan's or the configured
+   * limits, decimated), all reasons together.
+   */
+  size_t beams_skipped;
+  /**
+   * RMS of `1 − M(T ⊗ dᵢ)` at the returned pose on the finest level.
+   */
+  double final_residual;
+  /**
+   * Wall-clock time of beam filtering and projection (s).
+   */
+  double filter_seconds;
+  /**
+   * Wall-clock time of the scan match (s).
+   */
+  double matching_seconds;
+  /**
+   * Wall-clock time of the map insertion (s; 0 when not mapped).
+   */
+  double mapping_seconds;
+} octoslam_estimate;
+
+/**
  * OctoMap's `.bt` "bonsai tree": maximum-likelihood occupancy, 2 bits per node.
  */
 #define OCTOSLAM_FORMAT_BT 1
@@ -353,6 +699,53 @@ typedef void (*octoslam_voxel_callback)(void *user, float x, float y, float z, d
  * OctoMap's `.ot` full tree: every node's log-odds (`OcTree` type only).
  */
 #define OCTOSLAM_FORMAT_OT 2
+
+/**
+ * OctoSLAM: endpoints in 3D against the occupancy octree (config `mode = "3d"`).
+ */
+#define OCTOSLAM_MAP_MODE_3D 1
+
+/**
+ * The Hector baseline: down-projected endpoints against a 2D grid pyramid (`mode = "2d"`).
+ */
+#define OCTOSLAM_MAP_MODE_2D 2
+
+/**
+ * Constant in mode 3d, threshold in mode 2d (config `mapping = "auto"`).
+ */
+#define OCTOSLAM_MAPPING_AUTO 1
+
+/**
+ * Every scan is inserted (`mapping = "constant"`).
+ */
+#define OCTOSLAM_MAPPING_CONSTANT 2
+
+/**
+ * Only after moving more than `map_update_distance_thresh` or turning more than
+ * `map_update_angle_thresh` since the last insertion (`mapping = "threshold"`).
+ */
+#define OCTOSLAM_MAPPING_THRESHOLD 3
+
+/**
+ * A range (m) along the base's downward axis to flat ground: z = r·cos(roll)·cos(pitch) +
+ * `altitude_offset`.
+ */
+#define OCTOSLAM_ALTITUDE_DOWNWARD_RANGE 1
+
+/**
+ * The height z of the base origin in the map frame (m), taken as is.
+ */
+#define OCTOSLAM_ALTITUDE_Z 2
+
+/**
+ * Odometry increment since the previous scan, in the previous base frame: `dx`, `dy`, `dyaw`.
+ */
+#define OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT 1
+
+/**
+ * Yaw rate (`yaw_rate`, rad/s) integrated over the time since the previous scan.
+ */
+#define OCTOSLAM_MOTION_PRIOR_YAW_RATE 2
 
 #ifdef __cplusplus
 extern "C" {
@@ -647,6 +1040,255 @@ enum octoslam_status octoslam_octree_occupied_voxels(const struct octoslam_octre
 enum octoslam_status octoslam_octree_for_each_occupied(const struct octoslam_octree *tree,
                                                        octoslam_voxel_callback callback,
                                                        void *user);
+
+/**
+ * Creates a pipeline with empty maps at `config->initial_pose`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK` with the pipeline in `*out`; `OCTOSLAM_STATUS_CONFIG` when a
+ * value is invalid (the last-error message names it); `OCTOSLAM_STATUS_INVALID_ARGUMENT` when
+ * `config->struct_size` is not a size this library knows; `OCTOSLAM_STATUS_NULL_ARGUMENT`.
+ * On failure `*out` is left unchanged.
+ *
+ * Ownership: on success the caller owns the new pipeline and must release it with `octoslam_slam_free()`; octoslam keeps no pointer argument after the call returns.
+ *
+ * Thread safety: may be called from any thread at any time.
+ *
+ * # Safety
+ * `config` must be NULL or point to a readable `octoslam_slam_config`; `out` NULL or valid
+ * for one write.
+ */
+enum octoslam_status octoslam_slam_new(const struct octoslam_slam_config *config,
+                                       struct octoslam_slam **out);
+
+/**
+ * Creates a pipeline from a TOML configuration (the whole tree: `[map]`, `[filter]`,
+ * `[matcher]`, `[grid]`, `[frames]`, `[initial_pose]`; missing keys take their defaults, so ""
+ * is the default configuration).
+ *
+ * Returns `OCTOSLAM_STATUS_OK` with the pipeline in `*out`; `OCTOSLAM_STATUS_CONFIG` for a
+ * syntax error, an unknown key, a wrong type, an invalid value or text that is not UTF-8;
+ * `OCTOSLAM_STATUS_NULL_ARGUMENT`. On failure `*out` is left unchanged.
+ *
+ * Ownership: on success the caller owns the new pipeline and must release it with `octoslam_slam_free()`; octoslam keeps no pointer argument after the call returns.
+ *
+ * Thread safety: may be called from any thread at any time.
+ *
+ * # Safety
+ * `toml` must be NULL or a NUL-terminated string; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_slam_new_from_toml(const char *toml,
+                                                 struct octoslam_slam **out);
+
+/**
+ * Releases a pipeline and its maps. NULL is a no-op; a poisoned pipeline is released too.
+ * Map copies made with `octoslam_slam_map_copy()` stay valid.
+ *
+ * Ownership: takes back the pipeline the caller owned; `slam` is invalid afterwards and must not be freed twice.
+ *
+ * Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `slam` must be NULL or a pipeline from this library that has not been freed.
+ */
+void octoslam_slam_free(struct octoslam_slam *slam);
+
+/**
+ * Empties the maps and returns to the configured initial pose, forgetting the last stamp
+ * (the next scan may have any stamp).
+ *
+ * Returns `OCTOSLAM_STATUS_OK`, or `OCTOSLAM_STATUS_NULL_ARGUMENT` / `OCTOSLAM_STATUS_POISONED`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline.
+ */
+enum octoslam_status octoslam_slam_reset(struct octoslam_slam *slam);
+
+/**
+ * Stores the current pose T = (x, y, yaw) (the last registered one, or the initial pose) in
+ * `*out`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`, or `OCTOSLAM_STATUS_NULL_ARGUMENT` / `OCTOSLAM_STATUS_POISONED`;
+ * on failure `*out` is left unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_slam_pose(const struct octoslam_slam *slam,
+                                        struct octoslam_planar_pose *out);
+
+/**
+ * Sets the pose the next scan is matched from (for example a relocalisation); the maps, the
+ * last stamp and the threshold-mapping reference stay.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` for a non-finite value
+ * (nothing changes); `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline.
+ */
+enum octoslam_status octoslam_slam_set_initial_pose(struct octoslam_slam *slam,
+                                                    struct octoslam_planar_pose pose);
+
+/**
+ * Fills `*out` with the default configuration (the values of an empty TOML file) and
+ * `out->struct_size = struct_size`. Pass `sizeof(octoslam_slam_config)` as `struct_size`: it
+ * tells the library how large the caller's struct is, so that a newer library never writes
+ * past an older caller's struct (later versions only append fields).
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` when `struct_size` is not
+ * a size this library knows (`*out` untouched); `OCTOSLAM_STATUS_NULL_ARGUMENT`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: may be called from any thread at any time.
+ *
+ * # Safety
+ * `out` must be NULL or valid for writing `struct_size` bytes.
+ */
+enum octoslam_status octoslam_slam_config_default(size_t struct_size,
+                                                  struct octoslam_slam_config *out);
+
+/**
+ * Copies the pipeline's octree into a new tree (its log-odds and sensor model included); the
+ * copy does not follow later scans and may outlive the pipeline.
+ *
+ * Returns `OCTOSLAM_STATUS_OK` with the tree in `*out`; `OCTOSLAM_STATUS_NULL_ARGUMENT`;
+ * `OCTOSLAM_STATUS_POISONED`. On failure `*out` is left unchanged.
+ *
+ * Ownership: on success the caller owns the new tree and must release it with `octoslam_octree_free()`; octoslam keeps no pointer argument after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_slam_map_copy(const struct octoslam_slam *slam,
+                                            struct octoslam_octree **out);
+
+/**
+ * Writes the pipeline's octree to a file in `format` (replacing an existing file), as
+ * `octoslam_octree_write_path()` writes a tree: `.bt` is liboctomap's `writeBinary` of it
+ * (on a copy: the live map keeps its log-odds), `.ot` the full tree.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_IO`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` (bad
+ * format value, empty path); `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `path` NULL or a NUL-terminated string.
+ */
+enum octoslam_status octoslam_slam_map_write_path(const struct octoslam_slam *slam,
+                                                  const char *path,
+                                                  octoslam_format format);
+
+/**
+ * Serialises the pipeline's octree in `format` into the caller's buffer, with
+ * `octoslam_octree_write_buffer()`'s length-in/out pattern: `*len` is the capacity on entry
+ * and the byte count on success; a NULL `buf` stores the size needed only (status OK); a
+ * short buffer gives `OCTOSLAM_STATUS_BUFFER_TOO_SMALL` with the size needed in `*len` and
+ * `buf` untouched. The bytes do not change while no scan is mapped.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_BUFFER_TOO_SMALL`;
+ * `OCTOSLAM_STATUS_INVALID_ARGUMENT` (bad format value); `OCTOSLAM_STATUS_NULL_ARGUMENT`
+ * (`slam` or `len`); `OCTOSLAM_STATUS_POISONED`. On other failures nothing is written.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `len` NULL or valid for reading and writing one
+ * `size_t`; `buf` NULL or valid for writing `*len` bytes.
+ */
+enum octoslam_status octoslam_slam_map_write_buffer(const struct octoslam_slam *slam,
+                                                    octoslam_format format,
+                                                    uint8_t *buf,
+                                                    size_t *len);
+
+/**
+ * Replaces the pipeline's octree by a `.bt` / `.ot` file of the configured resolution. The
+ * configured sensor model applies (files do not store it; `.bt` leaves take its clamping
+ * values, as OctoMap's `readBinary` does); the pose and the 2D grid stay.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_IO`; `OCTOSLAM_STATUS_FORMAT`;
+ * `OCTOSLAM_STATUS_UNSUPPORTED_TREE_TYPE`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` (bad format
+ * value, empty path, another resolution); `OCTOSLAM_STATUS_NULL_ARGUMENT`;
+ * `OCTOSLAM_STATUS_POISONED`. On failure the map is unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `path` NULL or a NUL-terminated string.
+ */
+enum octoslam_status octoslam_slam_map_read_path(struct octoslam_slam *slam,
+                                                 const char *path,
+                                                 octoslam_format format);
+
+/**
+ * Replaces the pipeline's octree by `len` bytes of `.bt` / `.ot` data, like
+ * `octoslam_slam_map_read_path()` (this version passes them through a temporary file).
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_FORMAT`;
+ * `OCTOSLAM_STATUS_UNSUPPORTED_TREE_TYPE`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` (bad format
+ * value, another resolution); `OCTOSLAM_STATUS_IO` (the temporary file);
+ * `OCTOSLAM_STATUS_NULL_ARGUMENT` (`slam`, or `data` with `len` > 0);
+ * `OCTOSLAM_STATUS_POISONED`. On failure the map is unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `data` NULL or valid for reading `len` bytes.
+ */
+enum octoslam_status octoslam_slam_map_read_buffer(struct octoslam_slam *slam,
+                                                   const uint8_t *data,
+                                                   size_t len,
+                                                   octoslam_format format);
+
+/**
+ * Registers one scan against the map and, as the mapping policy says, inserts it: filter the
+ * beams, project them with roll, pitch and z, match from the last pose (moved by the prior),
+ * map. Writes the pose, its covariance and the step's figures to `*out`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_REJECTED` for a stamp older than the previous
+ * scan's (equal is fine), a non-finite stamp, attitude, altitude or prior, a bad scan header
+ * (non-finite angles or limits), a negative downward range, or a scan without a usable beam;
+ * `OCTOSLAM_STATUS_OUT_OF_BOUNDS` / `OCTOSLAM_STATUS_NON_FINITE` when a mapped scan leaves the
+ * 2D grid's maximum size (mode 2d); `OCTOSLAM_STATUS_INVALID_ARGUMENT` for an unknown altitude
+ * or prior kind; `OCTOSLAM_STATUS_NULL_ARGUMENT` (`slam`, `input`, `out`, or `ranges` with
+ * `count` > 0); `OCTOSLAM_STATUS_POISONED`. On every failure the pose, the maps and `*out`
+ * are unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `input` NULL or a readable input whose `ranges`
+ * holds `count` floats and whose `prior` is NULL or readable; `out` NULL or valid for one
+ * write.
+ */
+enum octoslam_status octoslam_slam_process(struct octoslam_slam *slam,
+                                           const struct octoslam_slam_input *input,
+                                           struct octoslam_estimate *out);
 
 /**
  * A static, NUL-terminated English description of `status` (any value; an unknown one gives

@@ -11,9 +11,18 @@
 //! - `octree_query`: [`octoslam_octree_occupancy`], [`octoslam_octree_cast_ray`].
 //! - `octree_io`: `.bt` / `.ot` from and to a path or a caller buffer.
 //! - `octree_voxels`: occupied voxel centers into a buffer or through a callback.
+//! - `slam`: the [`octoslam_slam`] pipeline handle — [`octoslam_slam_new`],
+//!   [`octoslam_slam_new_from_toml`], [`octoslam_slam_free`], [`octoslam_slam_reset`],
+//!   [`octoslam_slam_pose`], [`octoslam_slam_set_initial_pose`].
+//! - `slam_config`: [`octoslam_slam_config`] and [`octoslam_slam_config_default`] (with
+//!   `struct_size` for ABI evolution), [`octoslam_planar_pose`], [`octoslam_mount_pose`].
+//! - `slam_scan`: [`octoslam_slam_process`] — an [`octoslam_slam_input`] (scan, attitude,
+//!   altitude, optional motion prior) in; `slam_estimate`: the [`octoslam_estimate`] out.
+//! - `slam_map`: [`octoslam_slam_map_copy`] (into a new `octoslam_octree`), `.bt` / `.ot` to and
+//!   from a path or a caller buffer ([`octoslam_slam_map_write_buffer`] …).
 //! - `boundary` (internal): the panic boundary and the argument checks.
 //!
-//! Conventions (the same for the SLAM handle to come):
+//! Conventions (the same for both handles):
 //! - Every fallible function returns an [`octoslam_status`]; outputs go through pointer
 //!   arguments named `out*` and are written only on success. The one exception is the
 //!   length-in/out pattern (`*len` / `*count`), which receives the size needed together with
@@ -27,24 +36,29 @@
 //!   - Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
 //!   - Ownership: on success the caller owns the new tree and must release it with `octoslam_octree_free()`; octoslam keeps no pointer argument after the call returns.
 //!   - Ownership: takes back the tree the caller owned; `tree` is invalid afterwards and must not be freed twice.
+//!   - Ownership: on success the caller owns the new pipeline and must release it with `octoslam_slam_free()`; octoslam keeps no pointer argument after the call returns.
+//!   - Ownership: takes back the pipeline the caller owned; `slam` is invalid afterwards and must not be freed twice.
 //!   - Ownership: the returned string is static; the caller must not free or modify it.
 //!   - Ownership: the string belongs to octoslam and stays valid until the next octoslam call on the same thread; copy it to keep it. The caller must not free or modify it.
 //!   - Ownership: no pointers are involved.
 //!   - Thread safety: calls taking `const octoslam_octree *` may run concurrently on the same tree; none may overlap a call taking `octoslam_octree *` on it.
 //!   - Thread safety: needs exclusive access to `tree`: no other call may use it at the same time.
+//!   - Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+//!   - Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
 //!   - Thread safety: may be called from any thread at any time.
 //!   - Thread safety: may be called from any thread at any time; each thread has its own message.
 //!
-//! Different handles are independent: any calls on different trees may run concurrently.
+//! Different handles are independent: any calls on different trees or pipelines may run
+//! concurrently. A pipeline's map leaves it only as a copy (`octoslam_slam_map_copy()` into a
+//! new `octoslam_octree`, or serialised bytes), never as a handle borrowed from the live
+//! pipeline: a publisher thread can work on the copy while another thread keeps calling
+//! `octoslam_slam_process()`.
 //!
-//! The SLAM handle (`octoslam_slam`, in a `slam` file here once the pipeline exists) follows
-//! the same pattern: an opaque struct around `Guarded<Slam>` with `slam_ref` / `slam_update`
-//! helpers like [`octree`]'s, a `#[repr(C)] octoslam_slam_config` filled by
-//! `octoslam_slam_config_default()`, scan input as a `#[repr(C)]` struct of pointer + length
-//! (like [`octoslam_point_cloud`]), map save/load reusing `octree_io`'s format values and
-//! buffer pattern, and map access by copy into a new `octoslam_octree` (no borrowed handle
-//! into a live pipeline). `OCTOSLAM_STATUS_CONFIG` and `OCTOSLAM_STATUS_REJECTED` already
-//! exist for it; its sentences join the canonical list above.
+//! The SLAM handle is an opaque struct around `Guarded<Slam>` with `slam_ref` / `slam_update`
+//! helpers like [`octree`]'s. Input enumerations (`octoslam_format`, `octoslam_map_mode`,
+//! `octoslam_mapping_policy`, `octoslam_altitude_kind`, `octoslam_motion_prior_kind`) are
+//! `uint32_t` typedefs with `#define`d values starting at 1, so an unknown or zeroed value is
+//! reported instead of being undefined behaviour; output enumerations are C enums.
 // C type names follow `octoslam_<noun>`, exactly as in the header.
 #![allow(non_camel_case_types)]
 
@@ -55,6 +69,11 @@ pub mod octree_query;
 pub mod octree_update;
 pub mod octree_voxels;
 pub mod point;
+pub mod slam;
+pub mod slam_config;
+pub mod slam_estimate;
+pub mod slam_map;
+pub mod slam_scan;
 pub mod status;
 pub mod version;
 
@@ -64,12 +83,18 @@ pub use octree_query::*;
 pub use octree_update::*;
 pub use octree_voxels::*;
 pub use point::*;
+pub use slam::*;
+pub use slam_config::*;
+pub use slam_estimate::*;
+pub use slam_map::*;
+pub use slam_scan::*;
 pub use status::*;
 pub use version::*;
 
-/// Handles cross threads as the docs promise: the tree must be `Send` (created on one thread,
-/// used or freed on another) and `Sync` (concurrent `const` calls).
+/// Handles cross threads as the docs promise: trees and pipelines must be `Send` (created on one
+/// thread, used or freed on another) and `Sync` (concurrent `const` calls).
 const _: fn() = || {
     fn assert_send_sync<T: Send + Sync>() {}
     assert_send_sync::<octree::octoslam_octree>();
+    assert_send_sync::<slam::octoslam_slam>();
 };

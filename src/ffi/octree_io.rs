@@ -23,13 +23,17 @@ pub const OCTOSLAM_FORMAT_BT: octoslam_format = 1;
 /// OctoMap's `.ot` full tree: every node's log-odds (`OcTree` type only).
 pub const OCTOSLAM_FORMAT_OT: octoslam_format = 2;
 
+/// A checked [`octoslam_format`].
 #[derive(Clone, Copy)]
-enum Format {
+pub(crate) enum Format {
+    /// `.bt`.
     Bt,
+    /// `.ot`.
     Ot,
 }
 
-fn parse_format(f: octoslam_format) -> FfiResult<Format> {
+/// The format behind a C value; an unknown value is `INVALID_ARGUMENT`.
+pub(crate) fn parse_format(f: octoslam_format) -> FfiResult<Format> {
     match f {
         OCTOSLAM_FORMAT_BT => Ok(Format::Bt),
         OCTOSLAM_FORMAT_OT => Ok(Format::Ot),
@@ -39,21 +43,24 @@ fn parse_format(f: octoslam_format) -> FfiResult<Format> {
     }
 }
 
-fn decode(data: &[u8], f: Format) -> FfiResult<OcTree> {
+/// A tree from `.bt` / `.ot` bytes (OctoMap's default occupancy parameters).
+pub(crate) fn decode(data: &[u8], f: Format) -> FfiResult<OcTree> {
     Ok(match f {
         Format::Bt => OcTree::from_bt(data)?,
         Format::Ot => OcTree::from_ot(data)?,
     })
 }
 
-fn encode(tree: &OcTree, f: Format) -> Vec<u8> {
+/// `.bt` (`writeBinary`, on a copy) or `.ot` (`write`) bytes of `tree`.
+pub(crate) fn encode(tree: &OcTree, f: Format) -> Vec<u8> {
     match f {
         Format::Bt => tree.clone().write_bt(),
         Format::Ot => tree.write_ot(),
     }
 }
 
-fn io_failure(path: &Path, e: std::io::Error) -> Failure {
+/// `IO` naming the path.
+pub(crate) fn io_failure(path: &Path, e: std::io::Error) -> Failure {
     Failure::new(octoslam_status::Io, format!("{}: {e}", path.display()))
 }
 
@@ -176,20 +183,25 @@ pub unsafe extern "C" fn octoslam_octree_write_buffer(
 ) -> octoslam_status {
     status_boundary(|| {
         let (t, len, f) = (tree_ref(tree)?, arg_mut(len, "len")?, parse_format(format)?);
-        let bytes = encode(t, f);
-        if !buf.is_null() && *len < bytes.len() {
-            let msg = format!(
-                "buffer holds {} bytes, the tree needs {}",
-                *len,
-                bytes.len()
-            );
-            *len = bytes.len();
-            return Err(Failure::new(octoslam_status::BufferTooSmall, msg));
-        }
-        if !buf.is_null() {
-            std::ptr::copy_nonoverlapping(bytes.as_ptr(), buf, bytes.len());
-        }
-        *len = bytes.len();
-        Ok(())
+        fill_buffer(&encode(t, f), buf, len)
     })
+}
+
+/// The length-in/out pattern: copies `bytes` to `buf` when `*len` is large enough, stores the
+/// byte count in `*len`; a NULL `buf` only stores the size; a short one is `BUFFER_TOO_SMALL`
+/// with the size stored and `buf` untouched.
+///
+/// # Safety
+/// A non-NULL `buf` must be valid for writing `*len` bytes.
+pub(crate) unsafe fn fill_buffer(bytes: &[u8], buf: *mut u8, len: &mut usize) -> FfiResult<()> {
+    if !buf.is_null() && *len < bytes.len() {
+        let msg = format!("buffer holds {} bytes, the map needs {}", *len, bytes.len());
+        *len = bytes.len();
+        return Err(Failure::new(octoslam_status::BufferTooSmall, msg));
+    }
+    if !buf.is_null() {
+        std::ptr::copy_nonoverlapping(bytes.as_ptr(), buf, bytes.len());
+    }
+    *len = bytes.len();
+    Ok(())
 }

@@ -1,0 +1,203 @@
+//! One step of the pipeline from C: [`octoslam_slam_process`] takes an [`octoslam_slam_input`]
+//! (an [`octoslam_laser_scan`], an [`octoslam_attitude`], an [`octoslam_altitude`] and an
+//! optional [`octoslam_motion_prior`]) and writes an [`octoslam_estimate`] (in
+//! `slam_estimate`).
+
+use std::ffi::c_float;
+
+use super::boundary::{arg_ref, arg_slice, status_boundary, Failure, FfiResult, Out};
+use super::slam::{octoslam_slam, slam_update};
+use super::slam_estimate::octoslam_estimate;
+use super::status::octoslam_status;
+use crate::scan::{Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior};
+
+/// A planar laser scan in the laser frame, as `sensor_msgs/LaserScan` carries it: beam `i`
+/// points at `angle_min + i * angle_increment` (rad) and measured `ranges[i]` (m). Ranges
+/// follow REP 117 (+inf = no return, -inf = too close, NaN = invalid); such beams and beams
+/// outside the limits are skipped and counted, never an error.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct octoslam_laser_scan {
+    /// Acquisition time of the first beam (s); must not be older than the previous scan's.
+    pub stamp: f64,
+    /// Angle of the first beam (rad).
+    pub angle_min: f64,
+    /// Angle between consecutive beams (rad).
+    pub angle_increment: f64,
+    /// Smallest valid range (m).
+    pub range_min: f64,
+    /// Largest valid range (m).
+    pub range_max: f64,
+    /// `count` ranges (m); may be NULL only when `count` is 0 (such a scan is rejected: it has
+    /// no usable beam).
+    pub ranges: *const c_float,
+    /// Number of beams.
+    pub count: usize,
+}
+
+/// Roll and pitch of the base frame w.r.t. gravity (rad), as an IMU estimates them.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct octoslam_attitude {
+    /// Measurement time (s).
+    pub stamp: f64,
+    /// Rotation about the base x axis (rad).
+    pub roll: f64,
+    /// Rotation about the base y axis (rad).
+    pub pitch: f64,
+}
+
+/// What an altitude reading measures: `OCTOSLAM_ALTITUDE_*`.
+pub type octoslam_altitude_kind = u32;
+/// A range (m) along the base's downward axis to flat ground: z = r·cos(roll)·cos(pitch) +
+/// `altitude_offset`.
+pub const OCTOSLAM_ALTITUDE_DOWNWARD_RANGE: octoslam_altitude_kind = 1;
+/// The height z of the base origin in the map frame (m), taken as is.
+pub const OCTOSLAM_ALTITUDE_Z: octoslam_altitude_kind = 2;
+
+/// One altitude reading.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct octoslam_altitude {
+    /// Measurement time (s).
+    pub stamp: f64,
+    /// The reading (m); its meaning is given by `kind`.
+    pub value: f64,
+    /// `OCTOSLAM_ALTITUDE_DOWNWARD_RANGE` or `OCTOSLAM_ALTITUDE_Z`.
+    pub kind: octoslam_altitude_kind,
+}
+
+/// Which motion prior an [`octoslam_motion_prior`] holds: `OCTOSLAM_MOTION_PRIOR_*`.
+pub type octoslam_motion_prior_kind = u32;
+/// Odometry increment since the previous scan, in the previous base frame: `dx`, `dy`, `dyaw`.
+pub const OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT: octoslam_motion_prior_kind = 1;
+/// Yaw rate (`yaw_rate`, rad/s) integrated over the time since the previous scan.
+pub const OCTOSLAM_MOTION_PRIOR_YAW_RATE: octoslam_motion_prior_kind = 2;
+
+/// A prediction of the motion since the previous scan: it moves the start of the match.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct octoslam_motion_prior {
+    /// `OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT` or `OCTOSLAM_MOTION_PRIOR_YAW_RATE`.
+    pub kind: octoslam_motion_prior_kind,
+    /// Odometry increment: forward motion (m).
+    pub dx: f64,
+    /// Odometry increment: leftward motion (m).
+    pub dy: f64,
+    /// Odometry increment: yaw change (rad).
+    pub dyaw: f64,
+    /// Yaw rate about the map z axis (rad/s).
+    pub yaw_rate: f64,
+}
+
+/// Everything one step needs.
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct octoslam_slam_input {
+    /// The laser scan.
+    pub scan: octoslam_laser_scan,
+    /// Roll and pitch at the scan's time.
+    pub attitude: octoslam_attitude,
+    /// Height at the scan's time.
+    pub altitude: octoslam_altitude,
+    /// NULL (the match starts from the last pose) or a motion prior.
+    pub prior: *const octoslam_motion_prior,
+}
+
+/// The scan with its ranges copied.
+///
+/// # Safety
+/// `scan.ranges` must be NULL or point to `scan.count` readable floats.
+unsafe fn laser_scan(scan: &octoslam_laser_scan) -> FfiResult<LaserScan> {
+    let ranges = arg_slice(scan.ranges, scan.count, "input->scan.ranges")?;
+    Ok(LaserScan {
+        stamp: scan.stamp,
+        angle_min: scan.angle_min,
+        angle_increment: scan.angle_increment,
+        range_min: scan.range_min,
+        range_max: scan.range_max,
+        ranges: ranges.to_vec(),
+        intensities: Vec::new(),
+    })
+}
+
+fn altitude(a: &octoslam_altitude) -> FfiResult<Altitude> {
+    let kind = match a.kind {
+        OCTOSLAM_ALTITUDE_DOWNWARD_RANGE => AltitudeKind::DownwardRange,
+        OCTOSLAM_ALTITUDE_Z => AltitudeKind::Z,
+        other => {
+            return Err(Failure::invalid(format!(
+                "input->altitude.kind {other} (1 = DOWNWARD_RANGE, 2 = Z)"
+            )))
+        }
+    };
+    Ok(Altitude {
+        stamp: a.stamp,
+        value: a.value,
+        kind,
+    })
+}
+
+/// # Safety
+/// `p` must be NULL or point to a readable prior.
+unsafe fn motion_prior(p: *const octoslam_motion_prior) -> FfiResult<Option<MotionPrior>> {
+    if p.is_null() {
+        return Ok(None);
+    }
+    let p = arg_ref(p, "input->prior")?;
+    match p.kind {
+        OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT => Ok(Some(MotionPrior::OdometryIncrement {
+            dx: p.dx,
+            dy: p.dy,
+            dyaw: p.dyaw,
+        })),
+        OCTOSLAM_MOTION_PRIOR_YAW_RATE => Ok(Some(MotionPrior::YawRate(p.yaw_rate))),
+        other => Err(Failure::invalid(format!(
+            "input->prior->kind {other} (1 = ODOMETRY_INCREMENT, 2 = YAW_RATE)"
+        ))),
+    }
+}
+
+/// Registers one scan against the map and, as the mapping policy says, inserts it: filter the
+/// beams, project them with roll, pitch and z, match from the last pose (moved by the prior),
+/// map. Writes the pose, its covariance and the step's figures to `*out`.
+///
+/// Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_REJECTED` for a stamp older than the previous
+/// scan's (equal is fine), a non-finite stamp, attitude, altitude or prior, a bad scan header
+/// (non-finite angles or limits), a negative downward range, or a scan without a usable beam;
+/// `OCTOSLAM_STATUS_OUT_OF_BOUNDS` / `OCTOSLAM_STATUS_NON_FINITE` when a mapped scan leaves the
+/// 2D grid's maximum size (mode 2d); `OCTOSLAM_STATUS_INVALID_ARGUMENT` for an unknown altitude
+/// or prior kind; `OCTOSLAM_STATUS_NULL_ARGUMENT` (`slam`, `input`, `out`, or `ranges` with
+/// `count` > 0); `OCTOSLAM_STATUS_POISONED`. On every failure the pose, the maps and `*out`
+/// are unchanged.
+///
+/// Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+///
+/// Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+///
+/// # Safety
+/// `slam` must be NULL or a live pipeline; `input` NULL or a readable input whose `ranges`
+/// holds `count` floats and whose `prior` is NULL or readable; `out` NULL or valid for one
+/// write.
+#[no_mangle]
+pub unsafe extern "C" fn octoslam_slam_process(
+    slam: *mut octoslam_slam,
+    input: *const octoslam_slam_input,
+    out: *mut octoslam_estimate,
+) -> octoslam_status {
+    status_boundary(|| {
+        let (out, input) = (Out::new(out, "out")?, arg_ref(input, "input")?);
+        let (scan, alt) = (laser_scan(&input.scan)?, altitude(&input.altitude)?);
+        let prior = motion_prior(input.prior)?;
+        let a = &input.attitude;
+        let attitude = Attitude {
+            stamp: a.stamp,
+            roll: a.roll,
+            pitch: a.pitch,
+            ..Attitude::default()
+        };
+        let estimate = slam_update(slam, |s| Ok(s.process(&scan, &attitude, &alt, prior)?))?;
+        out.write(octoslam_estimate::from(&estimate));
+        Ok(())
+    })
+}
