@@ -1,5 +1,6 @@
-//! The C API from C: builds `tests/c/octree_api.c` against `include/octoslam.h` and the
-//! staticlib cargo just built, once as C99 and once as C++14 (`-Wall -Wextra -Wpedantic
+//! The C API from C: builds `tests/c/octree_api.c` (the octree handle) and `tests/c/slam_api.c`
+//! (the SLAM pipeline) against `include/octoslam.h` and the staticlib cargo just built, each
+//! once as C99 and once as C++14 (`-Wall -Wextra -Wpedantic
 //! -Werror`), both under AddressSanitizer + UBSan when the compiler supports them, and runs
 //! them. Skips (with a note) when `cc`/`c++` are missing, unless `OCTOSLAM_REQUIRE_REFERENCE=1`
 //! (CI), which also makes the sanitizers mandatory.
@@ -111,10 +112,11 @@ fn sanitizers_work(compiler: &str, dir: &Path) -> bool {
     ok
 }
 
-/// Compiles the test program in `lang_args` mode and runs it; panics with its output on failure.
-fn build_and_run(compiler: &str, lang_args: &[&str], name: &str) {
-    let dir = scratch(name);
-    let exe = dir.join("octree_api");
+/// Compiles `tests/c/{program}.c` in `lang_args` mode and runs it; panics with its output on
+/// failure.
+fn build_and_run(program: &str, compiler: &str, lang_args: &[&str], name: &str) {
+    let dir = scratch(&format!("{program}-{name}"));
+    let exe = dir.join(program);
     let mut cmd = Command::new(compiler);
     cmd.args(lang_args)
         .args(WARNINGS)
@@ -124,7 +126,7 @@ fn build_and_run(compiler: &str, lang_args: &[&str], name: &str) {
     if sanitizers_work(compiler, &dir) {
         cmd.args(SANITIZE);
     }
-    cmd.arg(root().join("tests/c/octree_api.c"))
+    cmd.arg(root().join(format!("tests/c/{program}.c")))
         .args(["-x", "none"])
         .arg(staticlib())
         .args(link_libs());
@@ -139,31 +141,45 @@ fn build_and_run(compiler: &str, lang_args: &[&str], name: &str) {
         .env("ASAN_OPTIONS", "detect_leaks=1")
         .env("UBSAN_OPTIONS", "print_stacktrace=1:halt_on_error=1")
         .output()
-        .expect("run octree_api");
+        .unwrap_or_else(|e| panic!("run {program}: {e}"));
     let (stdout, stderr) = (
         String::from_utf8_lossy(&run.stdout),
         String::from_utf8_lossy(&run.stderr),
     );
     assert!(
         run.status.success(),
-        "{name}: octree_api failed ({}):\n{stdout}\n{stderr}",
+        "{name}: {program} failed ({}):\n{stdout}\n{stderr}",
         run.status
     );
     assert!(stdout.contains("all checks passed"), "{stdout}");
-    println!("{name}: {stdout}");
+    println!("{program} {name}: {stdout}");
     std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn octree_api_as_c99() {
     if have("cc") {
-        build_and_run("cc", &["-x", "c", "-std=c99"], "c99");
+        build_and_run("octree_api", "cc", &["-x", "c", "-std=c99"], "c99");
     }
 }
 
 #[test]
 fn octree_api_as_cxx14() {
     if have("c++") {
-        build_and_run("c++", &["-x", "c++", "-std=c++14"], "cxx14");
+        build_and_run("octree_api", "c++", &["-x", "c++", "-std=c++14"], "cxx14");
+    }
+}
+
+#[test]
+fn slam_api_as_c99() {
+    if have("cc") {
+        build_and_run("slam_api", "cc", &["-x", "c", "-std=c99"], "c99");
+    }
+}
+
+#[test]
+fn slam_api_as_cxx14() {
+    if have("c++") {
+        build_and_run("slam_api", "c++", &["-x", "c++", "-std=c++14"], "cxx14");
     }
 }

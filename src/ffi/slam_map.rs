@@ -211,3 +211,95 @@ pub unsafe extern "C" fn octoslam_slam_map_read_buffer(
         slam_update(slam, |s| load(s, data, f, None))
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ffi::octree::octoslam_octree_free;
+    use crate::ffi::octree_io::{
+        octoslam_octree_write_buffer, OCTOSLAM_FORMAT_BT, OCTOSLAM_FORMAT_OT,
+    };
+    use crate::ffi::slam::{octoslam_slam_free, octoslam_slam_reset};
+    use crate::ffi::slam_scan::tests::{drive, new_slam};
+    use std::ptr::null_mut;
+
+    unsafe fn bytes(s: *const octoslam_slam, format: octoslam_format) -> Vec<u8> {
+        let mut len = 0;
+        assert_eq!(
+            octoslam_slam_map_write_buffer(s, format, null_mut(), &mut len),
+            octoslam_status::Ok
+        );
+        let mut buf = vec![0u8; len];
+        let mut short = len - 1;
+        let st = octoslam_slam_map_write_buffer(s, format, buf.as_mut_ptr(), &mut short);
+        assert_eq!((st, short), (octoslam_status::BufferTooSmall, len));
+        assert_eq!(
+            octoslam_slam_map_write_buffer(s, format, buf.as_mut_ptr(), &mut len),
+            octoslam_status::Ok
+        );
+        buf
+    }
+
+    #[test]
+    fn buffers_copies_and_reloads_agree() {
+        unsafe {
+            let s = new_slam();
+            drive(s, 3);
+            for format in [OCTOSLAM_FORMAT_BT, OCTOSLAM_FORMAT_OT] {
+                let live = bytes(s, format);
+                let mut copy = null_mut();
+                assert_eq!(octoslam_slam_map_copy(s, &mut copy), octoslam_status::Ok);
+                let mut len = live.len();
+                let mut from_copy = vec![0u8; len];
+                octoslam_octree_write_buffer(copy, format, from_copy.as_mut_ptr(), &mut len);
+                assert_eq!(from_copy, live);
+                octoslam_octree_free(copy);
+                assert_eq!(octoslam_slam_reset(s), octoslam_status::Ok);
+                assert_ne!(bytes(s, format), live);
+                let st = octoslam_slam_map_read_buffer(s, live.as_ptr(), live.len(), format);
+                assert_eq!(st, octoslam_status::Ok);
+                if format == OCTOSLAM_FORMAT_OT {
+                    assert_eq!(bytes(s, format), live);
+                }
+                let st = octoslam_slam_map_read_buffer(s, live.as_ptr(), live.len() / 2, format);
+                assert_eq!(st, octoslam_status::Format);
+            }
+            octoslam_slam_free(s);
+        }
+    }
+
+    #[test]
+    fn files_and_a_foreign_resolution() {
+        unsafe {
+            let s = new_slam();
+            drive(s, 2);
+            let dir =
+                std::env::temp_dir().join(format!("octoslam-ffi-slam-map-{}", std::process::id()));
+            std::fs::create_dir_all(&dir).unwrap();
+            let before = bytes(s, OCTOSLAM_FORMAT_OT);
+            for name in ["m.ot\0", "m.bin\0"] {
+                let path = dir.join(name.trim_end_matches('\0'));
+                let c = format!("{}\0", path.display());
+                assert_eq!(
+                    octoslam_slam_map_write_path(s, c.as_ptr().cast(), OCTOSLAM_FORMAT_OT),
+                    octoslam_status::Ok
+                );
+                assert_eq!(std::fs::read(&path).unwrap(), before);
+                assert_eq!(
+                    octoslam_slam_map_read_path(s, c.as_ptr().cast(), OCTOSLAM_FORMAT_OT),
+                    octoslam_status::Ok
+                );
+                assert_eq!(bytes(s, OCTOSLAM_FORMAT_OT), before);
+                let st = octoslam_slam_map_read_path(s, c.as_ptr().cast(), OCTOSLAM_FORMAT_BT);
+                assert_eq!(st, octoslam_status::Format);
+            }
+            let coarse = crate::octree::OcTree::new(0.1).unwrap().write_ot();
+            let st =
+                octoslam_slam_map_read_buffer(s, coarse.as_ptr(), coarse.len(), OCTOSLAM_FORMAT_OT);
+            assert_eq!(st, octoslam_status::InvalidArgument);
+            assert_eq!(bytes(s, OCTOSLAM_FORMAT_OT), before);
+            std::fs::remove_dir_all(&dir).ok();
+            octoslam_slam_free(s);
+        }
+    }
+}

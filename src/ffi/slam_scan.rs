@@ -201,3 +201,145 @@ pub unsafe extern "C" fn octoslam_slam_process(
         Ok(())
     })
 }
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use crate::ffi::slam::{octoslam_slam_free, octoslam_slam_new_from_toml, octoslam_slam_pose};
+    use crate::ffi::slam_config::octoslam_planar_pose;
+    use std::ptr::{null, null_mut};
+
+    /// Beams per scan of [`room_ranges`]: a full turn.
+    pub(crate) const BEAMS: usize = 360;
+
+    /// Ranges from (x, y, yaw) to the walls of the box room [−2, 5] × [−3, 2.5] (m).
+    pub(crate) fn room_ranges(x: f64, y: f64, yaw: f64) -> Vec<f32> {
+        let (lo, hi) = ([-2.0, -3.0], [5.0, 2.5]);
+        (0..BEAMS)
+            .map(|i| {
+                let a = yaw - std::f64::consts::PI + i as f64 * beam_step();
+                let (d, p) = ([a.cos(), a.sin()], [x, y]);
+                let hit = |k: usize| {
+                    let wall = if d[k] > 0.0 { hi[k] } else { lo[k] };
+                    // A beam along the other axis (d = 0 exactly) never reaches these walls.
+                    if d[k] == 0.0 {
+                        f64::INFINITY
+                    } else {
+                        (wall - p[k]) / d[k]
+                    }
+                };
+                hit(0).min(hit(1)) as f32
+            })
+            .collect()
+    }
+
+    pub(crate) fn beam_step() -> f64 {
+        2.0 * std::f64::consts::PI / BEAMS as f64
+    }
+
+    /// An input for `ranges` at `stamp`, level, 1 m up.
+    pub(crate) fn input(stamp: f64, ranges: &[f32]) -> octoslam_slam_input {
+        octoslam_slam_input {
+            scan: octoslam_laser_scan {
+                stamp,
+                angle_min: -std::f64::consts::PI,
+                angle_increment: beam_step(),
+                range_min: 0.1,
+                range_max: 20.0,
+                ranges: ranges.as_ptr(),
+                count: ranges.len(),
+            },
+            attitude: octoslam_attitude::default(),
+            altitude: octoslam_altitude {
+                stamp,
+                value: 1.0,
+                kind: OCTOSLAM_ALTITUDE_Z,
+            },
+            prior: null(),
+        }
+    }
+
+    /// A default pipeline, as C gets it from "".
+    pub(crate) fn new_slam() -> *mut octoslam_slam {
+        let mut s = null_mut();
+        let st = unsafe { octoslam_slam_new_from_toml(b"\0".as_ptr().cast(), &mut s) };
+        assert_eq!(st, octoslam_status::Ok);
+        s
+    }
+
+    /// Drives `s` along x by 2 cm per scan for `n` scans; returns the last estimate.
+    pub(crate) fn drive(s: *mut octoslam_slam, n: usize) -> octoslam_estimate {
+        let mut e = octoslam_estimate::default();
+        for k in 0..n {
+            let ranges = room_ranges(0.02 * k as f64, 0.0, 0.0);
+            let st = unsafe { octoslam_slam_process(s, &input(0.1 * k as f64, &ranges), &mut e) };
+            assert_eq!(st, octoslam_status::Ok, "scan {k}");
+        }
+        e
+    }
+
+    #[test]
+    fn tracks_a_vehicle_through_the_box_room() {
+        let s = new_slam();
+        let e = drive(s, 20);
+        assert!(
+            (e.pose.x - 0.38).abs() < 0.03 && e.pose.y.abs() < 0.03,
+            "{:?}",
+            e.pose
+        );
+        assert!(e.pose.yaw.abs() < 0.02 && e.mapped && e.points_used > 100);
+        assert_eq!(e.map_from_base_xyz[2], 1.0);
+        assert!(e.covariance.iter().all(|v| v.is_finite()));
+        assert!(e.covariance[0] > 0.0 && e.covariance[4] > 0.0 && e.covariance[8] > 0.0);
+        let mut p = octoslam_planar_pose::default();
+        unsafe { octoslam_slam_pose(s, &mut p) };
+        assert_eq!(p, e.pose);
+        unsafe { octoslam_slam_free(s) };
+    }
+
+    #[test]
+    fn rejected_scans_change_nothing() {
+        let s = new_slam();
+        let before = drive(s, 3);
+        let mut ranges = room_ranges(0.04, 0.0, 0.0);
+        let marker = octoslam_estimate {
+            stamp: -7.0,
+            ..Default::default()
+        };
+        let mut e = marker;
+        let process = |inp: &octoslam_slam_input, e: &mut octoslam_estimate| unsafe {
+            octoslam_slam_process(s, inp, e)
+        };
+        assert_eq!(
+            process(&input(0.1, &ranges), &mut e),
+            octoslam_status::Rejected
+        );
+        assert_eq!(process(&input(1.0, &[]), &mut e), octoslam_status::Rejected);
+        let mut bad_kind = input(1.0, &ranges);
+        bad_kind.altitude.kind = 0;
+        assert_eq!(process(&bad_kind, &mut e), octoslam_status::InvalidArgument);
+        let nan_prior = octoslam_motion_prior {
+            kind: OCTOSLAM_MOTION_PRIOR_YAW_RATE,
+            yaw_rate: f64::NAN,
+            ..Default::default()
+        };
+        let mut with_prior = input(1.0, &ranges);
+        with_prior.prior = &nan_prior;
+        assert_eq!(process(&with_prior, &mut e), octoslam_status::Rejected);
+        let mut null_ranges = input(1.0, &ranges);
+        null_ranges.scan.ranges = null();
+        assert_eq!(process(&null_ranges, &mut e), octoslam_status::NullArgument);
+        assert_eq!(e, marker);
+        let mut p = octoslam_planar_pose::default();
+        unsafe { octoslam_slam_pose(s, &mut p) };
+        assert_eq!(p, before.pose);
+        ranges[..10].fill(f32::NAN);
+        assert_eq!(process(&input(1.0, &ranges), &mut e), octoslam_status::Ok);
+        assert_eq!(e.beams_skipped, 10);
+        assert_eq!(
+            unsafe { octoslam_slam_process(s, null(), &mut e) },
+            octoslam_status::NullArgument
+        );
+        unsafe { octoslam_slam_free(s) };
+    }
+}

@@ -79,6 +79,58 @@ fn every_repr_c_type_has_the_same_layout() {
             skipped_non_finite
         ),
         same_layout!(octoslam_voxel, x, y, z, size),
+        same_layout!(octoslam_planar_pose, x, y, yaw),
+        same_layout!(octoslam_mount_pose, x, y, z, roll, pitch, yaw),
+        same_layout!(
+            octoslam_slam_config,
+            struct_size,
+            mode,
+            mapping,
+            map_resolution,
+            map_multi_res_levels,
+            map_update_distance_thresh,
+            map_update_angle_thresh,
+            laser_min_dist,
+            laser_max_dist,
+            laser_z_min_value,
+            laser_z_max_value,
+            widen_unknown_space,
+            base_from_laser,
+            altitude_offset,
+            initial_pose
+        ),
+        same_layout!(
+            octoslam_laser_scan,
+            stamp,
+            angle_min,
+            angle_increment,
+            range_min,
+            range_max,
+            ranges,
+            count
+        ),
+        same_layout!(octoslam_attitude, stamp, roll, pitch),
+        same_layout!(octoslam_altitude, stamp, value, kind),
+        same_layout!(octoslam_motion_prior, kind, dx, dy, dyaw, yaw_rate),
+        same_layout!(octoslam_slam_input, scan, attitude, altitude, prior),
+        same_layout!(
+            octoslam_estimate,
+            stamp,
+            map_from_base_xyz,
+            map_from_base_quat_xyzw,
+            map_from_base_matrix,
+            pose,
+            covariance,
+            hessian_eigenvalues,
+            mapped,
+            points_matched,
+            points_used,
+            beams_skipped,
+            final_residual,
+            filter_seconds,
+            matching_seconds,
+            mapping_seconds
+        ),
     ]
     .into_iter()
     .map(str::to_string)
@@ -94,9 +146,17 @@ fn every_repr_c_type_has_the_same_layout() {
 fn typedefs_have_the_same_layout() {
     same_layout!(octoslam_format);
     same_layout!(octoslam_voxel_callback);
+    same_layout!(octoslam_map_mode);
+    same_layout!(octoslam_mapping_policy);
+    same_layout!(octoslam_altitude_kind);
+    same_layout!(octoslam_motion_prior_kind);
     assert_eq!(
         size_of::<*mut sys::octoslam_octree>(),
         size_of::<*mut rs::octoslam_octree>()
+    );
+    assert_eq!(
+        size_of::<*mut sys::octoslam_slam>(),
+        size_of::<*mut rs::octoslam_slam>()
     );
 }
 
@@ -137,6 +197,35 @@ fn enum_values_and_macros_agree() {
     }
     assert_eq!(sys::OCTOSLAM_FORMAT_BT, rs::OCTOSLAM_FORMAT_BT);
     assert_eq!(sys::OCTOSLAM_FORMAT_OT, rs::OCTOSLAM_FORMAT_OT);
+    let slam_values = [
+        (sys::OCTOSLAM_MAP_MODE_3D, rs::OCTOSLAM_MAP_MODE_3D),
+        (sys::OCTOSLAM_MAP_MODE_2D, rs::OCTOSLAM_MAP_MODE_2D),
+        (sys::OCTOSLAM_MAPPING_AUTO, rs::OCTOSLAM_MAPPING_AUTO),
+        (
+            sys::OCTOSLAM_MAPPING_CONSTANT,
+            rs::OCTOSLAM_MAPPING_CONSTANT,
+        ),
+        (
+            sys::OCTOSLAM_MAPPING_THRESHOLD,
+            rs::OCTOSLAM_MAPPING_THRESHOLD,
+        ),
+        (
+            sys::OCTOSLAM_ALTITUDE_DOWNWARD_RANGE,
+            rs::OCTOSLAM_ALTITUDE_DOWNWARD_RANGE,
+        ),
+        (sys::OCTOSLAM_ALTITUDE_Z, rs::OCTOSLAM_ALTITUDE_Z),
+        (
+            sys::OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT,
+            rs::OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT,
+        ),
+        (
+            sys::OCTOSLAM_MOTION_PRIOR_YAW_RATE,
+            rs::OCTOSLAM_MOTION_PRIOR_YAW_RATE,
+        ),
+    ];
+    for (c, r) in slam_values {
+        assert_eq!(c, r);
+    }
     assert_eq!(sys::OCTOSLAM_VERSION_MAJOR, rs::OCTOSLAM_VERSION_MAJOR);
     assert_eq!(sys::OCTOSLAM_VERSION_MINOR, rs::OCTOSLAM_VERSION_MINOR);
     assert_eq!(sys::OCTOSLAM_VERSION_PATCH, rs::OCTOSLAM_VERSION_PATCH);

@@ -22,3 +22,5 @@ pub use octoslam as linked;
 mod calls;
 #[cfg(test)]
 mod layout;
+#[cfg(test)]
+mod slam_calls;
