@@ -1,9 +1,9 @@
-//! The C API from C: builds `tests/c/octree_api.c` (the octree handle) and `tests/c/slam_api.c`
-//! (the SLAM pipeline) against `include/octoslam.h` and the staticlib cargo just built, each
-//! once as C99 and once as C++14 (`-Wall -Wextra -Wpedantic
-//! -Werror`), both under AddressSanitizer + UBSan when the compiler supports them, and runs
-//! them. Skips (with a note) when `cc`/`c++` are missing, unless `OCTOSLAM_REQUIRE_REFERENCE=1`
-//! (CI), which also makes the sanitizers mandatory.
+//! The C API from C: builds `tests/c/octree_api.c` (the octree handle), `tests/c/slam_api.c`
+//! (the SLAM pipeline) and `tests/c/slam_threads.c` (its thread-safety claims) against
+//! `include/octoslam.h` and the staticlib cargo just built, each once as C99 and once as C++14
+//! (`-Wall -Wextra -Wpedantic -Werror`), under AddressSanitizer + UBSan when the compiler
+//! supports them, and runs them. Skips (with a note) when `cc`/`c++` are missing, unless
+//! `OCTOSLAM_REQUIRE_REFERENCE=1` (CI), which also makes the sanitizers mandatory.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -181,5 +181,19 @@ fn slam_api_as_c99() {
 fn slam_api_as_cxx14() {
     if have("c++") {
         build_and_run("slam_api", "c++", &["-x", "c++", "-std=c++14"], "cxx14");
+    }
+}
+
+#[test]
+fn slam_threads_as_c99() {
+    if have("cc") {
+        build_and_run("slam_threads", "cc", &["-x", "c", "-std=c99"], "c99");
+    }
+}
+
+#[test]
+fn slam_threads_as_cxx14() {
+    if have("c++") {
+        build_and_run("slam_threads", "c++", &["-x", "c++", "-std=c++14"], "cxx14");
     }
 }
