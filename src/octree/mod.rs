@@ -20,6 +20,7 @@ pub mod pose;
 mod prune;
 pub mod ray;
 pub mod search;
+pub mod slice;
 mod stats;
 pub(crate) mod storage;
 mod tree;
