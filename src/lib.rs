@@ -18,8 +18,12 @@
 //! - [`report`]: PNG plots (Fig. 2 box plots, trajectories, map slices, errors) and the Markdown summary.
 //! - [`error`]: the crate's error type.
 //! - [`ffi`]: the C ABI behind `include/octoslam.h` (handles, status codes, panic boundary).
+//! - `bridge` (feature `cxx`): the cxx bridge behind the C++ facade `include/octoslam.hpp`.
 #![deny(missing_docs)]
 
+/// The cxx bridge behind the C++ facade `include/octoslam.hpp` (feature `cxx`).
+#[cfg(feature = "cxx")]
+pub mod bridge;
 pub mod config;
 pub mod error;
 pub mod eval;

@@ -1,0 +1,227 @@
+// octoslam C++ facade (C++14): OctoSLAM — 6-DoF 2D-laser SLAM on an OctoMap 1.9.7-exact octree.
+//
+// The library is Rust; this header hides it behind std and Eigen types (no rust/cxx.h). Link
+// liboctoslam (built with `cargo build --features cxx`) and -lstdc++ -lpthread -ldl -lm; the
+// CMake target octoslam::octoslam carries all of it.
+//
+// Rules for every function below:
+// - a failure throws octoslam::Error; status() is the octoslam_status number of the same error
+//   kind as the C ABI (include/octoslam.h): 1 invalid argument, 2 non-finite, 3 out of bounds,
+//   4 I/O, 5 malformed data, 6 unsupported tree type, 7 configuration, 8 rejected input,
+//   100 use of a moved-from object, 102 internal panic (caught, never aborts), 103 poisoned;
+// - a throwing call changes nothing (Slam::process keeps pose and map);
+// - units SI (m, rad, s); poses named by frames (map_from_base: base → map).
+// Entry points: Slam (+ SlamConfig, LaserScan, Attitude, Altitude, MotionPrior, Estimate),
+// MapReader (+ GridSlice), OcTree, version(). OctoMap interop: <octoslam/octomap.hpp>,
+// PCL helpers: <octoslam/pcl.hpp>.
+#ifndef OCTOSLAM_HPP
+#define OCTOSLAM_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace octoslam {
+
+// Every failure. what() is the detail ("input rejected: scan stamp 0.9 s goes back from 1 s").
+class Error : public std::runtime_error {
+ public:
+  Error(int status, const std::string& message) : std::runtime_error(message), status_(status) {}
+  // The octoslam_status number (never 0).
+  int status() const noexcept { return status_; }
+
+ private:
+  int status_;
+};
+
+enum class MapFormat { Bt, Ot };     // .bt = binary (max-likelihood), .ot = full
+enum class MapMode { Map3D, Map2D };  // OctoSLAM / Hector-style baseline
+enum class Mapping { Constant, Threshold };
+
+// The pipeline's configuration. The named fields mirror the Rust SlamConfig's; the rest of the
+// Rust tree (matcher, grid, sensor model, …) travels in full_toml, so fromToml → Slam keeps
+// everything a file says. The named fields win over full_toml.
+struct SlamConfig {
+  MapMode mode = MapMode::Map3D;
+  // Rust's "auto" is resolved here: Constant in 3D, Threshold in 2D (defaults() gives Constant;
+  // set Threshold yourself with Map2D for hector_mapping's behaviour).
+  Mapping mapping = Mapping::Constant;
+  double map_resolution = 0.05;              // m
+  int map_multi_res_levels = 3;
+  double map_update_distance_thresh = 0.4;   // m
+  double map_update_angle_thresh = 0.9;      // rad
+  double laser_min_dist = 0.4, laser_max_dist = 30.0;          // m
+  double laser_z_min_value = -1.0, laser_z_max_value = 1.0;    // m (2D band)
+  bool widen_unknown_space = false;          // the paper's unknown-space heuristic
+  Eigen::Isometry3d base_from_laser = Eigen::Isometry3d::Identity();  // laser mount (rigid)
+  double altitude_offset = 0.0;              // m
+  Eigen::Vector3d initial_pose = Eigen::Vector3d::Zero();  // x, y, yaw (m, m, rad)
+  // Extension of the contract: the whole Rust tree as TOML ("" = Rust defaults).
+  std::string full_toml;
+
+  // Rust SlamConfig::default().
+  static SlamConfig defaults();
+  // The full Rust config tree (missing keys take the defaults); throws status 7 on bad TOML.
+  static SlamConfig fromToml(const std::string& toml_text);
+  // The full tree with the named fields applied; throws status 7 if it does not validate.
+  std::string toToml() const;
+
+  EIGEN_MAKE_ALIGNED_OPERATOR_NEW
+};
+
+struct LaserScan {  // sensor_msgs/LaserScan semantics
+  double stamp = 0, angle_min = 0, angle_increment = 0, range_min = 0, range_max = 0;
+  std::vector<float> ranges;  // NaN/inf/negative allowed: skipped and counted
+};
+struct Attitude { double stamp = 0, roll = 0, pitch = 0; };  // rad, from the IMU
+struct Altitude { double stamp = 0, value = 0; bool downward_range = true; };  // m; false = z
+struct MotionPrior {  // optional odometry increment in the previous base frame
+  double dx = 0, dy = 0, dyaw = 0;  // m, m, rad
+};
+
+struct Estimate {
+  double stamp = 0;
+  Eigen::Isometry3d map_from_base = Eigen::Isometry3d::Identity();  // 6 DoF
+  Eigen::Vector3d pose = Eigen::Vector3d::Zero();                   // x, y, yaw
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // over (x, y, yaw): m², m·rad, rad²
+  bool mapped = false;
+  std::size_t points_matched = 0, points_used = 0, beams_skipped = 0;
+  double final_residual = 0;
+  double filter_seconds = 0, matching_seconds = 0, mapping_seconds = 0;
+
+  EIGEN_MAKE_ALIGNED_OPERATOR_NEW
+};
+
+class MapReader;
+class Slam;
+
+// OctoMap's occupancy parameters, as probabilities (getProbHit() … getOccupancyThres()).
+// Extension of the contract: toOctomap/fromOctomap copy them (the .ot format does not).
+struct OccupancyParams {
+  double prob_hit = 0.7, prob_miss = 0.4;
+  double clamping_thres_min = 0.1192, clamping_thres_max = 0.971;
+  double occupancy_thres = 0.5;
+};
+
+// An occupancy octree, byte-for-byte OctoMap 1.9.7 (default parameters: hit 0.7, miss 0.4,
+// clamping 0.1192/0.971, threshold 0.5). Move-only; a moved-from tree throws status 100.
+class OcTree {
+ public:
+  explicit OcTree(double resolution);  // m; throws on 0/NaN/negative
+  static OcTree read(const std::string& path);        // .bt or .ot by content
+  static OcTree fromBytes(const std::string& bytes);  // .bt or .ot by content
+  void write(const std::string& path, MapFormat format) const;
+  // .bt = OctoMap writeBinary (max-likelihood, pruned; on a copy), .ot = OctoMap write.
+  std::string toBytes(MapFormat format) const;
+  double resolution() const;
+  // OctoMap insertPointCloud(points, origin, max_range) (max_range < 0 = unlimited); points with
+  // a NaN coordinate are skipped.
+  void insertPointCloud(const Eigen::Matrix3Xf& points_in_map, const Eigen::Vector3f& origin,
+                        double max_range = -1.0);
+  void updateNode(const Eigen::Vector3f& point, bool occupied);  // OctoMap updateNode
+  // Occupancy probability of the leaf at point; false when unknown (probability untouched).
+  bool occupancy(const Eigen::Vector3f& point, double* probability) const;
+  // OctoMap castRay: true iff an occupied cell was reached; *end = the cell center where the
+  // ray stopped (may be nullptr).
+  bool castRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
+               Eigen::Vector3f* end, bool ignore_unknown = false, double max_range = -1.0) const;
+  std::size_t size() const;         // OctoMap's node count
+  std::size_t leafCount() const;    // OctoMap getNumLeafNodes
+  std::size_t memoryBytes() const;  // bytes this tree holds (ours, not OctoMap's formula)
+  Eigen::Matrix3Xf occupiedVoxelCenters() const;  // OctoMap leaf order
+  // Extension of the contract: the sensor model (stored as f32 log-odds, as OctoMap does).
+  OccupancyParams occupancyParams() const;
+  // All or nothing; throws status 1 for a value outside (0, 1).
+  void setOccupancyParams(const OccupancyParams& params);
+
+  OcTree(OcTree&&) noexcept;
+  OcTree& operator=(OcTree&&) noexcept;
+  ~OcTree();
+  OcTree(const OcTree&) = delete;
+  OcTree& operator=(const OcTree&) = delete;
+
+  struct Impl;  // the facade's own
+
+ private:
+  explicit OcTree(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+  friend class MapReader;
+};
+
+// A 2D slice of the 3D map (for nav_msgs/OccupancyGrid): cells of `resolution` covering the
+// map's known x/y extent; value per cell −1 unknown, 0 free, 100 occupied, taken over the
+// z band [z_min, z_max] (occupied wins over free, free over unknown). Row-major, row 0 = min y.
+struct GridSlice {
+  double origin_x = 0, origin_y = 0, resolution = 0;  // m: lower-left corner, cell edge
+  int width = 0, height = 0;
+  std::vector<int8_t> cells;
+};
+
+// Reads the live map of a Slam without blocking scan processing for long: copyable, thread-safe,
+// keeps the map alive itself (it may outlive its Slam).
+class MapReader {
+ public:
+  Eigen::Matrix3Xf occupiedVoxelCenters() const;
+  GridSlice slice(double z_min, double z_max) const;  // m
+  std::string toBytes(MapFormat format) const;
+  OcTree snapshot() const;  // an independent copy
+  std::size_t size() const;
+
+  MapReader(const MapReader& other);
+  MapReader& operator=(const MapReader& other);
+  MapReader(MapReader&&) noexcept;
+  MapReader& operator=(MapReader&&) noexcept;
+  ~MapReader();
+
+  struct Impl;  // the facade's own
+
+ private:
+  explicit MapReader(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+  friend class Slam;
+};
+
+// The pipeline: one scan in, one 6-DoF pose out. Move-only; not thread-safe except mapReader()
+// (and the MapReaders it gives). A moved-from Slam throws status 100.
+class Slam {
+ public:
+  explicit Slam(const SlamConfig& config = SlamConfig::defaults());
+  // One scan; throws octoslam::Error (status 8 REJECTED etc.) and leaves pose and map unchanged.
+  Estimate process(const LaserScan& scan, const Attitude& attitude, const Altitude& altitude,
+                   const MotionPrior* prior = nullptr);
+  Eigen::Vector3d pose() const;  // x, y, yaw
+  void setInitialPose(const Eigen::Vector3d& x_y_yaw);
+  void reset();
+  void saveMap(const std::string& path) const;  // format by extension .bt/.ot
+  void loadMap(const std::string& path);        // same resolution as configured
+  std::string mapBytes(MapFormat format) const;
+  MapReader mapReader() const;
+
+  Slam(Slam&&) noexcept;
+  Slam& operator=(Slam&&) noexcept;
+  ~Slam();
+  Slam(const Slam&) = delete;
+  Slam& operator=(const Slam&) = delete;
+
+  struct Impl;  // the facade's own
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+std::string version();  // "0.1.0"
+
+namespace detail {
+// For octoslam's own tests: panics inside the Rust boundary; throws Error with status 102.
+void forcePanicForTesting(const std::string& message);
+}  // namespace detail
+
+}  // namespace octoslam
+
+#endif  // OCTOSLAM_HPP

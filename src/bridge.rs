@@ -1,0 +1,209 @@
+//! The `#[cxx::bridge]` behind the C++ facade `include/octoslam.hpp` (feature `cxx`).
+//!
+//! This file is the bridge declaration only; the Rust side of each concept lives in
+//! [`status`] (the panic boundary and the error encoding), [`config`], [`octree`], [`slam`] and
+//! [`map_reader`]; the C++ side in `cpp/facade/*.cc`, which hides every `rust::` type behind std
+//! and Eigen types.
+//!
+//! Rules of the boundary:
+//! - every function runs inside [`status::guard`] (a `catch_unwind`): a panic becomes an error
+//!   with status `OCTOSLAM_STATUS_PANIC` and never reaches cxx (which would abort the process);
+//!   a handle that panicked while being changed is poisoned (`OCTOSLAM_STATUS_POISONED`);
+//! - errors reach C++ as `rust::Error` whose message is `"<status>|<text>"`, `<status>` the
+//!   `octoslam_status` number of the C ABI (`include/octoslam.h`); the facade rethrows it as
+//!   `octoslam::Error`;
+//! - strings (paths, TOML) cross as bytes: a path need not be UTF-8, TOML is checked here;
+//! - points cross as flat `x, y, z` `f32` arrays, poses as column-major 4×4 `f64` matrices.
+
+pub mod config;
+pub mod map_reader;
+pub mod octree;
+pub mod slam;
+pub mod status;
+
+use config::{config_defaults, config_from_toml, config_to_toml};
+use map_reader::RsMapReader;
+use octree::{octree_from_bytes, octree_new, octree_read, RsOcTree};
+use slam::{slam_new, RsSlam};
+use status::debug_force_panic;
+
+/// The types and functions shared with C++ (namespace `octoslam::bridge`).
+#[cxx::bridge(namespace = "octoslam::bridge")]
+#[allow(missing_docs)] // reason: the C++ facade documents each item; fields mirror it 1:1
+pub mod ffi {
+    /// `octoslam::SlamConfig`'s fields, plus the whole Rust tree they were taken from.
+    struct ConfigFields {
+        /// 0 = "3d", 1 = "2d".
+        mode: u8,
+        /// 0 = constant, 1 = threshold.
+        mapping: u8,
+        map_resolution: f64,
+        map_multi_res_levels: i32,
+        map_update_distance_thresh: f64,
+        map_update_angle_thresh: f64,
+        laser_min_dist: f64,
+        laser_max_dist: f64,
+        laser_z_min_value: f64,
+        laser_z_max_value: f64,
+        widen_unknown_space: bool,
+        /// Column-major 4×4 `base_from_laser`.
+        base_from_laser: [f64; 16],
+        altitude_offset: f64,
+        /// x, y, yaw (m, m, rad).
+        initial_pose: [f64; 3],
+        /// TOML of the whole tree; the fields above override it. Empty = defaults.
+        toml: String,
+    }
+
+    struct Vec3f {
+        x: f32,
+        y: f32,
+        z: f32,
+    }
+
+    struct Pose2 {
+        x: f64,
+        y: f64,
+        yaw: f64,
+    }
+
+    struct ScanHeader {
+        stamp: f64,
+        angle_min: f64,
+        angle_increment: f64,
+        range_min: f64,
+        range_max: f64,
+    }
+
+    struct AttitudeIn {
+        stamp: f64,
+        roll: f64,
+        pitch: f64,
+    }
+
+    struct AltitudeIn {
+        stamp: f64,
+        value: f64,
+        downward_range: bool,
+    }
+
+    /// An odometry increment; `present = false` means no prior.
+    struct PriorIn {
+        present: bool,
+        dx: f64,
+        dy: f64,
+        dyaw: f64,
+    }
+
+    struct EstimateOut {
+        stamp: f64,
+        /// Column-major 4×4 `map_from_base`.
+        map_from_base: [f64; 16],
+        pose: Pose2,
+        /// Column-major 3×3 over (x, y, yaw).
+        covariance: [f64; 9],
+        mapped: bool,
+        points_matched: usize,
+        points_used: usize,
+        beams_skipped: usize,
+        final_residual: f64,
+        filter_seconds: f64,
+        matching_seconds: f64,
+        mapping_seconds: f64,
+    }
+
+    /// OctoMap's five occupancy parameters as probabilities.
+    struct ParamsIO {
+        prob_hit: f64,
+        prob_miss: f64,
+        clamping_thres_min: f64,
+        clamping_thres_max: f64,
+        occupancy_thres: f64,
+    }
+
+    struct OccupancyOut {
+        known: bool,
+        probability: f64,
+    }
+
+    struct RayOut {
+        hit: bool,
+        end: Vec3f,
+    }
+
+    struct SliceOut {
+        origin_x: f64,
+        origin_y: f64,
+        resolution: f64,
+        width: i32,
+        height: i32,
+        cells: Vec<i8>,
+    }
+
+    extern "Rust" {
+        type RsOcTree;
+        type RsSlam;
+        type RsMapReader;
+
+        fn config_defaults() -> Result<ConfigFields>;
+        fn config_from_toml(text: &[u8]) -> Result<ConfigFields>;
+        fn config_to_toml(fields: &ConfigFields) -> Result<String>;
+
+        fn octree_new(resolution: f64) -> Result<Box<RsOcTree>>;
+        fn octree_read(path: &[u8]) -> Result<Box<RsOcTree>>;
+        fn octree_from_bytes(bytes: &[u8]) -> Result<Box<RsOcTree>>;
+        /// `format`: 0 = .bt, 1 = .ot.
+        fn write(self: &RsOcTree, path: &[u8], format: u8) -> Result<()>;
+        fn to_bytes(self: &RsOcTree, format: u8) -> Result<Vec<u8>>;
+        fn resolution(self: &RsOcTree) -> Result<f64>;
+        fn insert_point_cloud(
+            self: &mut RsOcTree,
+            xyz: &[f32],
+            origin: &Vec3f,
+            max_range: f64,
+        ) -> Result<()>;
+        fn update_node(self: &mut RsOcTree, point: &Vec3f, occupied: bool) -> Result<()>;
+        fn occupancy(self: &RsOcTree, point: &Vec3f) -> Result<OccupancyOut>;
+        fn cast_ray(
+            self: &RsOcTree,
+            origin: &Vec3f,
+            direction: &Vec3f,
+            ignore_unknown: bool,
+            max_range: f64,
+        ) -> Result<RayOut>;
+        fn size(self: &RsOcTree) -> Result<usize>;
+        fn leaf_count(self: &RsOcTree) -> Result<usize>;
+        fn memory_bytes(self: &RsOcTree) -> Result<usize>;
+        fn occupied_centers(self: &RsOcTree) -> Result<Vec<f32>>;
+        fn clone_tree(self: &RsOcTree) -> Result<Box<RsOcTree>>;
+        fn params(self: &RsOcTree) -> Result<ParamsIO>;
+        fn set_params(self: &mut RsOcTree, params: &ParamsIO) -> Result<()>;
+
+        fn slam_new(config: &ConfigFields) -> Result<Box<RsSlam>>;
+        fn process(
+            self: &mut RsSlam,
+            header: &ScanHeader,
+            ranges: &[f32],
+            attitude: &AttitudeIn,
+            altitude: &AltitudeIn,
+            prior: &PriorIn,
+        ) -> Result<EstimateOut>;
+        fn pose(self: &RsSlam) -> Result<Pose2>;
+        fn set_initial_pose(self: &mut RsSlam, pose: &Pose2) -> Result<()>;
+        fn reset(self: &mut RsSlam) -> Result<()>;
+        fn save_map(self: &RsSlam, path: &[u8]) -> Result<()>;
+        fn load_map(self: &mut RsSlam, path: &[u8]) -> Result<()>;
+        fn map_bytes(self: &RsSlam, format: u8) -> Result<Vec<u8>>;
+        fn map_reader(self: &RsSlam) -> Result<Box<RsMapReader>>;
+
+        fn clone_reader(self: &RsMapReader) -> Result<Box<RsMapReader>>;
+        fn occupied_centers(self: &RsMapReader) -> Result<Vec<f32>>;
+        fn slice(self: &RsMapReader, z_min: f64, z_max: f64) -> Result<SliceOut>;
+        fn to_bytes(self: &RsMapReader, format: u8) -> Result<Vec<u8>>;
+        fn snapshot(self: &RsMapReader) -> Result<Box<RsOcTree>>;
+        fn size(self: &RsMapReader) -> Result<usize>;
+
+        /// For octoslam's tests only: panics inside the boundary (message `what`).
+        fn debug_force_panic(what: &[u8]) -> Result<()>;
+    }
+}
