@@ -32,6 +32,7 @@ use status::debug_force_panic;
 #[allow(missing_docs)] // reason: the C++ facade documents each item; fields mirror it 1:1
 pub mod ffi {
     /// `octoslam::SlamConfig`'s fields, plus the whole Rust tree they were taken from.
+    #[derive(Debug)]
     struct ConfigFields {
         /// 0 = "3d", 1 = "2d".
         mode: u8,
@@ -55,18 +56,21 @@ pub mod ffi {
         toml: String,
     }
 
+    #[derive(Debug)]
     struct Vec3f {
         x: f32,
         y: f32,
         z: f32,
     }
 
+    #[derive(Debug)]
     struct Pose2 {
         x: f64,
         y: f64,
         yaw: f64,
     }
 
+    #[derive(Debug)]
     struct ScanHeader {
         stamp: f64,
         angle_min: f64,
@@ -75,12 +79,14 @@ pub mod ffi {
         range_max: f64,
     }
 
+    #[derive(Debug)]
     struct AttitudeIn {
         stamp: f64,
         roll: f64,
         pitch: f64,
     }
 
+    #[derive(Debug)]
     struct AltitudeIn {
         stamp: f64,
         value: f64,
@@ -88,6 +94,7 @@ pub mod ffi {
     }
 
     /// An odometry increment; `present = false` means no prior.
+    #[derive(Debug)]
     struct PriorIn {
         present: bool,
         dx: f64,
@@ -95,6 +102,7 @@ pub mod ffi {
         dyaw: f64,
     }
 
+    #[derive(Debug)]
     struct EstimateOut {
         stamp: f64,
         /// Column-major 4×4 `map_from_base`.
@@ -113,6 +121,7 @@ pub mod ffi {
     }
 
     /// OctoMap's five occupancy parameters as probabilities.
+    #[derive(Debug)]
     struct ParamsIO {
         prob_hit: f64,
         prob_miss: f64,
@@ -121,16 +130,19 @@ pub mod ffi {
         occupancy_thres: f64,
     }
 
+    #[derive(Debug)]
     struct OccupancyOut {
         known: bool,
         probability: f64,
     }
 
+    #[derive(Debug)]
     struct RayOut {
         hit: bool,
         end: Vec3f,
     }
 
+    #[derive(Debug)]
     struct SliceOut {
         origin_x: f64,
         origin_y: f64,

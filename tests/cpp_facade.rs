@@ -7,18 +7,18 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-/// `target/<profile>/`: the directory of this test binary's `deps/`, where cargo put
-/// `liboctoslam.a` (the library target is built with every crate type it declares).
-fn profile_dir() -> PathBuf {
+/// `target/<profile>/deps/`, this test binary's directory: cargo builds the library for this
+/// test with every crate type it declares, so the staticlib `liboctoslam.a` of this very build
+/// lies there (it is only copied up to `target/<profile>/` by a `cargo build`).
+fn deps_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("test binary path");
-    let deps = exe.parent().expect("deps/");
-    deps.parent().expect("target/<profile>/").to_path_buf()
+    exe.parent().expect("deps/").to_path_buf()
 }
 
 #[test]
 fn cpp_facade_tests_build_and_pass() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let lib_dir = profile_dir();
+    let lib_dir = deps_dir();
     assert!(
         lib_dir.join("liboctoslam.a").is_file(),
         "no liboctoslam.a in {}",
