@@ -269,7 +269,7 @@ mod tests {
         unsafe {
             let mut s = null_mut();
             assert_eq!(
-                octoslam_slam_new_from_toml(b"\0".as_ptr().cast(), &mut s),
+                octoslam_slam_new_from_toml(crate::ffi::boundary::EMPTY_C_STR, &mut s),
                 octoslam_status::Ok
             );
             let st =

@@ -262,7 +262,7 @@ pub(crate) mod tests {
     /// A default pipeline, as C gets it from "".
     pub(crate) fn new_slam() -> *mut octoslam_slam {
         let mut s = null_mut();
-        let st = unsafe { octoslam_slam_new_from_toml(b"\0".as_ptr().cast(), &mut s) };
+        let st = unsafe { octoslam_slam_new_from_toml(crate::ffi::boundary::EMPTY_C_STR, &mut s) };
         assert_eq!(st, octoslam_status::Ok);
         s
     }
