@@ -73,6 +73,15 @@ pub struct MapConfig {
     /// The coarsest lattice level the widening may reach (cells of 2ⁿ·`map_resolution`);
     /// 15 = no cap (the deepest existing node, however coarse). Default 15.
     pub unknown_space_max_level: usize,
+    /// Matching on the octree: an unknown cell is read from the nearest known cells of its
+    /// column (same x, y) up to this many cells of the level below and above, interpolated in
+    /// z. A 2D scanner on a tilting vehicle sees a new thin slice of the world with every scan;
+    /// without this most endpoints of a fresh slice sit in unknown cells and carry no gradient.
+    /// 0 = off (default): measured on the simulated flights (seeds 2–5) it helps as often as
+    /// it hurts (on tilted walls the borrowed slice is biased by dz·tan(tilt)), on
+    /// tests/slam_pipeline.rs it raises the 3D RMSE (28 → 67 mm at 8 cells) and costs ≈4× the
+    /// matching time.
+    pub vertical_search_cells: usize,
     /// In mode "2d", also build the octree from the 2D-SLAM poses (the paper's Fig. 3 compares
     /// these 3D maps). Default true.
     pub octree_in_2d_mode: bool,
@@ -97,6 +106,7 @@ impl Default for MapConfig {
             discretize: false,
             widen_unknown_space: false,
             unknown_space_max_level: 15,
+            vertical_search_cells: 0,
             octree_in_2d_mode: true,
         }
     }
@@ -127,6 +137,9 @@ impl MapConfig {
         }
         if !(1..=16).contains(&self.map_multi_res_levels) {
             return bad("map_multi_res_levels must be in 1..=16");
+        }
+        if self.vertical_search_cells > 1024 {
+            return bad("vertical_search_cells must be in 0..=1024");
         }
         if self.unknown_space_max_level > 15 {
             return bad("unknown_space_max_level must be in 0..=15");

@@ -58,17 +58,18 @@ pub struct SlamConfig {
 }
 
 impl Default for SlamConfig {
-    /// Every section's defaults, except `matcher.backtracking = true`: on OctoMap's log-odds
-    /// (hit 0.7, clamped at 0.97) the residuals stay large at the optimum, and undamped
-    /// Gauss–Newton (hector's) 2-cycles by centimetres or diverges there (tests/slam_pipeline.rs).
+    /// Every section's defaults, except the matcher: [`MatcherConfig::robust`] (step halving,
+    /// a weak pull towards the prediction, per-level support and cost checks, a
+    /// constant-velocity start). On OctoMap's log-odds (hit 0.7, clamped at 0.97) the
+    /// residuals stay large at the optimum, and undamped Gauss–Newton (hector's) 2-cycles by
+    /// centimetres or diverges there; a level with no support let the coarse levels slide the
+    /// pose by metres (tests/slam_pipeline.rs: noisy 3D RMSE 34.5 mm with hector + halving,
+    /// 28.5 mm with the robust matcher).
     fn default() -> Self {
         Self {
             map: MapConfig::default(),
             filter: FilterConfig::default(),
-            matcher: MatcherConfig {
-                backtracking: true,
-                ..MatcherConfig::default()
-            },
+            matcher: MatcherConfig::robust(),
             grid: GridConfig::default(),
             frames: FramesConfig::default(),
             initial_pose: PlanarPose::default(),
@@ -123,7 +124,7 @@ impl SlamConfig {
     }
 
     /// Parses TOML and validates it. Missing keys take [`SlamConfig::default`]'s values (so
-    /// `matcher.backtracking` is true unless the file says otherwise); `[grid]`'s resolution and
+    /// the matcher is [`MatcherConfig::robust`] unless the file says otherwise); `[grid]`'s resolution and
     /// levels default to `[map]`'s.
     ///
     /// # Errors
@@ -251,11 +252,7 @@ mod tests {
             (c.frames.base_from_laser.z, c.frames.base_from_laser.x),
             (0.2, 0.0)
         );
-        let hector = MatcherConfig {
-            backtracking: true,
-            ..MatcherConfig::default()
-        };
-        assert_eq!(c.matcher, hector);
+        assert_eq!(c.matcher, MatcherConfig::robust());
         let partial = SlamConfig::from_toml_str("[matcher]\nfine_iterations = 9").unwrap();
         assert!(partial.matcher.backtracking && partial.matcher.fine_iterations == 9);
     }

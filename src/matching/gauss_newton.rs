@@ -6,7 +6,7 @@
 
 use super::covariance::hessian_eigenvalues;
 use super::{InterpolatedMap, MatcherConfig, PlanarPose, StabilizedScan};
-use crate::math::{Mat3, Vec3};
+use crate::math::{wrap_angle, Mat3, Vec3};
 
 /// H is treated as singular when λ_min ≤ this × λ_max (numerical garbage, not mere weakness).
 const SINGULAR_RATIO: f64 = 1e-12;
@@ -66,14 +66,53 @@ pub fn normal_equations<M: InterpolatedMap + ?Sized>(
     eq
 }
 
+/// The prior's diagonal weights (λₜ, λₜ, λ_ψ) from the config.
+fn prior_weights(config: &MatcherConfig) -> Vec3 {
+    let t = config.prior_weight_translation;
+    Vec3::new(t, t, config.prior_weight_rotation)
+}
+
+/// `prior − pose` over (x, y, ψ), ψ wrapped.
+fn to_prior(pose: &PlanarPose, prior: &PlanarPose) -> Vec3 {
+    Vec3::new(
+        prior.x - pose.x,
+        prior.y - pose.y,
+        wrap_angle(prior.yaw - pose.yaw),
+    )
+}
+
+/// The regularised cost Σeᵢ² + Σ λⱼ·(T − T₀)ⱼ² at `pose` with equations `eq`.
+pub fn regularised_cost(
+    eq: &NormalEquations,
+    pose: &PlanarPose,
+    prior: &PlanarPose,
+    config: &MatcherConfig,
+) -> f64 {
+    let d = to_prior(pose, prior);
+    eq.cost() + prior_weights(config).dot(&d.component_mul(&d))
+}
+
 /// ΔT = H⁻¹ Σ Jᵀe, with |Δψ| clamped to `max_rotation_step` and |Δ(x, y)| to
 /// `max_translation_step`; `None` if H is singular (the step is skipped, as in hector).
 pub fn solve_step(eq: &NormalEquations, config: &MatcherConfig) -> Option<Vec3> {
-    let eig = hessian_eigenvalues(&eq.hessian);
+    solve_regularised(eq, &Vec3::zeros(), config)
+}
+
+/// [`solve_step`] with the prior term: (H + Λ)·ΔT = Σ Jᵀe + Λ·(T₀ − T), Λ = diag(λₜ, λₜ, λ_ψ);
+/// `to_prior` = T₀ − T.
+pub fn solve_regularised(
+    eq: &NormalEquations,
+    to_prior: &Vec3,
+    config: &MatcherConfig,
+) -> Option<Vec3> {
+    let weights = prior_weights(config);
+    let hessian = eq.hessian + Mat3::from_diagonal(&weights);
+    let eig = hessian_eigenvalues(&hessian);
     if !(eig.x > SINGULAR_RATIO * eig.z && eig.z.is_finite()) {
         return None;
     }
-    let mut step = eq.hessian.cholesky()?.solve(&eq.gradient);
+    let gradient = eq.gradient + weights.component_mul(to_prior);
+    let mut step = hessian.cholesky()?.solve(&gradient);
     if !step.iter().all(|v| v.is_finite()) {
         return None;
     }
@@ -103,15 +142,18 @@ pub struct LevelOutcome {
     pub steps: usize,
     /// The normal equations at `pose` (for the covariance after the finest level).
     pub equations: NormalEquations,
+    /// The regularised cost at `start` and at `pose`.
+    pub costs: (f64, f64),
 }
 
 /// Runs up to `fine_iterations` (level 0) or `coarse_iterations` GN steps from `start` on
-/// `level`. Stops early on a singular H, when a step is within both convergence tolerances,
-/// or (with `backtracking`) when no halving of the step lowers the cost.
+/// `level`, regularised towards `prior` (see [`MatcherConfig::prior_weight_translation`]).
+/// Stops early on a singular H, when a step is within both convergence tolerances, or (with
+/// `backtracking`) when no halving of the step lowers the cost.
 pub fn refine_on_level<M: InterpolatedMap + ?Sized>(
     map: &M,
     scan: &StabilizedScan<'_>,
-    start: PlanarPose,
+    (start, prior): (PlanarPose, &PlanarPose),
     level: usize,
     config: &MatcherConfig,
 ) -> LevelOutcome {
@@ -120,33 +162,39 @@ pub fn refine_on_level<M: InterpolatedMap + ?Sized>(
     } else {
         config.coarse_iterations
     };
+    let cost = |eq: &NormalEquations, pose: &PlanarPose| regularised_cost(eq, pose, prior, config);
+    let equations = normal_equations(map, scan, &start, level);
+    let start_cost = cost(&equations, &start);
     let mut now = LevelOutcome {
         pose: start,
         steps: 0,
-        equations: normal_equations(map, scan, &start, level),
+        equations,
+        costs: (start_cost, start_cost),
     };
     while now.steps < iterations {
-        let Some(mut step) = solve_step(&now.equations, config) else {
+        let Some(mut step) = solve_regularised(&now.equations, &to_prior(&now.pose, prior), config)
+        else {
             break;
         };
         let mut next = apply(&now.pose, &step);
         let mut next_eq = normal_equations(map, scan, &next, level);
         if config.backtracking {
-            let cost = now.equations.cost();
+            let start_cost = cost(&now.equations, &now.pose);
             let mut halvings = 0;
-            while next_eq.cost() >= cost && halvings < MAX_HALVINGS {
+            while cost(&next_eq, &next) >= start_cost && halvings < MAX_HALVINGS {
                 step *= 0.5;
                 next = apply(&now.pose, &step);
                 next_eq = normal_equations(map, scan, &next, level);
                 halvings += 1;
             }
-            if next_eq.cost() >= cost {
+            if cost(&next_eq, &next) >= start_cost {
                 break; // no descent along the GN direction: at the optimum
             }
         }
         now = LevelOutcome {
             pose: next,
             steps: now.steps + 1,
+            costs: (start_cost, cost(&next_eq, &next)),
             equations: next_eq,
         };
         if step.xy().norm() <= config.convergence_translation
@@ -194,13 +242,8 @@ mod tests {
         assert_eq!((eq.points_sampled, eq.points_informative), (2, 2));
         assert_eq!(eq.hessian[(1, 1)], 0.0);
         assert!(solve_step(&eq, &MatcherConfig::default()).is_none());
-        let out = refine_on_level(
-            &Ramp,
-            &scan,
-            PlanarPose::new(1.0, 2.0, 0.3),
-            0,
-            &MatcherConfig::default(),
-        );
+        let start = PlanarPose::new(1.0, 2.0, 0.3);
+        let out = refine_on_level(&Ramp, &scan, (start, &start), 0, &MatcherConfig::default());
         assert_eq!((out.pose, out.steps), (PlanarPose::new(1.0, 2.0, 0.3), 0));
     }
 

@@ -58,6 +58,26 @@ pub struct MatcherConfig {
     /// Undamped GN (hector, `false`) ends in a ±few-mm 2-cycle around the optimum, because M
     /// has a kink at cell centres; turn this on for the convergence tolerances to bite.
     pub backtracking: bool,
+    /// Weight λₜ (1/m²) of a Tikhonov term λₜ·‖(x, y) − (x, y)₀‖² added to Σeᵢ², pulling the
+    /// match towards its start (the prediction). An endpoint on a wall adds |∇M|² ≈ 10–400 /m²
+    /// to H, so a λₜ of tens is negligible where the scan constrains the pose and decides only
+    /// along directions it does not constrain (a featureless corridor's axis), where
+    /// unregularised GN slides on noise. 0 = off (hector).
+    pub prior_weight_translation: f64,
+    /// Weight λ_ψ (1/rad²) of the same term for the yaw: λ_ψ·(ψ − ψ₀)². 0 = off (hector).
+    pub prior_weight_rotation: f64,
+    /// Keep a level's result only if it ends with at least `min_points_per_level` informative
+    /// endpoints and a cost (Σeᵢ² + prior) no higher than the level's start; and keep the
+    /// coarse-to-fine result only if the finest level's cost there is no higher than at the
+    /// start pose (otherwise the finest level alone, from the start). `false` = hector.
+    pub level_checks: bool,
+    /// The support a level needs with `level_checks` (endpoints with a non-zero gradient).
+    pub min_points_per_level: usize,
+    /// Used by [`crate::slam::Slam`], not by [`match_scan`]: without an odometry prior, start
+    /// each match from the last pose moved by the last estimated velocity (x, y) over the time
+    /// since the last scan (a constant-velocity model; the yaw still comes from the yaw-rate
+    /// prior, if any). `false` = the last pose (hector).
+    pub constant_velocity: bool,
 }
 
 impl Default for MatcherConfig {
@@ -71,6 +91,27 @@ impl Default for MatcherConfig {
             max_translation_step: None,
             residual_sigma: None,
             backtracking: false,
+            prior_weight_translation: 0.0,
+            prior_weight_rotation: 0.0,
+            level_checks: false,
+            min_points_per_level: 0,
+            constant_velocity: false,
+        }
+    }
+}
+
+impl MatcherConfig {
+    /// The pipeline's matcher ([`crate::config::SlamConfig`]'s default): hector's iterations
+    /// and clamps with step halving, a weak pull towards the prediction and per-level checks.
+    pub fn robust() -> Self {
+        Self {
+            backtracking: true,
+            prior_weight_translation: 40.0,
+            prior_weight_rotation: 40.0,
+            level_checks: true,
+            min_points_per_level: 10,
+            constant_velocity: true,
+            ..Self::default()
         }
     }
 }
@@ -95,6 +136,9 @@ impl MatcherConfig {
         let positive = |v: Option<f64>| v.map_or(true, |v| v.is_finite() && v > 0.0);
         if !positive(self.max_translation_step) || !positive(self.residual_sigma) {
             return bad("max_translation_step and residual_sigma must be finite and > 0");
+        }
+        if !nonneg(self.prior_weight_translation) || !nonneg(self.prior_weight_rotation) {
+            return bad("prior weights must be finite and >= 0");
         }
         Ok(())
     }

@@ -4,7 +4,7 @@
 //! Entry point: [`match_scan`].
 
 use super::covariance::{covariance_from_hessian, hessian_eigenvalues, residual_variance};
-use super::gauss_newton::refine_on_level;
+use super::gauss_newton::{normal_equations, refine_on_level, regularised_cost, LevelOutcome};
 use super::{InterpolatedMap, MatchResult, MatcherConfig, PlanarPose, StabilizedScan};
 use crate::math::wrap_angle;
 use crate::{Error, Result};
@@ -27,14 +27,19 @@ pub fn match_scan<M: InterpolatedMap + ?Sized>(
     let levels = map.levels();
     let mut iterations_per_level = vec![0; levels];
     let mut pose = *initial;
-    let mut finest = None;
-    for level in (0..levels).rev() {
-        let out = refine_on_level(map, scan, pose, level, config);
-        pose = out.pose;
-        iterations_per_level[level] = out.steps;
-        finest = Some(out.equations);
+    for level in (1..levels).rev() {
+        let out = refine_on_level(map, scan, (pose, initial), level, config);
+        if accepted(&out, config) {
+            pose = out.pose;
+            iterations_per_level[level] = out.steps;
+        }
     }
-    let eq = finest.expect("levels >= 1 was checked");
+    let fine = finest_level(map, scan, (pose, initial), config);
+    if fine.from_start {
+        iterations_per_level.iter_mut().for_each(|n| *n = 0);
+    }
+    iterations_per_level[0] = fine.outcome.steps;
+    let (mut pose, eq) = (fine.outcome.pose, fine.outcome.equations);
     pose.yaw = wrap_angle(pose.yaw);
     let sigma2 = match config.residual_sigma {
         Some(sigma) => sigma * sigma,
@@ -53,6 +58,64 @@ pub fn match_scan<M: InterpolatedMap + ?Sized>(
         eigenvalues: hessian_eigenvalues(&eq.hessian),
         points_used: eq.points_informative,
     })
+}
+
+/// A level's result is kept unless `level_checks` finds too little support or a higher cost.
+fn accepted(out: &LevelOutcome, config: &MatcherConfig) -> bool {
+    !config.level_checks
+        || (out.equations.points_informative >= config.min_points_per_level
+            && out.costs.1 <= out.costs.0)
+}
+
+/// The finest level's outcome and whether it was restarted from the prediction.
+struct Finest {
+    outcome: LevelOutcome,
+    from_start: bool,
+}
+
+/// The finest level from the coarse result; with `level_checks`, also from the prediction
+/// when the coarse result ends worse there (the coarse levels slid the pose), and the
+/// prediction itself when neither has enough support.
+fn finest_level<M: InterpolatedMap + ?Sized>(
+    map: &M,
+    scan: &StabilizedScan<'_>,
+    (coarse, initial): (PlanarPose, &PlanarPose),
+    config: &MatcherConfig,
+) -> Finest {
+    let out = refine_on_level(map, scan, (coarse, initial), 0, config);
+    if !config.level_checks {
+        return Finest {
+            outcome: out,
+            from_start: false,
+        };
+    }
+    let stay = || {
+        let equations = normal_equations(map, scan, initial, 0);
+        let cost = regularised_cost(&equations, initial, initial, config);
+        LevelOutcome {
+            pose: *initial,
+            steps: 0,
+            equations,
+            costs: (cost, cost),
+        }
+    };
+    let mut best = Finest {
+        outcome: out,
+        from_start: false,
+    };
+    if coarse != *initial && best.outcome.costs.1 > stay().costs.0 {
+        best = Finest {
+            outcome: refine_on_level(map, scan, (*initial, initial), 0, config),
+            from_start: true,
+        };
+    }
+    if best.outcome.equations.points_informative < config.min_points_per_level {
+        best = Finest {
+            outcome: stay(),
+            from_start: true,
+        };
+    }
+    best
 }
 
 fn check_input<M: InterpolatedMap + ?Sized>(

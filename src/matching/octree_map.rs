@@ -42,6 +42,7 @@ pub struct OctreeMap<'a> {
     tree: &'a OcTree,
     levels: usize,
     widen_to: Option<usize>,
+    vertical_search: u16,
     cache: RefCell<Cache>,
 }
 
@@ -65,10 +66,10 @@ impl Hasher for PackedKeyHasher {
 
 type PackedMap<V> = HashMap<u64, V, BuildHasherDefault<PackedKeyHasher>>;
 
-/// Cell probabilities by (level, key) and deepest existing depths by key.
+/// Cell probabilities by (level, key) (`None` = unknown) and deepest existing depths by key.
 #[derive(Debug, Clone, Default)]
 struct Cache {
-    cells: PackedMap<f64>,
+    cells: PackedMap<Option<f64>>,
     deepest: PackedMap<Option<u8>>,
 }
 
@@ -91,6 +92,7 @@ impl<'a> OctreeMap<'a> {
             tree,
             levels,
             widen_to: None,
+            vertical_search: 0,
             cache: RefCell::default(),
         })
     }
@@ -100,6 +102,15 @@ impl<'a> OctreeMap<'a> {
     /// however coarse, as the paper reads).
     pub fn with_widening(mut self, max_level: usize) -> Self {
         self.widen_to = Some(max_level.min(MAX_LATTICE_LEVEL));
+        self
+    }
+
+    /// Fills unknown cells from the nearest known cells of the same column (same x, y) up to
+    /// `cells` cells of the level above and below: the value is interpolated linearly in z
+    /// between the nearest known cell below and above, or taken from the one side found
+    /// (module docs, "Unknown slices"). 0 = off.
+    pub fn with_vertical_search(mut self, cells: usize) -> Self {
+        self.vertical_search = cells.min(usize::from(u16::MAX)) as u16;
         self
     }
 
@@ -152,8 +163,9 @@ impl<'a> OctreeMap<'a> {
         Some(level.max(widened.min(cap)))
     }
 
-    /// Occupancy probability of the node at `level` holding depth-16 key `key` (0.5 if unknown).
-    fn node_probability(&self, key: OcTreeKey, level: usize) -> f64 {
+    /// Occupancy probability of the node at `level` holding depth-16 key `key` (`None` if
+    /// unknown).
+    fn node_probability(&self, key: OcTreeKey, level: usize) -> Option<f64> {
         let packed = pack(level, key);
         if let Some(&p) = self.cache.borrow().cells.get(&packed) {
             return p;
@@ -161,9 +173,30 @@ impl<'a> OctreeMap<'a> {
         let p = self
             .tree
             .search(key, TREE_DEPTH - level as u8)
-            .map_or(0.5, |found| probability(f64::from(found.value)));
+            .map(|found| probability(f64::from(found.value)));
         self.cache.borrow_mut().cells.insert(packed, p);
         p
+    }
+
+    /// The cell's value, or for an unknown cell the column's nearest known values below and
+    /// above (up to `vertical_search` cells of the level), interpolated in z; 0.5 if none.
+    fn column_probability(&self, key: OcTreeKey, level: usize) -> f64 {
+        if let Some(p) = self.node_probability(key, level) {
+            return p;
+        }
+        let step = 1i32 << level;
+        let find = |dir: i32| {
+            (1..=i32::from(self.vertical_search)).find_map(|n| {
+                let kz = u16::try_from(i32::from(key[2]) + dir * n * step).ok()?;
+                let p = self.node_probability(OcTreeKey([key[0], key[1], kz]), level)?;
+                Some((f64::from(n), p))
+            })
+        };
+        match (find(-1), find(1)) {
+            (Some((nb, pb)), Some((na, pa))) => (na * pb + nb * pa) / (na + nb),
+            (Some((_, p)), None) | (None, Some((_, p))) => p,
+            (None, None) => 0.5,
+        }
     }
 }
 
@@ -197,7 +230,11 @@ impl CellLattice for OctreeMap<'_> {
             return 0.5;
         };
         // The z key is not aligned to the level: search() finds the node containing it.
-        self.node_probability(OcTreeKey([kx, ky, kz]), level)
+        let key = OcTreeKey([kx, ky, kz]);
+        if self.vertical_search == 0 {
+            return self.node_probability(key, level).unwrap_or(0.5);
+        }
+        self.column_probability(key, level)
     }
 }
 

@@ -105,7 +105,8 @@ impl Maps {
         }
         let tree = self.octree.read();
         let levels = self.config.map_multi_res_levels;
-        let mut map = OctreeMap::new(&tree, levels)?;
+        let mut map =
+            OctreeMap::new(&tree, levels)?.with_vertical_search(self.config.vertical_search_cells);
         if self.config.widen_unknown_space {
             map = map.with_widening(self.config.unknown_space_max_level);
         }

@@ -53,6 +53,8 @@ struct Track {
     stamp: Option<f64>,
     last_mapped: Option<PlanarPose>,
     scans_mapped: usize,
+    /// Estimated (ẋ, ẏ) in the map frame (m/s), from the last two registered poses.
+    velocity: Option<(f64, f64)>,
 }
 
 /// OctoSLAM: registers each scan against the map (3D octree, or the 2D baseline grid) and
@@ -110,7 +112,16 @@ impl Slam {
         let filter = clock.lap();
         // Start from T_{t−1}, moved by the prior: the match estimates ΔT = T_t − T_{t−1}.
         let dt = last_stamp.map_or(0.0, |last| scan.stamp - last);
-        let predicted = sensors::predict(&self.track.pose, prior.as_ref(), dt);
+        let mut predicted = sensors::predict(&self.track.pose, prior.as_ref(), dt);
+        let odometry = matches!(prior, Some(MotionPrior::OdometryIncrement { .. }));
+        if let (true, false, Some((vx, vy))) = (
+            self.config.matcher.constant_velocity,
+            odometry,
+            self.track.velocity,
+        ) {
+            predicted.x += vx * dt;
+            predicted.y += vy * dt;
+        }
         // Gauss–Newton, coarse to fine: ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)],
         // H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [∇M ∂(T⊗dᵢ)/∂T], ∇M interpolated bilinearly (spec §3).
         let matched = self
@@ -181,6 +192,18 @@ impl Slam {
     }
 
     fn commit(&mut self, stamp: f64, matched: &MatchResult, mapped: bool) {
+        let dt = self.track.stamp.map_or(0.0, |last| stamp - last);
+        if dt > 0.0 && self.track.stamp.is_some() {
+            let last = self.track.pose;
+            let v = (
+                (matched.pose.x - last.x) / dt,
+                (matched.pose.y - last.y) / dt,
+            );
+            self.track.velocity = Some(match self.track.velocity {
+                Some((vx, vy)) => (0.5 * (vx + v.0), 0.5 * (vy + v.1)),
+                None => v,
+            });
+        }
         self.track.pose = matched.pose;
         self.track.stamp = Some(stamp);
         if mapped {
@@ -200,6 +223,7 @@ impl Slam {
             return Err(Error::invalid(format!("initial pose {pose:?}")));
         }
         self.track.pose = pose;
+        self.track.velocity = None;
         Ok(())
     }
 
