@@ -7,6 +7,8 @@
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
+    // Shared library soname (major version) so consumers record liboctoslam.so.0, not a path.
+    println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,liboctoslam.so.0");
     #[cfg(feature = "octomap-reference")]
     reference::build();
 }
