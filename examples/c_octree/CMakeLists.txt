@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(octoslam_c_octree LANGUAGES C)
+find_package(octoslam 0.1 CONFIG REQUIRED)
+add_executable(c_octree main.c)
+set_target_properties(c_octree PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_link_libraries(c_octree PRIVATE octoslam::octoslam)

@@ -1,0 +1,10 @@
+# octoslam with PCL: the consumer links PCL itself (octoslam does not).
+cmake_minimum_required(VERSION 3.16)
+project(octoslam_cpp_pcl LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 14)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(octoslam 0.1 CONFIG REQUIRED)
+find_package(PCL REQUIRED COMPONENTS common)
+add_executable(cpp_pcl main.cpp)
+target_include_directories(cpp_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(cpp_pcl PRIVATE octoslam::octoslam ${PCL_LIBRARIES})
