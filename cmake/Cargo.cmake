@@ -14,6 +14,8 @@
 # The shared library is linked with cmake/octoslam.map as an extra version script: rustc's own
 # script exports only the `extern "C"` functions, which would hide the C++ facade's symbols
 # (octoslam::OcTree::..., the typeinfo of octoslam::Error) compiled into the same library.
+# The crate is compiled with Rust's v0 symbol mangling (`_R...`) so that its own functions,
+# which legacy mangling spells `_ZN8octoslam...` like C++, stay out of that export list.
 
 set(OCTOSLAM_CARGO_TARGET_DIR "${CMAKE_BINARY_DIR}/cargo" CACHE PATH
     "cargo's target directory (CARGO_TARGET_DIR) for the octoslam crate")
@@ -54,7 +56,8 @@ function(_octoslam_cargo_command out)
         "${CMAKE_COMMAND}" -E env "CARGO_TARGET_DIR=${OCTOSLAM_CARGO_TARGET_DIR}"
         "${OCTOSLAM_CARGO}" rustc --lib --locked ${profile} ${features}
         --manifest-path "${PROJECT_SOURCE_DIR}/Cargo.toml" ${OCTOSLAM_CARGO_FLAGS}
-        -- -C "link-arg=-Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/octoslam.map"
+        -- -C symbol-mangling-version=v0
+        -C "link-arg=-Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/octoslam.map"
         PARENT_SCOPE)
 endfunction()
 

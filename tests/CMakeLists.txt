@@ -4,7 +4,7 @@
 # OCTOSLAM_VALGRIND adds each C test once more, built without sanitizers, under valgrind.
 # A C++ test that includes <octoslam/octomap.hpp> or <octoslam/pcl.hpp> also links
 # liboctomap or PCL.
-set(OCTOSLAM_TEST_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+set(OCTOSLAM_TEST_WARNINGS -Wall -Wextra -Werror)
 set(OCTOSLAM_TEST_SANITIZERS
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 set(OCTOSLAM_TEST_SANITIZER_ENV
@@ -18,20 +18,27 @@ if(OCTOSLAM_VALGRIND)
     endif()
 endif()
 
-# Adds executable `name` from `source` with `standard` (c_std_99 / cxx_std_14) as a ctest.
+# Adds executable `name` from `source` with `standard` (c_std_99 / cxx_std_14) as a ctest that
+# runs in its own scratch directory (also its argument). octoslam's headers are not treated
+# as system headers here, so their warnings count.
 function(octoslam_add_api_test name source standard sanitize)
     add_executable(${name} "${source}")
     target_compile_features(${name} PRIVATE ${standard})
-    set_target_properties(${name} PROPERTIES C_EXTENSIONS OFF CXX_EXTENSIONS OFF)
+    set_target_properties(${name} PROPERTIES
+        C_EXTENSIONS OFF CXX_EXTENSIONS OFF NO_SYSTEM_FROM_IMPORTED ON)
     target_compile_options(${name} PRIVATE ${OCTOSLAM_TEST_WARNINGS})
     target_link_libraries(${name} PRIVATE octoslam::octoslam)
     if(sanitize)
         target_compile_options(${name} PRIVATE ${OCTOSLAM_TEST_SANITIZERS})
         target_link_options(${name} PRIVATE ${OCTOSLAM_TEST_SANITIZERS})
+        # Eigen picks its heap allocator by __SANITIZE_ADDRESS__ (handmade aligned malloc under
+        # ASan, plain malloc otherwise). The library is built without ASan, so a matrix it
+        # allocates and the test frees would cross allocators; keep the library's choice.
+        target_compile_definitions(${name} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
     endif()
     set(scratch "${CMAKE_CURRENT_BINARY_DIR}/scratch/${name}")
     file(MAKE_DIRECTORY "${scratch}")
-    add_test(NAME ${name} COMMAND ${name} "${scratch}")
+    add_test(NAME ${name} COMMAND ${name} "${scratch}" WORKING_DIRECTORY "${scratch}")
     set_tests_properties(${name} PROPERTIES
         ENVIRONMENT "${OCTOSLAM_TEST_SANITIZER_ENV}" TIMEOUT 600)
 endfunction()
@@ -46,7 +53,7 @@ function(octoslam_link_adapters name source)
         target_link_libraries(${name} PRIVATE ${OCTOMAP_LIBRARIES})
     endif()
     if(uses_pcl)
-        find_package(PCL REQUIRED COMPONENTS common)
+        find_package(PCL REQUIRED COMPONENTS common io)
         target_include_directories(${name} SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
         target_link_libraries(${name} PRIVATE ${PCL_LIBRARIES})
     endif()
@@ -63,6 +70,8 @@ foreach(src IN LISTS _octoslam_c_tests)
     octoslam_add_api_test(c_${stem}_as_cxx "${CMAKE_CURRENT_BINARY_DIR}/as_cxx/${stem}.cpp"
                           cxx_std_14 ${OCTOSLAM_SANITIZE})
     target_include_directories(c_${stem}_as_cxx PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/c")
+    target_compile_options(c_${stem} PRIVATE -Wpedantic)
+    target_compile_options(c_${stem}_as_cxx PRIVATE -Wpedantic)
     if(OCTOSLAM_VALGRIND)
         octoslam_add_api_test(c_${stem}_plain "${src}" c_std_99 OFF)
         set(scratch "${CMAKE_CURRENT_BINARY_DIR}/scratch/c_${stem}_valgrind")
@@ -81,5 +90,6 @@ if(OCTOSLAM_CXX)
         get_filename_component(stem "${src}" NAME_WE)
         octoslam_add_api_test(cpp_${stem} "${src}" cxx_std_14 ${OCTOSLAM_SANITIZE})
         octoslam_link_adapters(cpp_${stem} "${src}")
+        target_include_directories(cpp_${stem} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/cpp")
     endforeach()
 endif()
