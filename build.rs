@@ -73,6 +73,9 @@ mod facade {
         for path in ["src/bridge.rs", "include/octoslam.hpp", "cpp/facade"] {
             println!("cargo:rerun-if-changed={path}");
         }
+        // Whole archive: nothing in Rust calls the facade, so without it the cdylib's linker
+        // would drop every facade object and liboctoslam.so would lack the C++ API.
+        build.link_lib_modifier("+whole-archive");
         build.compile("octoslam_facade");
     }
 }
