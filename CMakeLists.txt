@@ -8,7 +8,7 @@
 # Options (all OCTOSLAM_*):
 #   OCTOSLAM_CXX          build the C++ facade (cargo feature `cxx`; needs a C++ compiler)  ON
 #   OCTOSLAM_LINK_STATIC  octoslam::octoslam is the static library instead of the shared one OFF
-#   OCTOSLAM_BUILD_TESTS  the C and C++ API tests, run by ctest                  ON at top level
+#   OCTOSLAM_BUILD_TESTS  the C and C++ API tests, run by ctest (need liboctomap, PCL)       OFF
 #   OCTOSLAM_SANITIZE     build the tests with -fsanitize=address,undefined                  OFF
 #   OCTOSLAM_VALGRIND     run the C tests once more under valgrind (no sanitizers)           OFF
 # Build types: Debug -> cargo's dev profile; Release (default), RelWithDebInfo, MinSizeRel ->
@@ -24,14 +24,9 @@ project(octoslam VERSION ${_octoslam_version} LANGUAGES C CXX
 # The shared library's soname major (also in build.rs: liboctoslam.so.0).
 set(OCTOSLAM_SOVERSION 0)
 
-if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
-    set(_octoslam_top_level ON)
-else()
-    set(_octoslam_top_level OFF)
-endif()
 option(OCTOSLAM_CXX "Build the C++ facade (cargo feature cxx)" ON)
 option(OCTOSLAM_LINK_STATIC "octoslam::octoslam is the static library" OFF)
-option(OCTOSLAM_BUILD_TESTS "Build the C and C++ API tests (ctest)" ${_octoslam_top_level})
+option(OCTOSLAM_BUILD_TESTS "Build the C and C++ API tests (ctest; need liboctomap, PCL)" OFF)
 option(OCTOSLAM_SANITIZE "Build the tests with ASan + UBSan" OFF)
 option(OCTOSLAM_VALGRIND "Run the C tests once more under valgrind" OFF)
 
@@ -49,17 +44,16 @@ endif()
 
 # What a consumer needs besides the library: the include dir, Eigen for the C++ facade and, for
 # the static library, the native libraries of Rust's std and the facade (`cargo rustc -- --print
-# native-static-libs`; the shared library records them itself as DT_NEEDED).
+# native-static-libs`; the shared library records them itself as DT_NEEDED). In this project
+# the include dir sits on the (non-imported) octoslam::octoslam, so that the tests compile
+# octoslam's headers as user headers, with warnings; the installed package's targets carry it.
 set(OCTOSLAM_NATIVE_LIBS stdc++ pthread dl m)
 set_property(TARGET octoslam::static PROPERTY INTERFACE_LINK_LIBRARIES ${OCTOSLAM_NATIVE_LIBS})
-foreach(lib octoslam::static octoslam::shared)
-    set_target_properties(${lib} PROPERTIES
-        INTERFACE_INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/include")
-    if(OCTOSLAM_CXX)
-        set_property(TARGET ${lib} APPEND PROPERTY INTERFACE_LINK_LIBRARIES Eigen3::Eigen)
-    endif()
-endforeach()
 add_library(octoslam INTERFACE)
+target_include_directories(octoslam INTERFACE "${PROJECT_SOURCE_DIR}/include")
+if(OCTOSLAM_CXX)
+    target_link_libraries(octoslam INTERFACE Eigen3::Eigen)
+endif()
 if(OCTOSLAM_LINK_STATIC)
     target_link_libraries(octoslam INTERFACE octoslam::static)
 else()

@@ -19,13 +19,12 @@ if(OCTOSLAM_VALGRIND)
 endif()
 
 # Adds executable `name` from `source` with `standard` (c_std_99 / cxx_std_14) as a ctest that
-# runs in its own scratch directory (also its argument). octoslam's headers are not treated
-# as system headers here, so their warnings count.
+# runs in its own scratch directory (also its argument). octoslam's headers are user headers
+# here (see ../CMakeLists.txt), so their warnings count; Eigen's, octomap's and PCL's do not.
 function(octoslam_add_api_test name source standard sanitize)
     add_executable(${name} "${source}")
     target_compile_features(${name} PRIVATE ${standard})
-    set_target_properties(${name} PROPERTIES
-        C_EXTENSIONS OFF CXX_EXTENSIONS OFF NO_SYSTEM_FROM_IMPORTED ON)
+    set_target_properties(${name} PROPERTIES C_EXTENSIONS OFF CXX_EXTENSIONS OFF)
     target_compile_options(${name} PRIVATE ${OCTOSLAM_TEST_WARNINGS})
     target_link_libraries(${name} PRIVATE octoslam::octoslam)
     if(sanitize)
