@@ -11,6 +11,7 @@ set(OCTOSLAM_TEST_SANITIZER_ENV
     "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 
+find_package(Threads REQUIRED)  # the thread-safety tests start threads themselves
 if(OCTOSLAM_VALGRIND)
     find_program(OCTOSLAM_VALGRIND_EXECUTABLE valgrind)
     if(NOT OCTOSLAM_VALGRIND_EXECUTABLE)
@@ -26,7 +27,7 @@ function(octoslam_add_api_test name source standard sanitize)
     target_compile_features(${name} PRIVATE ${standard})
     set_target_properties(${name} PROPERTIES C_EXTENSIONS OFF CXX_EXTENSIONS OFF)
     target_compile_options(${name} PRIVATE ${OCTOSLAM_TEST_WARNINGS})
-    target_link_libraries(${name} PRIVATE octoslam::octoslam)
+    target_link_libraries(${name} PRIVATE octoslam::octoslam Threads::Threads)
     if(sanitize)
         target_compile_options(${name} PRIVATE ${OCTOSLAM_TEST_SANITIZERS})
         target_link_options(${name} PRIVATE ${OCTOSLAM_TEST_SANITIZERS})
