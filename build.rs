@@ -10,6 +10,8 @@
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
+    // Shared library soname (major version) so consumers record liboctoslam.so.0, not a path.
+    println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,liboctoslam.so.0");
     #[cfg(feature = "octomap-reference")]
     reference::build();
     #[cfg(feature = "cxx")]
@@ -71,6 +73,9 @@ mod facade {
         for path in ["src/bridge.rs", "include/octoslam.hpp", "cpp/facade"] {
             println!("cargo:rerun-if-changed={path}");
         }
+        // Whole archive: nothing in Rust calls the facade, so without it the cdylib's linker
+        // would drop every facade object and liboctoslam.so would lack the C++ API.
+        build.link_lib_modifier("+whole-archive");
         build.compile("octoslam_facade");
     }
 }
