@@ -17,6 +17,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# Installed binaries keep the path to liboctoslam.so (outside the build tree) in their RPATH.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 option(OCTOSLAM_ROS_BUILD_TESTS "Build the ROS-free unit test of the stamp matching" OFF)
 
 find_package(octoslam REQUIRED)

@@ -161,7 +161,7 @@ void SlamRos::processReady() {
 
 void SlamRos::processScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   const double t = msg->header.stamp.toSec();
-  if (!ensureSlam(msg->header.frame_id)) return;
+  if (!ensureSlam(msg->header.frame_id, t)) return;
   AttitudeSample attitude;
   double height = 0;
   bool is_z = false;

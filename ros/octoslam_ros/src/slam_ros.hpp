@@ -65,7 +65,7 @@ class SlamRos {
   void warnPush(PushResult result, const char* what);
   void processReady();
   void processScan(const sensor_msgs::LaserScan::ConstPtr& msg);
-  bool ensureSlam(const std::string& laser_frame);
+  bool ensureSlam(const std::string& laser_frame, double stamp);
   bool priorFor(double t, const AttitudeSample& attitude, octoslam::MotionPrior* prior);
   double coreStamp(double t);
   void publish(const octoslam::Estimate& estimate, const std_msgs::Header& scan_header);

@@ -10,7 +10,7 @@
 namespace octoslam_ros {
 
 // The Slam is created at the first scan, once the laser mount base_frame ← scan frame is known.
-bool SlamRos::ensureSlam(const std::string& laser_frame) {
+bool SlamRos::ensureSlam(const std::string& laser_frame, double stamp) {
   if (slam_) return true;
   octoslam::SlamConfig config = params_.slam;
   if (params_.use_tf_scan_transformation) {
@@ -19,12 +19,12 @@ bool SlamRos::ensureSlam(const std::string& laser_frame) {
       tf = tf_buffer_.lookupTransform(params_.base_frame, laser_frame, ros::Time(0),
                                       ros::Duration(params_.tf_timeout));
     } catch (const tf2::TransformException& e) {
-      skip("no transform " + params_.base_frame + " <- " + laser_frame + " yet", NAN);
+      skip("no transform " + params_.base_frame + " <- " + laser_frame + " yet", stamp);
       ROS_WARN_THROTTLE(5.0, "octoslam: %s", e.what());
       return false;
     }
     if (!isometryFromTransform(tf.transform, &config.base_from_laser)) {
-      skip("invalid laser transform", NAN);
+      skip("invalid laser transform", stamp);
       return false;
     }
   }

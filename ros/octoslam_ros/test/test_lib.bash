@@ -1,0 +1,210 @@
+# Functions of scripts/test-ros (sourced; expects $work, $pkg, $py, $prefix, fail, step).
+# Every process is started by spawn (PID recorded in $pids) and stopped by PID with SIGINT.
+
+declare -A pid_of=()
+
+# spawn NAME CMD… — runs CMD in the background, output in $work/logs/NAME.log.
+spawn() {
+    local name="$1"
+    shift
+    mkdir -p "$work/logs"
+    "$@" >"$work/logs/$name.log" 2>&1 &
+    pids+=("$!")
+    pid_of[$name]=$!
+}
+
+# stop NAME — SIGINT, then up to 15 s for the process to end (SIGTERM / SIGKILL after that,
+# which fails the test: everything must stop on SIGINT).
+stop() {
+    local pid="${pid_of[$1]:-}" i
+    [ -n "$pid" ] || return 0
+    kill -INT "$pid" 2>/dev/null || true
+    for i in $(seq 150); do
+        kill -0 "$pid" 2>/dev/null || break
+        sleep 0.1
+    done
+    if kill -0 "$pid" 2>/dev/null; then
+        kill -KILL "$pid" 2>/dev/null || true
+        wait "$pid" 2>/dev/null || true
+        fail "$1 (pid $pid) did not stop on SIGINT within 15 s"
+    fi
+    wait "$pid" 2>/dev/null || true
+    unset "pid_of[$1]"
+}
+
+cleanup() {
+    local rc=$? i
+    for ((i = ${#pids[@]} - 1; i >= 0; i--)); do
+        kill -INT "${pids[$i]}" 2>/dev/null || true
+    done
+    sleep 1
+    for i in "${pids[@]}"; do kill -KILL "$i" 2>/dev/null || true; done
+    if [ "$rc" != 0 ] || [ "${OCTOSLAM_TEST_ROS_KEEP:-0}" = 1 ]; then
+        echo "test-ros: scratch directory kept: $work (logs in $work/logs)"
+    else
+        rm -rf "$work"
+    fi
+}
+
+start_roscore() {
+    local port
+    port="$($py -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
+    export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOSTNAME=localhost ROS_HOME="$work/ros_home"
+    unset ROS_IP
+    step "roscore on $ROS_MASTER_URI (ROS_HOME $ROS_HOME)"
+    spawn roscore roscore -p "$port"
+    for _ in $(seq 300); do
+        $py -c 'import rosgraph, sys; sys.exit(0 if rosgraph.is_master_online() else 1)' 2>/dev/null && return 0
+        sleep 0.1
+    done
+    fail "roscore did not come up"
+}
+
+stop_roscore() { stop roscore; }
+
+use_catkin_env() {
+    export ROS_PACKAGE_PATH="$work/ws/src"
+    export CMAKE_PREFIX_PATH="$work/ws/devel:$prefix"
+    export PYTHONPATH="$work/ws/devel/lib/python3/dist-packages"
+    node_bin="$work/ws/devel/lib/octoslam_ros/octoslam_node"
+}
+
+use_prefix_env() {
+    export ROS_PACKAGE_PATH="$work/ros-prefix/share"
+    export CMAKE_PREFIX_PATH="$work/ros-prefix:$prefix"
+    export PYTHONPATH="$work/ros-prefix/lib/python3/dist-packages"
+    node_bin="$work/ros-prefix/lib/octoslam_ros/octoslam_node"
+}
+
+cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }
+
+# run_slam nodelet|node BAG RATE NAME CONFIG — starts octoslam (manager + nodelet, or the node),
+# records /pose, plays BAG at RATE, checks the map topics / save_map / reset while it runs
+# (flight runs), then stops everything it started. Results in $work/runs/NAME/.
+run_slam() {
+    local kind="$1" bag="$2" rate="$3" name="$4" config="$5" d="$work/runs/$4" slam
+    mkdir -p "$d"
+    local params=("_config_file:=$config" "_stats_file:=$d/stats.txt" "_map_pub_period:=1.0")
+    if [ "$kind" = nodelet ]; then
+        spawn "$name-manager" /usr/lib/nodelet/nodelet manager __name:=octoslam_manager
+        spawn "$name-loader" /usr/lib/nodelet/nodelet load octoslam_ros/OctoSlamNodelet \
+            /octoslam_manager __name:=octoslam "${params[@]}"
+        slam="$name-manager"
+    else
+        spawn "$name-node" "$node_bin" __name:=octoslam "${params[@]}"
+        slam="$name-node"
+    fi
+    $py "$pkg/test/rostool.py" wait_service /octoslam/save_map 60 ||
+        { cat "$work/logs/$slam.log"; fail "$name: octoslam did not start"; }
+    spawn "$name-listener" $py "$pkg/test/rostool.py" listen /pose "$d/poses.tum"
+    for _ in $(seq 300); do [ -f "$d/poses.tum.ready" ] && break; sleep 0.1; done
+    local cpu0
+    cpu0="$(cpu_ticks "${pid_of[$slam]}")"
+    spawn "$name-play" rosbag play -r "$rate" -d 1 --wait-for-subscribers "$bag" \
+        --topics /scan /imu /altitude /tf_static
+    wait "${pid_of[$name-play]}" || fail "$name: rosbag play failed"
+    unset "pid_of[$name-play]"
+    sleep 2  # the last scans drain
+    echo "$(( $(cpu_ticks "${pid_of[$slam]}") - cpu0 )) $(getconf CLK_TCK)" >"$d/cpu_ticks"
+    case "$name" in flight-*) probe_map "$name" ;; esac
+    stop "$name-listener"
+    if [ "$kind" = nodelet ]; then stop "$name-loader"; fi
+    stop "$slam"
+    cp "$work/logs/$slam.log" "$d/slam.log"
+    [ "$kind" != nodelet ] || cat "$work/logs/$name-loader.log" >>"$d/slam.log"
+}
+
+# While the SLAM still runs: the map topics, save_map (.bt and .ot), reset.
+probe_map() {
+    local d="$work/runs/$1"
+    $py "$pkg/test/rostool.py" has_topic /octomap_point_cloud_centers 15 >"$d/cloud.txt" ||
+        fail "$1: no point cloud"
+    $py "$pkg/test/rostool.py" has_topic /map 15 >"$d/grid.txt" || fail "$1: no occupancy grid"
+    $py "$pkg/test/rostool.py" save_map /octoslam/save_map "$d/map.bt" >"$d/save.txt" ||
+        fail "$1: save_map .bt: $(cat "$d/save.txt")"
+    $py "$pkg/test/rostool.py" save_map /octoslam/save_map "$d/map.ot" >>"$d/save.txt" ||
+        fail "$1: save_map .ot"
+    if $py "$pkg/test/rostool.py" save_map /octoslam/save_map "$d/no/such/dir/map.bt" \
+        >>"$d/save.txt"; then fail "$1: save_map into a missing directory succeeded"; fi
+    $py "$pkg/test/rostool.py" reset /octoslam/reset >"$d/reset.txt" || fail "$1: reset"
+}
+
+# check_run NAME BAG OFFLINE.tum — RMSE online vs offline.
+check_run() {
+    local d="$work/runs/$1" online offline n_on n_off
+    read -r _ online n_on < <($py "$pkg/test/bagtool.py" rmse "$2" "$d/poses.tum")
+    read -r _ offline n_off < <($py "$pkg/test/bagtool.py" rmse "$2" "$3")
+    echo "$1: position RMSE online $online m ($n_on poses), offline $offline m ($n_off poses)"
+    [ "$n_on" -ge $((n_off * 95 / 100)) ] || fail "$1: only $n_on poses (offline $n_off)"
+    awk -v a="$online" -v b="$offline" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 0.1 * b) }' ||
+        fail "$1: online RMSE $online m not within 10 % of offline $offline m"
+    report_stats "$1"
+}
+
+check_map() {
+    local d="$work/runs/$1"
+    cat "$d/cloud.txt" "$d/grid.txt" "$d/save.txt" "$d/reset.txt"
+    [ -s "$d/map.bt" ] && [ -s "$d/map.ot" ] || fail "$1: no map file"
+    convert_octree "$d/map.bt" "$d/converted.ot" >"$d/convert.txt" 2>&1 ||
+        { cat "$d/convert.txt"; fail "$1: convert_octree could not read map.bt"; }
+    [ -s "$d/converted.ot" ] || fail "$1: convert_octree wrote nothing"
+    echo "$1: convert_octree read map.bt ($(stat -c %s "$d/map.bt") bytes) and wrote converted.ot"
+}
+
+report_stats() {
+    local d="$work/runs/$1" ticks hz scans
+    read -r ticks hz <"$d/cpu_ticks"
+    scans="$(awk '$1 == "processed" {print $2}' "$d/stats.txt")"
+    echo "$1: $(tr '\n' ' ' <"$d/stats.txt")"
+    awk -v t="$ticks" -v hz="$hz" -v n="$scans" -v name="$1" 'BEGIN {
+        if (n > 0) printf "%s: process CPU %.2f ms per scan (all threads, %d scans)\n", name, 1e3 * t / hz / n, n }'
+}
+
+# check_hostile NAME BAG — warnings for each fault, poses after all of them.
+check_hostile() {
+    local d="$work/runs/$1" log after total
+    log="$d/slam.log"
+    grep -q "out of order" "$log" || fail "$1: no warning for the out-of-order scan"
+    grep -q "no IMU reading" "$log" || fail "$1: no warning for the missing IMU stretch"
+    grep -q "max_stamp_gap" "$log" || fail "$1: no warning for the stamp jump"
+    grep -Eq "no usable beams|skipped" "$log" || fail "$1: no warning for the empty scans"
+    # Poses stamped after the last fault (header stamps ≥ t0 + 20 s, i.e. + 5 s of jump).
+    read -r after total < <($py - "$2" "$d/poses.tum" <<'EOF'
+import sys, rosbag
+with rosbag.Bag(sys.argv[1]) as b:
+    stamps = [m.header.stamp.to_sec() for _, m, _ in b.read_messages(topics=["/scan"])]
+t0 = stamps[0]
+poses = [float(l.split()[0]) for l in open(sys.argv[2]) if l.strip()]
+late_scans = sum(1 for s in stamps if s >= t0 + 20.0)
+print(sum(1 for p in poses if p >= t0 + 20.0), late_scans)
+EOF
+)
+    echo "$1: $(grep -c WARN "$log") warnings; $after poses for the $total scans after the faults"
+    [ "$after" -ge $((total * 9 / 10)) ] || fail "$1: it stopped publishing poses after the faults"
+    report_stats "$1"
+}
+
+# check_realtime NAME BAG OFFLINE.tum assert|report — scans in vs poses out.
+check_realtime() {
+    local d="$work/runs/$1" scans poses offline received gaps
+    scans="$($py "$pkg/test/bagtool.py" count "$2" /scan)"
+    poses="$(wc -l <"$d/poses.tum")"
+    offline="$(wc -l <"$3")"
+    received="$(awk '$1 == "received" {print $2}' "$d/stats.txt")"
+    gaps="$(awk '$1 == "seq_gaps" {print $2}' "$d/stats.txt")"
+    echo "$1: $scans scans in the bag, $received received ($gaps lost before the callback), $poses poses out (offline: $offline)"
+    report_stats "$1"
+    [ "$4" = assert ] || return 0
+    [ "$received" = "$scans" ] && [ "$gaps" = 0 ] || fail "$1: scans dropped at 1x"
+    [ "$poses" = "$offline" ] || fail "$1: $poses poses, offline $offline"
+}
+
+check_nothing_left() {
+    local p left=0
+    for p in "${pids[@]}"; do
+        if kill -0 "$p" 2>/dev/null; then echo "still running: $p $(tr '\0' ' ' <"/proc/$p/cmdline")"; left=1; fi
+    done
+    if pgrep -f "$work" >/dev/null; then pgrep -af "$work"; left=1; fi
+    [ "$left" = 0 ] || fail "processes left behind"
+    echo "no process left behind"
+}
