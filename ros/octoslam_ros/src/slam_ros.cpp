@@ -117,14 +117,21 @@ bool SlamRos::acceptScanStamp(const sensor_msgs::LaserScan& msg) {
   has_seq_ = true;
   last_seq_ = msg.header.seq;
   const double t = msg.header.stamp.toSec();
+  if (t - newest_scan_ > params_.max_stamp_gap && std::isfinite(newest_scan_)) {
+    ROS_WARN_THROTTLE(2.0, "octoslam: scan stamps jumped forward by %.3f s (max_stamp_gap "
+                      "%.3f s): no motion prior across the jump", t - newest_scan_,
+                      params_.max_stamp_gap);
+  }
   if (t >= newest_scan_) return true;
   if (newest_scan_ - t <= params_.sync.jump_back_s) {
-    skip("scan stamp out of order", t);
+    OCTOSLAM_SKIP("scan stamp out of order", t);
     return false;
   }
   ROS_WARN("octoslam: scan stamps jumped back by %.3f s: restarting the stamp matching",
            newest_scan_ - t);
-  for (const auto& old : pending_) skip("pending when the stamps jumped back", old->header.stamp.toSec());
+  for (const auto& old : pending_) {
+    OCTOSLAM_SKIP("pending when the stamps jumped back", old->header.stamp.toSec());
+  }
   pending_.clear();
   newest_scan_ = -INFINITY;
   last_used_ = NAN;  // no motion prior across the jump
@@ -167,7 +174,7 @@ void SlamRos::processScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   bool is_z = false;
   std::string why;
   if (!sync_.attitudeAt(t, &attitude, &why) || !sync_.altitudeAt(t, &height, &is_z, &why)) {
-    skip(why, t);
+    OCTOSLAM_SKIP(why, t);
     return;
   }
   octoslam::LaserScan scan = toScan(*msg);
@@ -192,7 +199,7 @@ void SlamRos::processScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     last_core_ = scan.stamp;
     publish(e, msg->header);
   } catch (const octoslam::Error& e) {
-    skip(e.what(), t);
+    OCTOSLAM_SKIP(e.what(), t);
   }
 }
 
@@ -213,8 +220,8 @@ bool SlamRos::priorFor(double t, const AttitudeSample& attitude, octoslam::Motio
   if (std::isnan(last_used_)) return false;
   const double dt = t - last_used_;
   if (dt < 0 || dt > params_.max_stamp_gap) {
-    ROS_WARN_THROTTLE(5.0, "octoslam: %.3f s since the last scan (max_stamp_gap %.3f s): "
-                      "stamp jump or dropout, no motion prior", dt, params_.max_stamp_gap);
+    ROS_WARN_THROTTLE(5.0, "octoslam: %.3f s since the last registered scan (max_stamp_gap "
+                      "%.3f s): no motion prior", dt, params_.max_stamp_gap);
     return false;
   }
   if (params_.sync.use_odometry) {

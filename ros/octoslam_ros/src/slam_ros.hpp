@@ -34,6 +34,16 @@
 #include "params.hpp"
 #include "sensor_sync.hpp"
 
+// Counts a skipped scan and warns, throttled per call site (ROS_WARN_THROTTLE), so that each
+// kind of fault is reported even when another one fills the log.
+#define OCTOSLAM_SKIP(reason, stamp)                                                    \
+  do {                                                                                  \
+    const std::string octoslam_reason_ = (reason);                                      \
+    ROS_WARN_THROTTLE(2.0, "octoslam: scan at %.3f s skipped: %s", static_cast<double>(stamp), \
+                      octoslam_reason_.c_str());                                        \
+    skip(octoslam_reason_);                                                             \
+  } while (0)
+
 namespace octoslam_ros {
 
 /// Counters reported at shutdown (and written to ~stats_file when set).
@@ -69,7 +79,7 @@ class SlamRos {
   bool priorFor(double t, const AttitudeSample& attitude, octoslam::MotionPrior* prior);
   double coreStamp(double t);
   void publish(const octoslam::Estimate& estimate, const std_msgs::Header& scan_header);
-  void skip(const std::string& reason, double stamp);
+  void skip(const std::string& reason);  ///< counts a skipped scan (see OCTOSLAM_SKIP)
   std::unique_ptr<octoslam::MapReader> mapReader();
   void reportStats() const;
 

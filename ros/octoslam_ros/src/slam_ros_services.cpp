@@ -1,6 +1,7 @@
 // SlamRos: creating the Slam (laser mount from tf2), the services, skip bookkeeping and the
 // statistics printed at shutdown.
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <numeric>
 
@@ -19,12 +20,12 @@ bool SlamRos::ensureSlam(const std::string& laser_frame, double stamp) {
       tf = tf_buffer_.lookupTransform(params_.base_frame, laser_frame, ros::Time(0),
                                       ros::Duration(params_.tf_timeout));
     } catch (const tf2::TransformException& e) {
-      skip("no transform " + params_.base_frame + " <- " + laser_frame + " yet", stamp);
+      OCTOSLAM_SKIP("no transform " + params_.base_frame + " <- " + laser_frame + " yet", stamp);
       ROS_WARN_THROTTLE(5.0, "octoslam: %s", e.what());
       return false;
     }
     if (!isometryFromTransform(tf.transform, &config.base_from_laser)) {
-      skip("invalid laser transform", stamp);
+      OCTOSLAM_SKIP("invalid laser transform", stamp);
       return false;
     }
   }
@@ -42,7 +43,7 @@ std::unique_ptr<octoslam::MapReader> SlamRos::mapReader() {
   return std::unique_ptr<octoslam::MapReader>(new octoslam::MapReader(slam_->mapReader()));
 }
 
-void SlamRos::skip(const std::string& reason, double stamp) {
+void SlamRos::skip(const std::string& reason) {
   // Group reasons without their numbers (as `octoslam run` does).
   std::string key;
   for (char c : reason) {
@@ -51,8 +52,6 @@ void SlamRos::skip(const std::string& reason, double stamp) {
     else if (key.empty() || key.back() != '#') key.push_back('#');
   }
   ++stats_.skipped[key];
-  ROS_WARN_THROTTLE(2.0, "octoslam: scan at %.3f s skipped: %s (%zu skipped so far)", stamp,
-                    reason.c_str(), stats_.received - stats_.processed);
 }
 
 bool SlamRos::onSaveMap(octoslam_ros::SaveMap::Request& req,
@@ -100,13 +99,17 @@ double mean(const std::vector<double>& v) {
 }
 }  // namespace
 
+// Printed to stderr: at shutdown roscpp has already closed rosconsole.
 void SlamRos::reportStats() const {
   const ScanStats& s = stats_;
-  ROS_INFO("octoslam: %zu scans received, %zu registered, %zu mapped, %zu lost before the "
-           "callback (seq gaps); CPU per scan mean %.2f ms, p95 %.2f ms",
-           s.received, s.processed, s.mapped, s.seq_gaps, 1e3 * mean(s.cpu_seconds),
-           1e3 * percentile(s.cpu_seconds, 0.95));
-  for (const auto& kv : s.skipped) ROS_INFO("octoslam:   skipped %zu: %s", kv.second, kv.first.c_str());
+  std::fprintf(stderr,
+               "octoslam: %zu scans received, %zu registered, %zu mapped, %zu lost before the "
+               "callback (seq gaps); CPU per scan mean %.2f ms, p95 %.2f ms\n",
+               s.received, s.processed, s.mapped, s.seq_gaps, 1e3 * mean(s.cpu_seconds),
+               1e3 * percentile(s.cpu_seconds, 0.95));
+  for (const auto& kv : s.skipped) {
+    std::fprintf(stderr, "octoslam:   skipped %zu: %s\n", kv.second, kv.first.c_str());
+  }
   if (stats_file_.empty()) return;
   std::ofstream out(stats_file_);
   out << "received " << s.received << "\nprocessed " << s.processed << "\nmapped " << s.mapped

@@ -166,7 +166,7 @@ check_hostile() {
     log="$d/slam.log"
     grep -q "out of order" "$log" || fail "$1: no warning for the out-of-order scan"
     grep -q "no IMU reading" "$log" || fail "$1: no warning for the missing IMU stretch"
-    grep -q "max_stamp_gap" "$log" || fail "$1: no warning for the stamp jump"
+    grep -q "jumped forward" "$log" || fail "$1: no warning for the stamp jump"
     grep -Eq "no usable beams|skipped" "$log" || fail "$1: no warning for the empty scans"
     # Poses stamped after the last fault (header stamps ≥ t0 + 20 s, i.e. + 5 s of jump).
     read -r after total < <($py - "$2" "$d/poses.tum" <<'EOF'
