@@ -62,6 +62,7 @@ class SlamRos {
   ~SlamRos();
   SlamRos(const SlamRos&) = delete;
   SlamRos& operator=(const SlamRos&) = delete;
+  EIGEN_MAKE_ALIGNED_OPERATOR_NEW  // holds Params (Eigen members of SlamConfig)
 
  private:
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);

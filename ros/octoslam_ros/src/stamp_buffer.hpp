@@ -6,6 +6,7 @@
 // ROS-free, so it is unit-tested without a master (test/test_sensor_sync.cpp).
 #pragma once
 
+#include <Eigen/Core>  // aligned_allocator: readings may hold fixed-size Eigen types
 #include <cmath>
 #include <cstddef>
 #include <deque>
@@ -83,7 +84,7 @@ class StampBuffer {
  private:
   std::size_t capacity_;
   double jump_back_s_;
-  std::deque<Entry> entries_;
+  std::deque<Entry, Eigen::aligned_allocator<Entry>> entries_;
 };
 
 }  // namespace octoslam_ros
