@@ -21,6 +21,10 @@ endif()
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 option(OCTOSLAM_ROS_BUILD_TESTS "Build the ROS-free unit test of the stamp matching" OFF)
 
+# octoslam's static library by default: the plugin and the node are then self-contained (no
+# run-time path to liboctoslam.so), and each holds exactly one Rust staticlib.
+option(OCTOSLAM_ROS_LINK_STATIC "Link octoslam's static library (else the shared one)" ON)
+set(octoslam_USE_STATIC ${OCTOSLAM_ROS_LINK_STATIC})
 find_package(octoslam REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
