@@ -85,14 +85,17 @@ void readTopicsAndFrames(const ros::NodeHandle& pnh, Params* p) {
   overrideWith(pnh, "grid_topic", &p->grid_topic);
   overrideWith(pnh, "scan_subscriber_queue_size", &p->scan_subscriber_queue_size);
   overrideWith(pnh, "max_pending_scans", &p->max_pending_scans);
+  overrideWith(pnh, "pending_timeout", &p->pending_timeout);
   overrideWith(pnh, "base_frame", &p->base_frame);
   overrideWith(pnh, "map_frame", &p->map_frame);
   overrideWith(pnh, "odom_frame", &p->odom_frame);
   overrideWith(pnh, "pub_map_odom_transform", &p->pub_map_odom_transform);
   overrideWith(pnh, "use_tf_scan_transformation", &p->use_tf_scan_transformation);
   overrideWith(pnh, "tf_timeout", &p->tf_timeout);
-  if (p->scan_subscriber_queue_size < 1 || p->max_pending_scans < 1) {
-    throw std::runtime_error("scan_subscriber_queue_size and max_pending_scans must be ≥ 1");
+  if (p->scan_subscriber_queue_size < 1 || p->max_pending_scans < 1 ||
+      !(p->pending_timeout > 0)) {
+    throw std::runtime_error(
+        "scan_subscriber_queue_size, max_pending_scans must be ≥ 1, pending_timeout > 0");
   }
 }
 

@@ -26,6 +26,7 @@ struct Params {
   std::string grid_topic = "map";
   int scan_subscriber_queue_size = 5;
   int max_pending_scans = 20;  ///< scans waiting for late IMU/altitude readings or tf
+  double pending_timeout = 0.5;  ///< s (wall clock) a scan waits at most
 
   // Frames (REP 105).
   std::string base_frame = "base_link", map_frame = "map", odom_frame = "odom";

@@ -52,6 +52,8 @@ SlamRos::SlamRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>(params_.pose_topic, 20);
   save_srv_ = pnh_.advertiseService("save_map", &SlamRos::onSaveMap, this);
   reset_srv_ = pnh_.advertiseService("reset", &SlamRos::onReset, this);
+  pending_timer_ = nh_.createSteadyTimer(ros::WallDuration(params_.pending_timeout / 4),
+                                         [this](const ros::SteadyTimerEvent&) { processReady(); });
   map_publisher_.reset(new MapPublisher(nh_, mapPublisherConfig(params_), [this] {
     return mapReader();
   }));
@@ -130,7 +132,7 @@ bool SlamRos::acceptScanStamp(const sensor_msgs::LaserScan& msg) {
   ROS_WARN("octoslam: scan stamps jumped back by %.3f s: restarting the stamp matching",
            newest_scan_ - t);
   for (const auto& old : pending_) {
-    OCTOSLAM_SKIP("pending when the stamps jumped back", old->header.stamp.toSec());
+    OCTOSLAM_SKIP("pending when the stamps jumped back", old.msg->header.stamp.toSec());
   }
   pending_.clear();
   newest_scan_ = -INFINITY;
@@ -142,23 +144,26 @@ void SlamRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   ++stats_.received;
   if (!acceptScanStamp(*msg)) return;
   newest_scan_ = msg->header.stamp.toSec();
-  pending_.push_back(msg);
+  pending_.push_back(Pending{msg, ros::SteadyTime::now()});
   processReady();
 }
 
-// Processes the waiting scans, oldest first, as soon as their inputs are final (or the queue
-// is full): see SensorSync::settled.
+// Processes the waiting scans, oldest first, as soon as their inputs are final: see
+// SensorSync::settled; or when the queue is full, or a scan waited pending_timeout (wall
+// clock; the timer in the constructor calls this too, for the last scan of a bag).
 void SlamRos::processReady() {
+  const ros::SteadyTime now = ros::SteadyTime::now();
   while (!pending_.empty()) {
-    const auto& next = pending_.front();
-    const double t = next->header.stamp.toSec();
+    const Pending& next = pending_.front();
+    const double t = next.msg->header.stamp.toSec();
     const bool full = pending_.size() > static_cast<std::size_t>(params_.max_pending_scans);
-    const bool waited = newest_scan_ >= t + params_.sync.wait_s;
+    const bool waited = newest_scan_ >= t + params_.sync.wait_s ||
+                        (now - next.arrived).toSec() >= params_.pending_timeout;
     const bool tf_ok = slam_ || !params_.use_tf_scan_transformation ||
-                       tf_buffer_.canTransform(params_.base_frame, next->header.frame_id,
+                       tf_buffer_.canTransform(params_.base_frame, next.msg->header.frame_id,
                                                ros::Time(0));
     if (!full && !waited && !(sync_.settled(t, newest_scan_) && tf_ok)) return;
-    const auto msg = next;
+    const sensor_msgs::LaserScan::ConstPtr msg = next.msg;
     pending_.pop_front();
     processScan(msg);
   }

@@ -88,7 +88,12 @@ class SlamRos {
   Params params_;
   std::string stats_file_;
   SensorSync sync_;
-  std::deque<sensor_msgs::LaserScan::ConstPtr> pending_;
+  struct Pending {
+    sensor_msgs::LaserScan::ConstPtr msg;
+    ros::SteadyTime arrived;  ///< for pending_timeout (the end of a bag: no newer scan comes)
+  };
+  std::deque<Pending> pending_;
+  ros::SteadyTimer pending_timer_;
 
   std::mutex slam_mutex_;  ///< guards slam_'s creation and reset against the map thread
   std::unique_ptr<octoslam::Slam> slam_;
