@@ -63,6 +63,24 @@ pub fn unmorton(code: u64) -> OcTreeKey {
     OcTreeKey(k)
 }
 
+/// Bits 0, 3, 6, … of `x` packed into bits 0, 1, 2, … (the inverse of [`spread`]).
+#[inline]
+fn compact(x: u64) -> u16 {
+    let mut x = x & 0x1249_2492_4924_9249;
+    x = (x | (x >> 2)) & 0x10c3_0c30_c30c_30c3;
+    x = (x | (x >> 4)) & 0x100f_00f0_0f00_f00f;
+    x = (x | (x >> 8)) & 0x001f_0000_ff00_00ff;
+    x = (x | (x >> 16)) & 0x001f_0000_0000_ffff;
+    x = (x | (x >> 32)) & 0x001f_ffff;
+    x as u16
+}
+
+/// [`unmorton`] by bit compaction (a few shifts and masks per axis).
+#[inline]
+pub fn unmorton_fast(code: u64) -> OcTreeKey {
+    OcTreeKey([compact(code), compact(code >> 1), compact(code >> 2)])
+}
+
 impl OcTree {
     /// Applies `items` (sorted by `code`, distinct keys) as if each were `updateNode(key, delta,
     /// lazy)`, in one traversal. The result equals any sequential order of those calls.
@@ -110,6 +128,44 @@ impl OcTree {
             }
             self.store.expand_node(node);
         }
+        if node.depth == 15 && !self.change_detection {
+            self.batch_leaves(node, items);
+        } else {
+            self.batch_children(node, items, lazy);
+        }
+        if !lazy && !self.store.prune_node(node) {
+            let m = self.store.max_child_value(node);
+            self.store.set_value(node, m);
+        }
+    }
+
+    /// The leaf level without change detection: `items` all fall in `node`'s (depth-16) child
+    /// block, updated in place (`updateNodeRecurs` on each new or existing leaf).
+    fn batch_leaves(&mut self, node: NodeRef, items: &[BatchItem]) {
+        let p = self.params;
+        let b = self.store.ensure_children_block(node);
+        let st = &mut self.store;
+        let blk = &mut st.leaf[b as usize];
+        let mut created = 0;
+        for it in items {
+            let i = (it.code & 7) as usize;
+            let m = 1u8 << i;
+            let v = blk.value[i];
+            if blk.mask & m == 0 {
+                blk.mask |= m;
+                blk.value[i] = p.add_clamped(0.0, it.delta);
+                created += 1;
+            } else if !((it.delta >= 0.0 && v >= p.clamping_thres_max)
+                || (it.delta <= 0.0 && v <= p.clamping_thres_min))
+            {
+                blk.value[i] = p.add_clamped(v, it.delta);
+            }
+        }
+        st.size += created;
+    }
+
+    /// Splits `items` by `node`'s child index and recurses into each child (created if absent).
+    fn batch_children(&mut self, node: NodeRef, items: &[BatchItem], lazy: bool) {
         let shift = 3 * (15 - u32::from(node.depth));
         let mut start = 0;
         while start < items.len() {
@@ -124,10 +180,6 @@ impl OcTree {
             };
             self.batch_recurs(child, child_new, &items[start..end], lazy);
             start = end;
-        }
-        if !lazy && !self.store.prune_node(node) {
-            let m = self.store.max_child_value(node);
-            self.store.set_value(node, m);
         }
     }
 }
@@ -144,8 +196,9 @@ mod tests {
         assert_eq!(morton(k) >> 45, 6);
         assert_eq!(morton(OcTreeKey([1, 0, 0])), 1);
         assert_eq!(morton(OcTreeKey([0, 0, 1])), 4);
-        for k in [[0, 0, 0], [65535, 1, 32768], [12345, 54321, 7]] {
+        for k in [[0, 0, 0], [65535, 1, 32768], [12345, 54321, 7], [65535; 3]] {
             assert_eq!(unmorton(morton(OcTreeKey(k))), OcTreeKey(k));
+            assert_eq!(unmorton_fast(morton(OcTreeKey(k))), OcTreeKey(k));
         }
     }
 }

@@ -10,8 +10,8 @@
 
 use super::batch::{morton, unmorton, BatchItem};
 use super::key::{OcTreeKey, Point3f};
-use super::keyset::{radix_sort48, ScanKeySets, Set};
 use super::ray::{norm, normalized, sub, trace_ray};
+use super::scan_keys::ScanTrace;
 use super::tree::OcTree;
 use crate::Result;
 
@@ -82,8 +82,36 @@ struct RawCodes {
     occupied: Vec<u64>,
 }
 
+/// A scan's key sets: traced bitmaps (no bounding box) or sorted code vectors (bounding box).
+enum Collected {
+    Traced(ScanTrace),
+    Sorted(RawCodes),
+}
+
+impl Collected {
+    /// Calls `emit(code, occupied)` for every key of both sets in ascending Morton order.
+    fn for_each_sorted(&self, mut emit: impl FnMut(u64, bool)) {
+        match self {
+            Collected::Traced(t) => t.for_each_sorted(emit),
+            Collected::Sorted(raw) => {
+                let (free, occupied) = (&raw.free, &raw.occupied);
+                let (mut i, mut j) = (0, 0);
+                while i < free.len() || j < occupied.len() {
+                    if j == occupied.len() || (i < free.len() && free[i] < occupied[j]) {
+                        emit(free[i], false);
+                        i += 1;
+                    } else {
+                        emit(occupied[j], true);
+                        j += 1;
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// computeUpdate's cut end point: `origin + normalized(p - origin) * (f32) max_range`.
-fn cut_at_range(origin: Point3f, p: Point3f, max_range: f64) -> Point3f {
+pub(crate) fn cut_at_range(origin: Point3f, p: Point3f, max_range: f64) -> Point3f {
     let d = normalized(sub(p, origin));
     let r = max_range as f32;
     [
@@ -108,21 +136,30 @@ impl OcTree {
         origin: Point3f,
         opts: &InsertOptions,
     ) -> KeyUpdate {
-        let (codes, skipped) = self.compute_codes(points, origin, opts);
-        KeyUpdate {
-            free: codes.free.iter().map(|&c| unmorton(c)).collect(),
-            occupied: codes.occupied.iter().map(|&c| unmorton(c)).collect(),
+        let (codes, skipped) = self.compute_codes(points, origin, opts, false);
+        let mut up = KeyUpdate {
             skipped_non_finite: skipped,
-        }
+            ..Default::default()
+        };
+        codes.for_each_sorted(|c, occupied| {
+            if occupied {
+                up.occupied.push(unmorton(c));
+            } else {
+                up.free.push(unmorton(c));
+            }
+        });
+        up
     }
 
-    /// The two sets as sorted Morton codes, and the number of non-finite points skipped.
+    /// The two sets, and the number of non-finite points skipped; with `parallel` the rays are
+    /// traced on the current rayon pool (same sets).
     fn compute_codes(
         &self,
         points: &[Point3f],
         origin: Point3f,
         opts: &InsertOptions,
-    ) -> (RawCodes, usize) {
+        parallel: bool,
+    ) -> (Collected, usize) {
         let finite: Vec<Point3f>;
         let mut cloud: &[Point3f] = points;
         let mut skipped = 0;
@@ -136,78 +173,18 @@ impl OcTree {
             discrete = self.discretize(cloud);
             cloud = &discrete;
         }
-        let mut raw = RawCodes::default();
-        if self.bbx.is_some() {
-            for &p in cloud {
-                self.collect_point(p, origin, opts.max_range, &mut raw);
-            }
-            sort_dedup(&mut raw.occupied);
-            sort_dedup(&mut raw.free);
-            remove_occupied(&mut raw.free, &raw.occupied);
-        } else {
-            raw = self.collect_with_bitmaps(cloud, origin, opts.max_range);
+        if self.bbx.is_none() {
+            let traced = self.trace_scan(cloud, origin, opts.max_range, parallel);
+            return (Collected::Traced(traced), skipped);
         }
-        (raw, skipped)
-    }
-
-    /// The no-bounding-box path: endpoints first (occupied wins), then every ray, each key
-    /// de-duplicated by a bitmap over the scan's key box.
-    fn collect_with_bitmaps(&self, cloud: &[Point3f], origin: Point3f, max_range: f64) -> RawCodes {
-        let ko = self.keys.point_to_key_checked(origin).ok();
-        let mut rays: Vec<(Point3f, OcTreeKey)> = Vec::with_capacity(cloud.len());
-        let mut ends: Vec<OcTreeKey> = Vec::with_capacity(cloud.len());
-        let (mut lo, mut hi) = ko.map_or(([u16::MAX; 3], [0; 3]), |k| (k.0, k.0));
-        let mut grow = |k: OcTreeKey| {
-            for i in 0..3 {
-                lo[i] = lo[i].min(k[i]);
-                hi[i] = hi[i].max(k[i]);
-            }
-        };
+        let mut raw = RawCodes::default();
         for &p in cloud {
-            let in_range = max_range < 0.0 || norm(sub(p, origin)) <= max_range;
-            let end = if in_range {
-                p
-            } else {
-                cut_at_range(origin, p, max_range)
-            };
-            if in_range {
-                if let Ok(k) = self.keys.point_to_key_checked(p) {
-                    ends.push(k);
-                    grow(k);
-                }
-            }
-            if let (Some(_), Ok(ke)) = (ko, self.keys.point_to_key_checked(end)) {
-                rays.push((end, ke));
-                grow(ke);
-            }
+            self.collect_point(p, origin, opts.max_range, &mut raw);
         }
-        let mut raw = RawCodes::default();
-        if lo[0] > hi[0] {
-            return raw;
-        }
-        let pad = |v: u16, d: i32| (i32::from(v) + d).clamp(0, 65535) as u16;
-        let (lo, hi) = (
-            OcTreeKey(lo.map(|v| pad(v, -1))),
-            OcTreeKey(hi.map(|v| pad(v, 1))),
-        );
-        let mut sets = ScanKeySets::new(lo, hi);
-        for k in ends {
-            if sets.insert(Set::Occupied, k) {
-                raw.occupied.push(morton(k));
-            }
-        }
-        if let Some(ko) = ko {
-            for (end, ke) in rays {
-                trace_ray(&self.keys, origin, end, ko, ke, |k| {
-                    if sets.insert_free_unless_occupied(k) {
-                        raw.free.push(morton(k));
-                    }
-                });
-            }
-        }
-        radix_sort48(&mut raw.occupied);
-        radix_sort48(&mut raw.free);
-        raw
+        sort_dedup(&mut raw.occupied);
+        sort_dedup(&mut raw.free);
+        remove_occupied(&mut raw.free, &raw.occupied);
+        (Collected::Sorted(raw), skipped)
     }
 
     /// `computeDiscreteUpdate`'s cloud: centers of the distinct (unchecked) endpoint keys, in
@@ -267,38 +244,43 @@ impl OcTree {
         origin: Point3f,
         opts: &InsertOptions,
     ) -> InsertStats {
-        let (codes, skipped) = self.compute_codes(points, origin, opts);
-        let stats = InsertStats {
-            free: codes.free.len(),
-            occupied: codes.occupied.len(),
-            skipped_non_finite: skipped,
-        };
-        let items = self.merge_items(&codes.free, &codes.occupied);
-        self.update_batch(&items, opts.lazy);
-        stats
+        let (codes, skipped) = self.compute_codes(points, origin, opts, false);
+        self.apply_collected(&codes, skipped, opts.lazy)
     }
 
-    /// Free codes (miss) and occupied codes (hit), both sorted, merged into one sorted batch.
-    fn merge_items(&self, free: &[u64], occupied: &[u64]) -> Vec<BatchItem> {
+    /// [`OcTree::insert_point_cloud`] with the rays traced on all threads of the current rayon
+    /// pool (`rayon::ThreadPool::install` chooses the pool). The key sets are the same, so the
+    /// tree is bit-identical to the single-threaded call's.
+    pub fn insert_point_cloud_parallel(
+        &mut self,
+        points: &[Point3f],
+        origin: Point3f,
+        opts: &InsertOptions,
+    ) -> InsertStats {
+        let (codes, skipped) = self.compute_codes(points, origin, opts, true);
+        self.apply_collected(&codes, skipped, opts.lazy)
+    }
+
+    /// A miss per free key and a hit per occupied key, in one Morton-ordered batch.
+    fn apply_collected(&mut self, codes: &Collected, skipped: usize, lazy: bool) -> InsertStats {
         let (hit, miss) = (self.params.prob_hit_log, self.params.prob_miss_log);
-        let mut items = Vec::with_capacity(free.len() + occupied.len());
-        let (mut i, mut j) = (0, 0);
-        while i < free.len() || j < occupied.len() {
-            if j == occupied.len() || (i < free.len() && free[i] < occupied[j]) {
-                items.push(BatchItem {
-                    code: free[i],
-                    delta: miss,
-                });
-                i += 1;
+        let mut stats = InsertStats {
+            skipped_non_finite: skipped,
+            ..Default::default()
+        };
+        let mut items = Vec::new();
+        codes.for_each_sorted(|code, occupied| {
+            let delta = if occupied {
+                stats.occupied += 1;
+                hit
             } else {
-                items.push(BatchItem {
-                    code: occupied[j],
-                    delta: hit,
-                });
-                j += 1;
-            }
-        }
-        items
+                stats.free += 1;
+                miss
+            };
+            items.push(BatchItem { code, delta });
+        });
+        self.update_batch(&items, lazy);
+        stats
     }
 
     /// Applies a [`KeyUpdate`]: a miss per free key and a hit per occupied key, in one
@@ -309,10 +291,9 @@ impl OcTree {
         sort_dedup(&mut free);
         sort_dedup(&mut occupied);
         remove_occupied(&mut free, &occupied);
-        let items = self.merge_items(&free, &occupied);
-        self.update_batch(&items, lazy);
+        let codes = Collected::Sorted(RawCodes { free, occupied });
+        self.apply_collected(&codes, 0, lazy);
     }
-
     /// OctoMap `insertPointCloudRays`: per point, a miss for every ray cell and a hit for the
     /// endpoint, without de-duplication (so later rays can clear earlier endpoints). OctoMap
     /// ignores `maxrange` here, so this takes none. Returns the number of rays that failed.

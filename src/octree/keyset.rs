@@ -2,78 +2,96 @@
 //! set for keys outside it) and an LSD radix sort of Morton codes.
 //!
 //! OctoMap de-duplicates with `unordered_set`s; a scan's rays are spatially coherent, so one bit
-//! per cell of their bounding box is far cheaper. The radix sort is written here because the
+//! per cell of their bounding box is far cheaper. The box is cut into 4×4×4-cell *bricks* aligned
+//! to the tree (a brick is one depth-14 node), the 64 cells of a brick numbered in Morton order.
+//! The sets remember which bricks they touched, so reading them out in Morton order only sorts
+//! the bricks (one code per brick, not per cell). The radix sort is written here because the
 //! codes are fixed 48-bit integers and three 16-bit passes beat a comparison sort by ~5×; no
 //! dependency is needed for twenty lines.
 
 use std::collections::HashSet;
 
-use super::batch::morton;
+use super::batch::{morton, unmorton_fast};
 use super::key::OcTreeKey;
 
 /// Largest bitmap we allocate (64-bit words); larger boxes fall back to hash sets.
 const MAX_WORDS: u64 = 1 << 26;
 
-/// Two key sets over one box, "occupied" and "free", stored as 4×4×4-cell bricks: one 64-bit
-/// word per brick and set, the two words side by side, so a ray's consecutive cells mostly hit
-/// the same cache line. Keys outside the box go to hash sets.
+/// Two key sets over one box, "occupied" and "free": one 64-bit word per brick and set, the two
+/// words side by side, so a ray's consecutive cells mostly hit the same cache line. Keys outside
+/// the box go to hash sets.
+#[derive(Clone)]
 pub(crate) struct ScanKeySets {
     lo: [u32; 3],
     bricks: [u64; 3],
     words: Vec<u64>,
+    /// Morton code of the first cell of every brick that holds a key, in first-touch order.
+    touched: Vec<u64>,
     outside: [HashSet<u64>; 2],
-}
-
-/// Which of the two sets.
-#[derive(Clone, Copy)]
-pub(crate) enum Set {
-    Occupied = 0,
-    Free = 1,
 }
 
 impl ScanKeySets {
     /// Sets for keys in the inclusive box `[lo, hi]` (keys outside still work, more slowly).
     pub fn new(lo: OcTreeKey, hi: OcTreeKey) -> Self {
+        let lo: [u32; 3] = std::array::from_fn(|i| u32::from(lo[i]) & !3);
         let bricks: [u64; 3] =
             std::array::from_fn(|i| (u64::from(hi[i]) - u64::from(lo[i])) / 4 + 1);
         let n = bricks[0] * bricks[1] * bricks[2];
         let bricks = if n <= MAX_WORDS { bricks } else { [0; 3] };
         let words = vec![0; 2 * (bricks[0] * bricks[1] * bricks[2]) as usize];
-        let lo = std::array::from_fn(|i| u32::from(lo[i]));
         ScanKeySets {
             lo,
             bricks,
             words,
+            touched: Vec::new(),
             outside: [HashSet::new(), HashSet::new()],
         }
     }
 
-    /// Word index (of the occupied word) and bit of `k`, if inside the box.
+    /// Word index (of the occupied word) of `k`'s brick, if inside the box.
     #[inline]
-    fn locate(&self, k: OcTreeKey) -> Option<(usize, u64)> {
-        let rel: [u64; 3] =
-            std::array::from_fn(|i| u64::from(u32::from(k[i]).wrapping_sub(self.lo[i])));
-        let b: [u64; 3] = std::array::from_fn(|i| rel[i] >> 2);
+    fn locate(&self, k: OcTreeKey) -> Option<usize> {
+        let b: [u64; 3] =
+            std::array::from_fn(|i| u64::from(u32::from(k[i]).wrapping_sub(self.lo[i]) >> 2));
         if b[0] < self.bricks[0] && b[1] < self.bricks[1] && b[2] < self.bricks[2] {
-            let brick = (b[2] * self.bricks[1] + b[1]) * self.bricks[0] + b[0];
-            let bit = (rel[0] & 3) | ((rel[1] & 3) << 2) | ((rel[2] & 3) << 4);
-            Some((2 * brick as usize, 1u64 << bit))
+            Some(2 * ((b[2] * self.bricks[1] + b[1]) * self.bricks[0] + b[0]) as usize)
         } else {
             None
         }
     }
 
-    /// Inserts `k` into `set`; true when it was not there yet.
+    /// The bit of `k` in its brick's word: the low 6 bits of its Morton code.
     #[inline]
-    pub fn insert(&mut self, set: Set, k: OcTreeKey) -> bool {
+    fn bit(k: OcTreeKey) -> u64 {
+        let (x, y, z) = (
+            u64::from(k[0] & 3),
+            u64::from(k[1] & 3),
+            u64::from(k[2] & 3),
+        );
+        let i = (x & 1) | (y & 1) << 1 | (z & 1) << 2 | (x & 2) << 2 | (y & 2) << 3 | (z & 2) << 4;
+        1 << i
+    }
+
+    /// Records `k`'s brick as touched when both of its words are still empty.
+    #[inline]
+    fn touch(&mut self, w: usize, k: OcTreeKey) {
+        if self.words[w] | self.words[w + 1] == 0 {
+            self.touched.push(morton(OcTreeKey(k.0.map(|c| c & !3))));
+        }
+    }
+
+    /// Inserts `k` into the occupied set; true when it was not there yet.
+    #[inline]
+    pub fn insert_occupied(&mut self, k: OcTreeKey) -> bool {
         match self.locate(k) {
-            Some((w, m)) => {
-                let word = &mut self.words[w + set as usize];
-                let new = *word & m == 0;
-                *word |= m;
+            Some(w) => {
+                self.touch(w, k);
+                let m = Self::bit(k);
+                let new = self.words[w] & m == 0;
+                self.words[w] |= m;
                 new
             }
-            None => self.outside[set as usize].insert(morton(k)),
+            None => self.outside[0].insert(morton(k)),
         }
     }
 
@@ -81,12 +99,16 @@ impl ScanKeySets {
     #[inline]
     pub fn insert_free_unless_occupied(&mut self, k: OcTreeKey) -> bool {
         match self.locate(k) {
-            Some((w, m)) => {
-                let (occ, free) = (w + Set::Occupied as usize, w + Set::Free as usize);
-                if self.words[occ] & m != 0 || self.words[free] & m != 0 {
+            Some(w) => {
+                let m = Self::bit(k);
+                let (occ, free) = (self.words[w], self.words[w + 1]);
+                if (occ | free) & m != 0 {
                     return false;
                 }
-                self.words[free] |= m;
+                if occ | free == 0 {
+                    self.touched.push(morton(OcTreeKey(k.0.map(|c| c & !3))));
+                }
+                self.words[w + 1] = free | m;
                 true
             }
             None => {
@@ -95,6 +117,49 @@ impl ScanKeySets {
             }
         }
     }
+}
+
+/// Calls `emit(code, occupied)` for every key of the union of `sets` in ascending Morton order.
+///
+/// All `sets` must share one box and hold the same occupied keys (parallel tracers each start
+/// from a copy of one set with the endpoints in it); their free keys are united. A key is in at
+/// most one of the two sets of each, since free insertion skips occupied keys.
+pub(crate) fn for_each_sorted(sets: &[ScanKeySets], mut emit: impl FnMut(u64, bool)) {
+    let Some(first) = sets.first() else { return };
+    let mut bricks: Vec<u64> = sets
+        .iter()
+        .flat_map(|s| s.touched.iter().copied())
+        .collect();
+    radix_sort48(&mut bricks);
+    if sets.len() > 1 {
+        bricks.dedup();
+    }
+    let mut outside: Vec<(u64, bool)> = Vec::new();
+    for s in sets {
+        outside.extend(s.outside[0].iter().map(|&c| (c, true)));
+        outside.extend(s.outside[1].iter().map(|&c| (c, false)));
+    }
+    outside.sort_unstable();
+    outside.dedup();
+    let mut out_iter = outside.into_iter().peekable();
+    for &b in &bricks {
+        let w = first
+            .locate(unmorton_fast(b))
+            .expect("touched bricks lie in the box");
+        let occ = first.words[w];
+        let free = sets.iter().fold(0, |acc, s| acc | s.words[w + 1]);
+        while let Some(&(c, o)) = out_iter.peek().filter(|&&(c, _)| c < b) {
+            emit(c, o);
+            out_iter.next();
+        }
+        let mut u = occ | free;
+        while u != 0 {
+            let i = u.trailing_zeros();
+            emit(b | u64::from(i), occ >> i & 1 != 0);
+            u &= u - 1;
+        }
+    }
+    out_iter.for_each(|(c, o)| emit(c, o));
 }
 
 /// Sorts 48-bit codes ascending (LSD radix, three 16-bit digits).
@@ -145,13 +210,32 @@ mod tests {
     #[test]
     fn sets_inside_and_outside() {
         let mut s = ScanKeySets::new(OcTreeKey([10, 10, 10]), OcTreeKey([20, 30, 40]));
-        assert!(s.insert(Set::Occupied, OcTreeKey([10, 10, 10])));
-        assert!(!s.insert(Set::Occupied, OcTreeKey([10, 10, 10])));
+        assert!(s.insert_occupied(OcTreeKey([10, 10, 10])));
+        assert!(!s.insert_occupied(OcTreeKey([10, 10, 10])));
         assert!(!s.insert_free_unless_occupied(OcTreeKey([10, 10, 10])));
         assert!(s.insert_free_unless_occupied(OcTreeKey([20, 30, 40])));
         assert!(!s.insert_free_unless_occupied(OcTreeKey([20, 30, 40])));
-        assert!(s.insert(Set::Occupied, OcTreeKey([9, 10, 10])));
+        assert!(s.insert_occupied(OcTreeKey([9, 10, 10])));
         assert!(!s.insert_free_unless_occupied(OcTreeKey([9, 10, 10])));
         assert!(s.insert_free_unless_occupied(OcTreeKey([9, 11, 10])));
+        // outside the (4-aligned) box: hash sets
+        assert!(s.insert_occupied(OcTreeKey([3, 10, 10])));
+        assert!(!s.insert_free_unless_occupied(OcTreeKey([3, 10, 10])));
+        assert!(s.insert_free_unless_occupied(OcTreeKey([3, 11, 10])));
+        let mut got = Vec::new();
+        for_each_sorted(&[s.clone(), s], |c, o| got.push((c, o)));
+        let mut want: Vec<(u64, bool)> = [
+            ([10, 10, 10], true),
+            ([20, 30, 40], false),
+            ([9, 10, 10], true),
+            ([9, 11, 10], false),
+            ([3, 10, 10], true),
+            ([3, 11, 10], false),
+        ]
+        .iter()
+        .map(|&(k, o)| (morton(OcTreeKey(k)), o))
+        .collect();
+        want.sort_unstable();
+        assert_eq!(got, want);
     }
 }

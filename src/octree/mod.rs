@@ -19,6 +19,7 @@ pub mod params;
 pub mod pose;
 mod prune;
 pub mod ray;
+mod scan_keys;
 pub mod search;
 mod stats;
 pub(crate) mod storage;

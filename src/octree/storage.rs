@@ -161,7 +161,9 @@ impl Storage {
         })
     }
 
-    fn alloc_block(&mut self, child_depth: u8, mask: u8, value: f32) -> u32 {
+    /// A block of children at `child_depth` with existence `mask`, every value `value` (and no
+    /// grandchildren). The caller accounts for `size`.
+    pub fn alloc_block(&mut self, child_depth: u8, mask: u8, value: f32) -> u32 {
         if child_depth == 16 {
             let blk = LeafBlock {
                 value: [value; 8],
@@ -198,6 +200,17 @@ impl Storage {
             self.inner[b as usize].mask = 0;
             self.inner_free.push(b);
         }
+    }
+
+    /// The block of `n`'s children, allocated empty (no child exists yet) when `n` has none.
+    pub fn ensure_children_block(&mut self, n: NodeRef) -> u32 {
+        let b = self.children(n);
+        if b != NONE {
+            return b;
+        }
+        let b = self.alloc_block(n.depth + 1, 0, 0.0);
+        self.set_children(n, b);
+        b
     }
 
     /// OctoMap `createNodeChild`: a new child `i` with value 0 (the node may be childless).
