@@ -4,6 +4,7 @@
 //! Entry points: [`OcTree::compute_ray_keys`], [`OcTree::cast_ray`], [`RayCast`].
 
 use super::key::{KeySpace, OcTreeKey, Point3f};
+use super::search::PathCache;
 use super::tree::OcTree;
 use crate::{Error, Result};
 
@@ -183,6 +184,7 @@ impl OcTree {
         }
         let limited = max_range > 0.0;
         let max_range_sq = max_range * max_range;
+        let mut cache = PathCache::new();
         loop {
             let dim = dda.next_dim();
             let s = dda.step[dim];
@@ -194,29 +196,21 @@ impl OcTree {
             }
             key[dim] = key[dim].wrapping_add(s as u16);
             dda.t_max[dim] += dda.t_delta[dim];
-            let end = self.keys.key_to_point(key);
-            if limited && dist_sq(end, origin) > max_range_sq {
+            if limited && dist_sq(self.keys.key_to_point(key), origin) > max_range_sq {
                 return Ok(RayCast {
-                    hit: false,
-                    end,
                     stop: RayStop::MaxRange,
+                    ..here(key)
                 });
             }
-            match self.search(key, 0) {
-                Some(n) if self.params.is_occupied(n.value) => {
+            match self.search_cached(key, &mut cache) {
+                Some(n) if self.params.is_occupied(self.store.value(n)) => {
                     return Ok(RayCast {
                         hit: true,
-                        end,
                         stop: RayStop::Occupied,
+                        ..here(key)
                     });
                 }
-                None if !ignore_unknown => {
-                    return Ok(RayCast {
-                        hit: false,
-                        end,
-                        stop: RayStop::Unknown,
-                    })
-                }
+                None if !ignore_unknown => return Ok(here(key)),
                 _ => {}
             }
         }
