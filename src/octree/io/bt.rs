@@ -3,7 +3,7 @@
 //! bytes per node that has children, pre-order.
 
 use super::header::{first_line, read_header, write_header, BT_MAGIC, OCTREE_ID};
-use crate::octree::storage::NodeRef;
+use crate::octree::storage::NONE;
 use crate::octree::OcTree;
 use crate::{Error, Result};
 
@@ -31,31 +31,41 @@ impl OcTree {
             self.resolution(),
         );
         if self.store.has_root {
-            self.write_bt_node(NodeRef::ROOT, &mut out);
+            match self.store.root_children {
+                NONE => out.extend_from_slice(&[0, 0]),
+                b => self.write_bt_block(b, 1, &mut out),
+            }
         }
         out
     }
 
-    fn write_bt_node(&self, node: NodeRef, out: &mut Vec<u8>) {
+    /// Writes the two bytes of the node whose children live in block `b` (at `child_depth`),
+    /// then those of its children that have children, in pre-order.
+    fn write_bt_block(&self, b: u32, child_depth: u8, out: &mut Vec<u8>) {
+        let p = &self.params;
+        let code = |v: f32| if p.is_occupied(v) { 2u16 } else { 1 };
         let mut bits: u16 = 0;
-        for i in 0..8 {
-            if let Some(c) = self.store.child(node, i) {
-                let code = if self.store.has_children(c) {
-                    3
-                } else if self.params.is_occupied(self.store.value(c)) {
-                    2
-                } else {
-                    1
-                };
-                bits |= code << (2 * i);
+        if child_depth == 16 {
+            let blk = &self.store.leaf[b as usize];
+            for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+                bits |= code(blk.value[i]) << (2 * i);
             }
+            out.extend_from_slice(&bits.to_le_bytes());
+            return;
+        }
+        let blk = &self.store.inner[b as usize];
+        for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+            let c = if blk.child[i] != NONE {
+                3
+            } else {
+                code(blk.value[i])
+            };
+            bits |= c << (2 * i);
         }
         out.extend_from_slice(&bits.to_le_bytes());
-        for i in 0..8 {
-            if let Some(c) = self.store.child(node, i) {
-                if self.store.has_children(c) {
-                    self.write_bt_node(c, out);
-                }
+        for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+            if blk.child[i] != NONE {
+                self.write_bt_block(blk.child[i], child_depth + 1, out);
             }
         }
     }
@@ -95,8 +105,9 @@ impl OcTree {
                 data: payload,
                 pos: 0,
             };
-            t.read_bt_node(NodeRef::ROOT, &mut rd)?;
-            t.store.size = t.calc_num_nodes();
+            let (b, _) = t.read_bt_children(1, &mut rd)?;
+            t.store.root_value = t.params.clamping_thres_max;
+            t.store.root_children = b;
         }
         if t.size() != size as usize {
             return Err(Error::format(format!(
@@ -109,33 +120,53 @@ impl OcTree {
         Ok(())
     }
 
-    fn read_bt_node(&mut self, node: NodeRef, rd: &mut BtReader<'_>) -> Result<()> {
+    /// Reads one node's two bytes and, recursively, its inner children: the block of its
+    /// children at `child_depth` (or [`NONE`]) and their max value (−FLT_MAX without children,
+    /// as OctoMap's `getMaxChildLogOdds`). Leaves get the clamping values; an inner child gets
+    /// the max of its own children.
+    fn read_bt_children(&mut self, child_depth: u8, rd: &mut BtReader<'_>) -> Result<(u32, f32)> {
         let bits = rd.u16()?;
+        if bits == 0 {
+            return Ok((NONE, f32::MIN));
+        }
         let p = self.params;
-        self.store.set_value(node, p.clamping_thres_max);
-        for i in 0..8 {
-            let v = match (bits >> (2 * i)) & 3 {
+        let mut mask = 0u8;
+        let mut values = [0.0f32; 8];
+        for (i, v) in values.iter_mut().enumerate() {
+            *v = match (bits >> (2 * i)) & 3 {
                 1 => p.clamping_thres_min,
                 2 => p.clamping_thres_max,
-                3 if node.depth == 15 => {
+                3 if child_depth == 16 => {
                     return Err(Error::format(".bt tree is deeper than 16 levels"))
                 }
                 3 => INNER_MARK,
                 _ => continue,
             };
-            let c = self.store.create_child(node, i);
-            self.store.set_value(c, v);
+            mask |= 1 << i;
         }
-        for i in 0..8 {
-            if let Some(c) = self.store.child(node, i) {
-                if (self.store.value(c) - INNER_MARK).abs() < 1e-3 {
-                    self.read_bt_node(c, rd)?;
-                    let m = self.store.max_child_value(c);
-                    self.store.set_value(c, m);
+        let b = self.store.alloc_block(child_depth, mask, 0.0);
+        self.store.size += mask.count_ones() as usize;
+        for i in (0..8).filter(|i| mask & (1 << i) != 0) {
+            // OctoMap reads every child whose value looks like the marker
+            if (values[i] - INNER_MARK).abs() < 1e-3 {
+                if child_depth == 16 {
+                    return Err(Error::format(".bt tree is deeper than 16 levels"));
                 }
+                let (cb, m) = self.read_bt_children(child_depth + 1, rd)?;
+                self.store.inner[b as usize].child[i] = cb;
+                values[i] = m;
             }
         }
-        Ok(())
+        let mut max = f32::MIN;
+        for i in (0..8).filter(|i| mask & (1 << i) != 0) {
+            max = if values[i] > max { values[i] } else { max };
+        }
+        if child_depth == 16 {
+            self.store.leaf[b as usize].value = values;
+        } else {
+            self.store.inner[b as usize].value = values;
+        }
+        Ok((b, max))
     }
 }
 

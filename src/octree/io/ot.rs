@@ -2,7 +2,7 @@
 //! (spec §9.3): per node in pre-order its f32 log-odds and a child-existence byte.
 
 use super::header::{first_line, read_header, write_header, OCTREE_ID, OT_MAGIC};
-use crate::octree::storage::NodeRef;
+use crate::octree::storage::NONE;
 use crate::octree::OcTree;
 use crate::{Error, Result};
 
@@ -26,23 +26,36 @@ impl OcTree {
             self.resolution(),
         );
         if self.store.has_root {
-            self.write_ot_node(NodeRef::ROOT, &mut out);
+            out.extend_from_slice(&self.store.root_value.to_le_bytes());
+            let b = self.store.root_children;
+            out.push(if b == NONE { 0 } else { self.store.mask(b, 1) });
+            if b != NONE {
+                self.write_ot_block(b, 1, &mut out);
+            }
         }
         out
     }
 
-    fn write_ot_node(&self, node: NodeRef, out: &mut Vec<u8>) {
-        out.extend_from_slice(&self.store.value(node).to_le_bytes());
-        let b = self.store.children(node);
-        let mask = if b == crate::octree::storage::NONE {
-            0
-        } else {
-            self.store.mask(b, node.depth + 1)
-        };
-        out.push(mask);
-        for i in 0..8 {
-            if let Some(c) = self.store.child(node, i) {
-                self.write_ot_node(c, out);
+    /// Writes the children in block `b` (at `child_depth`) and their subtrees, in pre-order:
+    /// per node its log-odds and its children's existence mask.
+    fn write_ot_block(&self, b: u32, child_depth: u8, out: &mut Vec<u8>) {
+        if child_depth == 16 {
+            let blk = &self.store.leaf[b as usize];
+            for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+                out.extend_from_slice(&blk.value[i].to_le_bytes());
+                out.push(0);
+            }
+            return;
+        }
+        let blk = &self.store.inner[b as usize];
+        for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+            out.extend_from_slice(&blk.value[i].to_le_bytes());
+            let c = blk.child[i];
+            if c == NONE {
+                out.push(0);
+            } else {
+                out.push(self.store.mask(c, child_depth + 1));
+                self.write_ot_block(c, child_depth + 1, out);
             }
         }
     }
@@ -75,29 +88,50 @@ impl OcTree {
         if h.size > 0 {
             t.store.create_root();
             let mut pos = 0;
-            t.read_ot_node(NodeRef::ROOT, payload, &mut pos)?;
-            t.store.size = t.calc_num_nodes();
+            let (value, mask) = ot_record(payload, &mut pos)?;
+            t.store.root_value = value;
+            if mask != 0 {
+                t.store.root_children = t.read_ot_block(mask, 1, payload, &mut pos)?;
+            }
         }
         Ok(t)
     }
 
-    fn read_ot_node(&mut self, node: NodeRef, data: &[u8], pos: &mut usize) -> Result<()> {
-        let rec = data
-            .get(*pos..*pos + 5)
-            .ok_or_else(|| Error::format(format!(".ot payload truncated at byte {pos}")))?;
-        let value = f32::from_le_bytes([rec[0], rec[1], rec[2], rec[3]]);
-        let mask = rec[4];
-        *pos += 5;
-        self.store.set_value(node, value);
-        if mask != 0 && node.depth == 16 {
-            return Err(Error::format(".ot tree is deeper than 16 levels"));
-        }
-        for i in 0..8 {
-            if mask & (1 << i) != 0 {
-                let c = self.store.create_child(node, i);
-                self.read_ot_node(c, data, pos)?;
+    /// Reads the children `mask` announces (at `child_depth`) with their subtrees into a new
+    /// block and returns it.
+    fn read_ot_block(
+        &mut self,
+        mask: u8,
+        child_depth: u8,
+        data: &[u8],
+        pos: &mut usize,
+    ) -> Result<u32> {
+        let b = self.store.alloc_block(child_depth, mask, 0.0);
+        self.store.size += mask.count_ones() as usize;
+        for i in (0..8).filter(|i| mask & (1 << i) != 0) {
+            let (value, m) = ot_record(data, pos)?;
+            if child_depth == 16 {
+                if m != 0 {
+                    return Err(Error::format(".ot tree is deeper than 16 levels"));
+                }
+                self.store.leaf[b as usize].value[i] = value;
+                continue;
+            }
+            self.store.inner[b as usize].value[i] = value;
+            if m != 0 {
+                let c = self.read_ot_block(m, child_depth + 1, data, pos)?;
+                self.store.inner[b as usize].child[i] = c;
             }
         }
-        Ok(())
+        Ok(b)
     }
+}
+
+/// One node record at `*pos`: f32 log-odds and the children's existence mask.
+fn ot_record(data: &[u8], pos: &mut usize) -> Result<(f32, u8)> {
+    let rec = data
+        .get(*pos..*pos + 5)
+        .ok_or_else(|| Error::format(format!(".ot payload truncated at byte {pos}")))?;
+    *pos += 5;
+    Ok((f32::from_le_bytes([rec[0], rec[1], rec[2], rec[3]]), rec[4]))
 }
