@@ -2,12 +2,17 @@
 //! per workload both times, the ratio, node counts and bytes per node.
 //!
 //! `cargo bench --features octomap-reference --bench octree_vs_octomap` (without the feature
-//! only our column is printed). `OCTOSLAM_BENCH_SCANS=N` changes the simulated stream length
-//! (default 1000), `OCTOSLAM_BENCH_QUICK=1` skips the 2.5 cm stream.
+//! only our column is printed). Environment:
+//! - `OCTOSLAM_BENCH_SCANS=N`: simulated stream length (default 1000);
+//! - `OCTOSLAM_BENCH_QUICK=1`: skip the 2.5 cm stream;
+//! - `OCTOSLAM_BENCH_ONLY=a,b,p`: run only these workload groups (default all; `c` and `d` need
+//!   the maps of `a`/`b`, so they run with them);
+//! - `OCTOSLAM_BENCH_NO_REF=1`: skip OctoMap's column (for profiling ours alone).
 //!
 //! Workloads (issue #3): (a) `scan.dat` at 0.2/0.1/0.05 m; (b) 1,000 simulated UTM-30LX scans
 //! (1081 beams, 270°) of a flight through the office world at 0.05/0.025 m; (c) random `search`
-//! and `castRay` on those maps; (d) `.bt`/`.ot` write and read of the largest map.
+//! and `castRay` on those maps; (d) `.bt`/`.ot` write and read of the largest map (by nodes);
+//! (p) the parallel insertion path on 1 and 2 threads (same trees as the serial path).
 
 use std::io::Read;
 use std::time::Instant;
@@ -54,6 +59,17 @@ fn print_row(r: &Row) {
         "{:<44} {:>10.4} {:>10} {:>7} {:>10} {:>8} {:>16}",
         r.name, r.ours_s, theirs, ratio, r.nodes, ob, tb
     );
+}
+
+/// True unless `OCTOSLAM_BENCH_NO_REF` is set (the OctoMap column is wanted).
+#[cfg(feature = "octomap-reference")]
+fn with_reference() -> bool {
+    std::env::var_os("OCTOSLAM_BENCH_NO_REF").is_none()
+}
+
+/// True when workload group `g` is selected by `OCTOSLAM_BENCH_ONLY` (or no filter is set).
+fn selected(g: &str) -> bool {
+    std::env::var("OCTOSLAM_BENCH_ONLY").map_or(true, |s| s.split(',').any(|x| x.trim() == g))
 }
 
 fn time<T>(f: impl FnOnce() -> T) -> (T, f64) {
@@ -133,7 +149,7 @@ fn insert_workload(name: &str, res: f64, scans: &[(Point3f, Vec<Point3f>)]) -> (
         theirs_bytes_per_node: None,
     };
     #[cfg(feature = "octomap-reference")]
-    {
+    if with_reference() {
         let mut theirs = RefOcTree::new(res);
         let (_, t) = time(|| {
             for (o, pts) in scans {
@@ -197,7 +213,7 @@ fn query_workloads(label: &str, ours: &OcTree, scans: &[(Point3f, Vec<Point3f>)]
         theirs_bytes_per_node: None,
     };
     #[cfg(feature = "octomap-reference")]
-    {
+    if with_reference() {
         let theirs = RefOcTree::read_ot(&ours.write_ot()).unwrap();
         let (h, t) = time(|| {
             pts.iter()
@@ -240,7 +256,7 @@ fn io_workloads(label: &str, ours: &OcTree) -> Vec<Row> {
         });
     }
     #[cfg(feature = "octomap-reference")]
-    {
+    if with_reference() {
         let mut theirs = RefOcTree::read_ot(&ot).unwrap();
         rows[0].theirs_s = Some(time(|| theirs.write_binary_const()).1);
         rows[1].theirs_s = Some(time(|| theirs.write_ot()).1);
@@ -249,6 +265,63 @@ fn io_workloads(label: &str, ours: &OcTree) -> Vec<Row> {
         theirs.clear();
     }
     rows
+}
+
+/// Time of inserting `scans` with `insert_point_cloud_parallel` on a pool of `threads`.
+fn parallel_insert(res: f64, scans: &[(Point3f, Vec<Point3f>)], threads: usize) -> (OcTree, f64) {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("rayon pool");
+    let mut tree = OcTree::new(res).unwrap();
+    let opts = InsertOptions::default();
+    let (_, s) = time(|| {
+        pool.install(|| {
+            for (o, pts) in scans {
+                tree.insert_point_cloud_parallel(pts, *o, &opts);
+            }
+        })
+    });
+    (tree, s)
+}
+
+/// (p): the parallel path on 1 and 2 threads; "ratio" is the 2-thread speedup, and both trees
+/// are checked byte-identical to the serial path's.
+fn parallel_workloads(cloud: &[(Point3f, Vec<Point3f>)], stream: &[(Point3f, Vec<Point3f>)]) {
+    let cases: [(&str, f64, &[(Point3f, Vec<Point3f>)]); 2] =
+        [("scan.dat", 0.05, cloud), ("UTM-30LX stream", 0.05, stream)];
+    println!("    (p) rows: 'ours' = 2 threads, 'OctoMap' column = 1 thread, ratio = speedup");
+    for (what, res, scans) in cases {
+        let mut serial = OcTree::new(res).unwrap();
+        for (o, pts) in scans {
+            serial.insert_point_cloud(pts, *o, &InsertOptions::default());
+        }
+        let (one, t1) = parallel_insert(res, scans, 1);
+        let (two, t2) = parallel_insert(res, scans, 2);
+        let bytes = serial.write_ot();
+        assert!(
+            one.write_ot() == bytes && two.write_ot() == bytes,
+            "{what}: parallel tree differs"
+        );
+        print_row(&Row {
+            name: format!("(p) {what} @ {res} m: 2 threads vs 1"),
+            ours_s: t2,
+            theirs_s: Some(t1),
+            nodes: two.size(),
+            ours_bytes_per_node: 0.0,
+            theirs_bytes_per_node: None,
+        });
+    }
+}
+
+/// Keeps the map with the most nodes (the I/O workload's input) and its label.
+fn keep_largest(largest: &mut Option<(String, OcTree)>, label: String, tree: OcTree) {
+    if largest
+        .as_ref()
+        .map_or(true, |(_, t)| tree.size() > t.size())
+    {
+        *largest = Some((label, tree));
+    }
 }
 
 fn main() {
@@ -263,17 +336,20 @@ fn main() {
     print_header();
     let cloud = vec![([0.0f32; 3], scan_dat())];
     let mut largest = None;
-    for res in [0.2, 0.1, 0.05] {
-        let (row, tree) = insert_workload(
-            &format!("(a) scan.dat insertPointCloud @ {res} m"),
-            res,
-            &cloud,
-        );
-        print_row(&row);
-        largest = Some(tree);
+    if selected("a") {
+        for res in [0.2, 0.1, 0.05] {
+            let (row, tree) = insert_workload(
+                &format!("(a) scan.dat insertPointCloud @ {res} m"),
+                res,
+                &cloud,
+            );
+            print_row(&row);
+            keep_largest(&mut largest, format!("scan.dat {res} m map"), tree);
+        }
     }
     let stream = scan_stream(n_scans);
-    for res in if quick { vec![0.05] } else { vec![0.05, 0.025] } {
+    let stream_res = if quick { vec![0.05] } else { vec![0.05, 0.025] };
+    for &res in stream_res.iter().filter(|_| selected("b")) {
         let (row, tree) = insert_workload(
             &format!("(b) {n_scans} UTM-30LX scans @ {res} m"),
             res,
@@ -291,9 +367,14 @@ fn main() {
         for q in query_workloads(&format!("(c) {res} m map"), &tree, &stream) {
             print_row(&q);
         }
+        keep_largest(&mut largest, format!("stream {res} m map"), tree);
     }
-    let largest = largest.expect("scan.dat map");
-    for r in io_workloads("(d) scan.dat 0.05 m map", &largest) {
-        print_row(&r);
+    if let Some((label, tree)) = largest {
+        for r in io_workloads(&format!("(d) {label}"), &tree) {
+            print_row(&r);
+        }
+    }
+    if selected("p") {
+        parallel_workloads(&cloud, &stream);
     }
 }
