@@ -48,6 +48,16 @@ impl<T> Chunked<T> {
         self.len = 0;
     }
 
+    /// The elements in index order.
+    pub fn iter(&self) -> impl Iterator<Item = &T> {
+        self.chunks.iter().flatten()
+    }
+
+    /// The elements in index order, mutably.
+    pub fn iter_mut(&mut self) -> impl Iterator<Item = &mut T> {
+        self.chunks.iter_mut().flatten()
+    }
+
     /// Bytes allocated (chunks and the chunk table).
     pub fn heap_bytes(&self) -> usize {
         self.chunks.len() * CHUNK * std::mem::size_of::<T>()
@@ -85,6 +95,9 @@ mod tests {
         assert_eq!(c[4096], 4096);
         c[9999] = 7;
         assert_eq!(c[9999], 7);
+        assert_eq!(c.iter().nth(4097), Some(&4097));
+        c.iter_mut().for_each(|x| *x += 1);
+        assert_eq!(c[0], 1);
         assert_eq!(
             c.heap_bytes(),
             3 * 4096 * 4 + c.chunks.capacity() * std::mem::size_of::<Vec<u32>>()

@@ -55,26 +55,17 @@ impl OcTree {
 
     /// OctoMap `toMaxLikelihood()`: every node becomes `clamping_thres_max` if occupied, else
     /// `clamping_thres_min`. No pruning. (Each node is judged on its own value, so one pass in
-    /// any order equals OctoMap's depth-by-depth passes.)
+    /// any order equals OctoMap's depth-by-depth passes: here, straight over the arenas.)
     pub fn to_max_likelihood(&mut self) {
         if self.store.has_root {
-            self.max_likelihood_recurs(NodeRef::ROOT);
-        }
-    }
-
-    fn max_likelihood_recurs(&mut self, node: NodeRef) {
-        let p = self.params;
-        let v = self.store.value(node);
-        let ml = if p.is_occupied(v) {
-            p.clamping_thres_max
-        } else {
-            p.clamping_thres_min
-        };
-        self.store.set_value(node, ml);
-        for i in 0..8 {
-            if let Some(c) = self.store.child(node, i) {
-                self.max_likelihood_recurs(c);
-            }
+            let p = self.params;
+            self.store.map_values(|v| {
+                if p.is_occupied(v) {
+                    p.clamping_thres_max
+                } else {
+                    p.clamping_thres_min
+                }
+            });
         }
     }
 

@@ -71,7 +71,20 @@ impl OcTree {
 
     /// OctoMap `getNumLeafNodes()`: nodes without children.
     pub fn num_leaf_nodes(&self) -> usize {
-        self.iter_leafs(0).count()
+        let mut n = 0;
+        self.store
+            .for_each_node(|_, has_children| n += usize::from(!has_children));
+        n
+    }
+
+    /// Nodes at or beyond a clamping bound (`isNodeAtThreshold`), inner nodes included, as
+    /// graph2tree's statistics count them.
+    pub fn num_thresholded_nodes(&self) -> usize {
+        let mut n = 0;
+        let p = self.params;
+        self.store
+            .for_each_node(|v, _| n += usize::from(p.is_at_threshold(v)));
+        n
     }
 
     /// Leaves per depth (index = depth 0..=16).
@@ -142,5 +155,43 @@ impl OcTree {
         std::mem::size_of::<OcTree>()
             + self.store.heap_bytes()
             + self.changed.capacity() * (std::mem::size_of::<super::OcTreeKey>() + 1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::octree::{InsertOptions, Point3f};
+    use rand::{Rng, SeedableRng};
+
+    /// The arena scans count what the traversals count, and the arena-wide max-likelihood
+    /// pass gives every node the clamp its own value asks for.
+    #[test]
+    fn arena_scans_equal_traversals() {
+        let mut r = rand::rngs::StdRng::seed_from_u64(9);
+        let mut t = OcTree::new(0.1).unwrap();
+        for _ in 0..4 {
+            let cloud: Vec<Point3f> = (0..2000)
+                .map(|_| std::array::from_fn(|_| r.random_range(-2.0f32..2.0)))
+                .collect();
+            t.insert_point_cloud(&cloud, [0.0; 3], &InsertOptions::default());
+        }
+        assert_eq!(t.num_leaf_nodes(), t.iter_leafs(0).count());
+        let p = *t.params();
+        let at = t
+            .iter_tree(0)
+            .filter(|n| p.is_at_threshold(n.value))
+            .count();
+        assert_eq!(t.num_thresholded_nodes(), at);
+        let before: Vec<f32> = t.iter_tree(0).map(|n| n.value).collect();
+        t.to_max_likelihood();
+        for (n, v) in t.iter_tree(0).zip(before) {
+            let want = if p.is_occupied(v) {
+                p.clamping_thres_max
+            } else {
+                p.clamping_thres_min
+            };
+            assert_eq!(n.value, want);
+        }
     }
 }

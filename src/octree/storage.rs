@@ -342,6 +342,34 @@ impl Storage {
         self.set_children(n, NONE);
     }
 
+    /// Calls `f(value, has_children)` for every existing node, in arena order (no traversal;
+    /// freed blocks have an empty mask and are skipped).
+    pub fn for_each_node(&self, mut f: impl FnMut(f32, bool)) {
+        if !self.has_root {
+            return;
+        }
+        f(self.root_value, self.root_children != NONE);
+        for blk in self.inner.iter() {
+            for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+                f(blk.value[i], blk.child[i] != NONE);
+            }
+        }
+        for blk in self.leaf.iter() {
+            for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+                f(blk.value[i], false);
+            }
+        }
+    }
+
+    /// Replaces every value (of existing and freed slots alike) by `f(value)`.
+    pub fn map_values(&mut self, f: impl Fn(f32) -> f32) {
+        self.root_value = f(self.root_value);
+        self.inner
+            .iter_mut()
+            .for_each(|b| b.value = b.value.map(&f));
+        self.leaf.iter_mut().for_each(|b| b.value = b.value.map(&f));
+    }
+
     /// Bytes held by the arenas (capacity, i.e. what is really allocated).
     pub fn heap_bytes(&self) -> usize {
         self.inner.heap_bytes()

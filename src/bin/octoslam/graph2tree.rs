@@ -236,10 +236,7 @@ fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
 
 /// graph2tree's statistics block.
 pub fn print_statistics(tree: &OcTree) {
-    let thresholded = tree
-        .iter_tree(0)
-        .filter(|n| tree.params().is_at_threshold(n.value))
-        .count();
+    let thresholded = tree.num_thresholded_nodes();
     let other = tree.size() - thresholded;
     let mem = tree.memory_usage();
     let grid = tree.memory_full_grid();
