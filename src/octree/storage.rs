@@ -161,7 +161,9 @@ impl Storage {
         })
     }
 
-    fn alloc_block(&mut self, child_depth: u8, mask: u8, value: f32) -> u32 {
+    /// A block of children at `child_depth` with existence `mask`, every value `value` (and no
+    /// grandchildren). The caller accounts for `size`.
+    pub fn alloc_block(&mut self, child_depth: u8, mask: u8, value: f32) -> u32 {
         if child_depth == 16 {
             let blk = LeafBlock {
                 value: [value; 8],
@@ -198,6 +200,17 @@ impl Storage {
             self.inner[b as usize].mask = 0;
             self.inner_free.push(b);
         }
+    }
+
+    /// The block of `n`'s children, allocated empty (no child exists yet) when `n` has none.
+    pub fn ensure_children_block(&mut self, n: NodeRef) -> u32 {
+        let b = self.children(n);
+        if b != NONE {
+            return b;
+        }
+        let b = self.alloc_block(n.depth + 1, 0, 0.0);
+        self.set_children(n, b);
+        b
     }
 
     /// OctoMap `createNodeChild`: a new child `i` with value 0 (the node may be childless).
@@ -327,6 +340,34 @@ impl Storage {
         }
         self.free_block(b, cd);
         self.set_children(n, NONE);
+    }
+
+    /// Calls `f(value, has_children)` for every existing node, in arena order (no traversal;
+    /// freed blocks have an empty mask and are skipped).
+    pub fn for_each_node(&self, mut f: impl FnMut(f32, bool)) {
+        if !self.has_root {
+            return;
+        }
+        f(self.root_value, self.root_children != NONE);
+        for blk in self.inner.iter() {
+            for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+                f(blk.value[i], blk.child[i] != NONE);
+            }
+        }
+        for blk in self.leaf.iter() {
+            for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+                f(blk.value[i], false);
+            }
+        }
+    }
+
+    /// Replaces every value (of existing and freed slots alike) by `f(value)`.
+    pub fn map_values(&mut self, f: impl Fn(f32) -> f32) {
+        self.root_value = f(self.root_value);
+        self.inner
+            .iter_mut()
+            .for_each(|b| b.value = b.value.map(&f));
+        self.leaf.iter_mut().for_each(|b| b.value = b.value.map(&f));
     }
 
     /// Bytes held by the arenas (capacity, i.e. what is really allocated).
