@@ -27,7 +27,7 @@ function(octoslam_add_api_test name source standard sanitize)
     target_compile_features(${name} PRIVATE ${standard})
     set_target_properties(${name} PROPERTIES C_EXTENSIONS OFF CXX_EXTENSIONS OFF)
     target_compile_options(${name} PRIVATE ${OCTOSLAM_TEST_WARNINGS})
-    target_link_libraries(${name} PRIVATE octoslam::octoslam Threads::Threads)
+    target_link_libraries(${name} PRIVATE octoslam::octoslam Threads::Threads m)  # m: <math.h>
     if(sanitize)
         target_compile_options(${name} PRIVATE ${OCTOSLAM_TEST_SANITIZERS})
         target_link_options(${name} PRIVATE ${OCTOSLAM_TEST_SANITIZERS})
