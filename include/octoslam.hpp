@@ -27,6 +27,18 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+// The structs below hold fixed-size Eigen members (Isometry3d, Matrix3d, Vector3d), whose layout
+// follows Eigen's static alignment. The library is built with Eigen's default on x86-64 and
+// arm64 (16 bytes); a consumer compiled with -mavx or -march=native gets 32 and would disagree
+// silently, so it must define EIGEN_MAX_STATIC_ALIGN_BYTES=16 (or build octoslam with the same
+// flags and define OCTOSLAM_EIGEN_STATIC_ALIGN to match).
+#ifndef OCTOSLAM_EIGEN_STATIC_ALIGN
+#define OCTOSLAM_EIGEN_STATIC_ALIGN 16
+#endif
+static_assert(EIGEN_MAX_STATIC_ALIGN_BYTES == OCTOSLAM_EIGEN_STATIC_ALIGN,
+              "octoslam.hpp: Eigen's static alignment differs from the library's: define "
+              "EIGEN_MAX_STATIC_ALIGN_BYTES=16 (see the comment above)");
+
 namespace octoslam {
 
 // Every failure. what() is the detail ("input rejected: scan stamp 0.9 s goes back from 1 s").
@@ -134,7 +146,10 @@ class OcTree {
   std::size_t size() const;         // OctoMap's node count
   std::size_t leafCount() const;    // OctoMap getNumLeafNodes
   std::size_t memoryBytes() const;  // bytes this tree holds (ours, not OctoMap's formula)
-  Eigen::Matrix3Xf occupiedVoxelCenters() const;  // OctoMap leaf order
+  // OctoMap leaf order. Built inline from occupiedVoxelCentersXyz(), so the Eigen heap block
+  // is allocated and freed by the caller's code (its Eigen allocator, its flags).
+  Eigen::Matrix3Xf occupiedVoxelCenters() const;
+  std::vector<float> occupiedVoxelCentersXyz() const;  // x0 y0 z0 x1 y1 z1 …
   // Extension of the contract: the sensor model (stored as f32 log-odds, as OctoMap does).
   OccupancyParams occupancyParams() const;
   // All or nothing; throws status 1 for a value outside (0, 1).
@@ -167,7 +182,8 @@ struct GridSlice {
 // keeps the map alive itself (it may outlive its Slam).
 class MapReader {
  public:
-  Eigen::Matrix3Xf occupiedVoxelCenters() const;
+  Eigen::Matrix3Xf occupiedVoxelCenters() const;       // inline, as OcTree's
+  std::vector<float> occupiedVoxelCentersXyz() const;  // x0 y0 z0 x1 y1 z1 …
   GridSlice slice(double z_min, double z_max) const;  // m
   std::string toBytes(MapFormat format) const;
   OcTree snapshot() const;  // an independent copy
@@ -221,6 +237,26 @@ namespace detail {
 // For octoslam's own tests: panics inside the Rust boundary; throws Error with status 102.
 void forcePanicForTesting(const std::string& message);
 }  // namespace detail
+
+
+// No Eigen heap object crosses the library boundary: the matrices are built here, in the
+// caller's translation unit, from a std::vector the library fills.
+namespace detail {
+inline Eigen::Matrix3Xf toMatrix3Xf(const std::vector<float>& xyz) {
+  const Eigen::Index n = static_cast<Eigen::Index>(xyz.size() / 3);
+  Eigen::Matrix3Xf out(3, n);
+  if (n > 0) out = Eigen::Map<const Eigen::Matrix3Xf>(xyz.data(), 3, n);
+  return out;
+}
+}  // namespace detail
+
+inline Eigen::Matrix3Xf OcTree::occupiedVoxelCenters() const {
+  return detail::toMatrix3Xf(occupiedVoxelCentersXyz());
+}
+
+inline Eigen::Matrix3Xf MapReader::occupiedVoxelCenters() const {
+  return detail::toMatrix3Xf(occupiedVoxelCentersXyz());
+}
 
 }  // namespace octoslam
 

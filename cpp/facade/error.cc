@@ -31,13 +31,8 @@ uint8_t formatCode(MapFormat f) { return f == MapFormat::Bt ? 0 : 1; }
 
 bridge::Vec3f vec3f(const Eigen::Vector3f& v) { return bridge::Vec3f{v.x(), v.y(), v.z()}; }
 
-Eigen::Matrix3Xf points(const rust::Vec<float>& xyz) {
-  const Eigen::Index n = static_cast<Eigen::Index>(xyz.size() / 3);
-  Eigen::Matrix3Xf out(3, n);
-  if (n > 0) {
-    out = Eigen::Map<const Eigen::Matrix3Xf>(xyz.data(), 3, n);
-  }
-  return out;
+std::vector<float> floats(const rust::Vec<float>& xyz) {
+  return std::vector<float>(xyz.begin(), xyz.end());
 }
 
 }  // namespace facade

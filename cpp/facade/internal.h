@@ -58,7 +58,7 @@ rust::Slice<const uint8_t> bytes(const std::string& s);
 std::string toString(const rust::Vec<uint8_t>& v);
 uint8_t formatCode(MapFormat f);
 bridge::Vec3f vec3f(const Eigen::Vector3f& v);
-Eigen::Matrix3Xf points(const rust::Vec<float>& xyz);
+std::vector<float> floats(const rust::Vec<float>& xyz);
 
 }  // namespace facade
 }  // namespace octoslam

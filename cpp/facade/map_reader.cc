@@ -26,9 +26,9 @@ MapReader::MapReader(MapReader&&) noexcept = default;
 MapReader& MapReader::operator=(MapReader&&) noexcept = default;
 MapReader::~MapReader() = default;
 
-Eigen::Matrix3Xf MapReader::occupiedVoxelCenters() const {
+std::vector<float> MapReader::occupiedVoxelCentersXyz() const {
   const auto& r = live(impl_, "MapReader").reader;
-  return facade::points(call([&] { return r->occupied_centers(); }));
+  return facade::floats(call([&] { return r->occupied_centers(); }));
 }
 
 GridSlice MapReader::slice(double z_min, double z_max) const {

@@ -89,9 +89,9 @@ std::size_t OcTree::memoryBytes() const {
   return call([&] { return t->memory_bytes(); });
 }
 
-Eigen::Matrix3Xf OcTree::occupiedVoxelCenters() const {
+std::vector<float> OcTree::occupiedVoxelCentersXyz() const {
   const auto& t = live(impl_, "OcTree").tree;
-  return facade::points(call([&] { return t->occupied_centers(); }));
+  return facade::floats(call([&] { return t->occupied_centers(); }));
 }
 
 OccupancyParams OcTree::occupancyParams() const {
