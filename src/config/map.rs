@@ -82,6 +82,10 @@ pub struct MapConfig {
     /// tests/slam_pipeline.rs it raises the 3D RMSE (28 → 67 mm at 8 cells) and costs ≈4× the
     /// matching time.
     pub vertical_search_cells: usize,
+    /// Octree insertion: a ray clears free space only up to this distance (m) before its
+    /// endpoint, so the rays of later scans that graze a wall do not clear the cells earlier
+    /// scans marked occupied. 0 = OctoMap's `insertPointCloud` exactly. Default 0.
+    pub free_space_stop_distance: f64,
     /// In mode "2d", also build the octree from the 2D-SLAM poses (the paper's Fig. 3 compares
     /// these 3D maps). Default true.
     pub octree_in_2d_mode: bool,
@@ -107,6 +111,7 @@ impl Default for MapConfig {
             widen_unknown_space: false,
             unknown_space_max_level: 15,
             vertical_search_cells: 0,
+            free_space_stop_distance: 0.0,
             octree_in_2d_mode: true,
         }
     }
@@ -140,6 +145,9 @@ impl MapConfig {
         }
         if self.vertical_search_cells > 1024 {
             return bad("vertical_search_cells must be in 0..=1024");
+        }
+        if !nonneg(self.free_space_stop_distance) {
+            return bad("free_space_stop_distance must be finite and >= 0");
         }
         if self.unknown_space_max_level > 15 {
             return bad("unknown_space_max_level must be in 0..=15");

@@ -221,11 +221,22 @@ fn insert_octree(
     let clear_distance = config
         .no_return_clear_distance
         .filter(|_| !beams.no_return_directions.is_empty());
-    let Some(distance) = clear_distance else {
+    let stop = config.free_space_stop_distance;
+    if clear_distance.is_none() && stop <= 0.0 {
         tree.insert_point_cloud(&hits, origin, &opts);
         return;
-    };
+    }
     let mut update = tree.compute_update(&hits, origin, &opts);
+    if stop > 0.0 {
+        // Free space stops `stop` before each endpoint: rays of later scans that graze a wall
+        // do not wear away the cells earlier scans marked occupied.
+        let shortened = shorten_rays(&hits, origin, stop);
+        update.free = tree.compute_update(&shortened, origin, &opts).free;
+    }
+    let Some(distance) = clear_distance else {
+        tree.apply_update(&update, false);
+        return;
+    };
     let clear_opts = InsertOptions {
         max_range: distance,
         ..InsertOptions::default()
@@ -235,6 +246,18 @@ fn insert_octree(
         .free
         .extend(tree.compute_update(&beyond, origin, &clear_opts).free);
     tree.apply_update(&update, false);
+}
+
+/// Each endpoint moved `stop` metres towards `origin`; rays shorter than that are dropped.
+fn shorten_rays(hits: &[Point3f], origin: Point3f, stop: f64) -> Vec<Point3f> {
+    let o = Vec3::new(origin[0].into(), origin[1].into(), origin[2].into());
+    hits.iter()
+        .filter_map(|h| {
+            let ray = Vec3::new(h[0].into(), h[1].into(), h[2].into()) - o;
+            let length = ray.norm();
+            (length > stop).then(|| to_f32(o + ray * ((length - stop) / length)))
+        })
+        .collect()
 }
 
 enum MapFormat {

@@ -285,4 +285,6 @@ impl Slam {
 }
 
 #[cfg(test)]
+mod bias_tests;
+#[cfg(test)]
 mod tests;

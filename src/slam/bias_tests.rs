@@ -1,0 +1,107 @@
+//! Diagnostics of the registration bias with perfect inputs (spec `slam.md` §7–9): each scan
+//! of a simulated flight is matched from its true pose against the octree built from the true
+//! poses of the scans before it, with true roll, pitch and z. What remains is the map's own
+//! bias: the cell lattice against the walls, and how insertion wears the walls.
+
+use super::*;
+use crate::scan::AltitudeKind;
+use crate::sim::{simulate, Flight, LaserModel, RangeNoise, SensorModel, SimConfig};
+
+/// A flight of `seconds` in `world`, with the URG-04LX's noise and dropouts or without.
+fn flight(world: &str, noisy: bool, seconds: f64) -> Flight {
+    let mut laser = LaserModel::urg_04lx();
+    if !noisy {
+        laser.noise = RangeNoise {
+            near_limit: 1.0,
+            near_sigma: 0.0,
+            far_sigma: 0.0,
+            far_fraction: 0.0,
+        };
+        laser.dropout_probability = 0.0;
+        laser.grazing_dropout_probability = 0.0;
+    }
+    let config = SimConfig {
+        world: world.into(),
+        seed: 1,
+        sensor: SensorModel::Custom(laser),
+        duration_s: seconds,
+        ..Default::default()
+    };
+    simulate(&config).expect("simulated flight")
+}
+
+/// Per-scan error of the match from the true pose: (mean ‖e‖, max ‖e‖, mean ex, mean ey) (m).
+/// `offset` moves the map frame against the world (x and y, m): ½ cell puts walls that sit on
+/// cell boundaries onto cell centres.
+fn errors_from_truth(flight: &Flight, config: SlamConfig, offset: f64) -> [f64; 4] {
+    let mut slam = Slam::new(config).expect("config");
+    let (mut sum, mut max, mut ex, mut ey, mut n) = (0.0, 0.0f64, 0.0, 0.0, 0.0);
+    for (scan, (_, truth)) in flight.scans.iter().zip(&flight.ground_truth) {
+        let (roll, pitch, yaw) = truth.rotation.euler_angles();
+        let attitude = Attitude {
+            stamp: scan.stamp,
+            roll,
+            pitch,
+            ..Attitude::default()
+        };
+        let altitude = Altitude {
+            stamp: scan.stamp,
+            value: truth.translation.z,
+            kind: AltitudeKind::Z,
+        };
+        let Ok(prepared) = slam.prepare(scan, &attitude, &altitude) else {
+            continue;
+        };
+        let t = truth.translation;
+        let pose = PlanarPose::new(t.x + offset, t.y + offset, yaw);
+        if slam.track.scans_mapped > 0 {
+            let m = slam.maps.register(&prepared.matched(), &pose, &slam.config);
+            let m = m.expect("registration");
+            let (dx, dy) = (m.pose.x - pose.x, m.pose.y - pose.y);
+            sum += dx.hypot(dy);
+            max = max.max(dx.hypot(dy));
+            (ex, ey, n) = (ex + dx, ey + dy, n + 1.0);
+        }
+        let (beams, z) = (&prepared.beams, prepared.z);
+        slam.maps
+            .insert(beams, &pose, z, &slam.config)
+            .expect("insert");
+        slam.track.scans_mapped += 1;
+    }
+    [sum / n, max, ex / n, ey / n]
+}
+
+fn config(stop: f64) -> SlamConfig {
+    let mut config = SlamConfig::default();
+    config.map.free_space_stop_distance = stop;
+    config
+}
+
+/// Prints the table the fix was chosen from (`cargo test --release --lib bias_table --
+/// --ignored --nocapture`).
+#[test]
+#[ignore = "diagnostic: prints per-scan errors, takes a minute"]
+fn bias_table() {
+    let seconds: f64 = std::env::var("BIAS_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(15.0);
+    for world in ["corridor", "tilted_wall"] {
+        for noisy in [false, true] {
+            let f = flight(world, noisy, seconds);
+            for offset in [0.0, 0.025] {
+                for stop in [0.0, 0.05, 0.1, 0.2] {
+                    let [mean, max, ex, ey] = errors_from_truth(&f, config(stop), offset);
+                    println!(
+                        "{world:12} noisy={noisy:5} offset={offset:.3} stop={stop:.2}: \
+                         mean {:5.1} mm, max {:5.1} mm, mean ex {:+5.1} ey {:+5.1} mm",
+                        mean * 1e3,
+                        max * 1e3,
+                        ex * 1e3,
+                        ey * 1e3
+                    );
+                }
+            }
+        }
+    }
+}
