@@ -82,9 +82,17 @@ pub struct MapConfig {
     /// tests/slam_pipeline.rs it raises the 3D RMSE (28 → 67 mm at 8 cells) and costs ≈4× the
     /// matching time.
     pub vertical_search_cells: usize,
+    /// Matching on the octree: interpolate each cell linearly in z between the two slices
+    /// around the endpoint's height (trilinear M) instead of reading the slice containing it.
+    /// Default true: with perfect poses and attitude (`slam::bias_tests`, seed 1, 10 s, noisy
+    /// URG-04LX) the per-scan error from the true pose fell 14.3 → 11.1 mm mean, 58 → 27 mm max
+    /// (corridor), 179 → 113 mm max (tilted wall).
+    pub interpolate_z: bool,
     /// Octree insertion: a ray clears free space only up to this distance (m) before its
     /// endpoint, so the rays of later scans that graze a wall do not clear the cells earlier
-    /// scans marked occupied. 0 = OctoMap's `insertPointCloud` exactly. Default 0.
+    /// scans marked occupied. 0 = OctoMap's `insertPointCloud` exactly. Default 0.05 (one cell):
+    /// with [`MapConfig::interpolate_z`], per-scan error from the true pose 11.1 → 9.2 mm mean
+    /// (corridor), 23.7 → 16.3 mm mean, 113 → 94 mm max (tilted wall); `slam::bias_tests`.
     pub free_space_stop_distance: f64,
     /// In mode "2d", also build the octree from the 2D-SLAM poses (the paper's Fig. 3 compares
     /// these 3D maps). Default true.
@@ -111,7 +119,8 @@ impl Default for MapConfig {
             widen_unknown_space: false,
             unknown_space_max_level: 15,
             vertical_search_cells: 0,
-            free_space_stop_distance: 0.0,
+            interpolate_z: true,
+            free_space_stop_distance: 0.05,
             octree_in_2d_mode: true,
         }
     }

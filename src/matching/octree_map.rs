@@ -43,6 +43,7 @@ pub struct OctreeMap<'a> {
     levels: usize,
     widen_to: Option<usize>,
     vertical_search: u16,
+    interpolate_z: bool,
     cache: RefCell<Cache>,
 }
 
@@ -93,6 +94,7 @@ impl<'a> OctreeMap<'a> {
             levels,
             widen_to: None,
             vertical_search: 0,
+            interpolate_z: false,
             cache: RefCell::default(),
         })
     }
@@ -111,6 +113,15 @@ impl<'a> OctreeMap<'a> {
     /// (module docs, "Unknown slices"). 0 = off.
     pub fn with_vertical_search(mut self, cells: usize) -> Self {
         self.vertical_search = cells.min(usize::from(u16::MAX)) as u16;
+        self
+    }
+
+    /// Interpolates each cell linearly in z between the two slices whose centres enclose the
+    /// endpoint's height (trilinear M; the gradient stays ∂M/∂x, ∂M/∂y), instead of reading
+    /// the one slice containing it; an unknown cell takes the other slice's value. A tilted wall
+    /// then moves smoothly with z instead of in steps of one cell.
+    pub fn with_z_interpolation(mut self, on: bool) -> Self {
+        self.interpolate_z = on;
         self
     }
 
@@ -200,6 +211,37 @@ impl<'a> OctreeMap<'a> {
     }
 }
 
+impl OctreeMap<'_> {
+    /// Cell `(ix, iy)` at `level` interpolated in z between the slices centred below and above
+    /// `z` (see [`OctreeMap::with_z_interpolation`]).
+    fn z_interpolated(&self, ix: i64, iy: i64, level: usize, z: f64) -> f64 {
+        let s = self.cell_spacing(level);
+        let w = z / s - 0.5;
+        let (Some(kx), Some(ky)) = (cell_key(ix, level), cell_key(iy, level)) else {
+            return 0.5;
+        };
+        let w0 = w.floor();
+        let slice = |k: f64| {
+            let kz = cell_key(k as i64, level)?;
+            let key = OcTreeKey([kx, ky, kz]);
+            if self.vertical_search == 0 {
+                self.node_probability(key, level)
+            } else {
+                Some(self.column_probability(key, level))
+            }
+        };
+        if !w0.is_finite() || w0.abs() > f64::from(TREE_MAX_VAL) {
+            return 0.5;
+        }
+        let f = w - w0;
+        match (slice(w0), slice(w0 + 1.0)) {
+            (Some(below), Some(above)) => (1.0 - f) * below + f * above,
+            (Some(p), None) | (None, Some(p)) => p,
+            (None, None) => 0.5,
+        }
+    }
+}
+
 /// Key of lattice cell `index` at `level` on one axis, if inside the tree's extent.
 fn cell_key(index: i64, level: usize) -> Option<u16> {
     let key = index.checked_mul(1i64 << level)? + i64::from(TREE_MAX_VAL);
@@ -222,6 +264,9 @@ impl CellLattice for OctreeMap<'_> {
     fn cell_probability(&self, ix: i64, iy: i64, level: usize, z: f64) -> f64 {
         if level > MAX_LATTICE_LEVEL {
             return 0.5;
+        }
+        if self.interpolate_z {
+            return self.z_interpolated(ix, iy, level, z);
         }
         let Ok(kz) = self.tree.key_space().coord_to_key_checked(z) else {
             return 0.5;

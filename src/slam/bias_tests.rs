@@ -71,8 +71,9 @@ fn errors_from_truth(flight: &Flight, config: SlamConfig, offset: f64) -> [f64; 
     [sum / n, max, ex / n, ey / n]
 }
 
-fn config(stop: f64) -> SlamConfig {
+fn config(stop: f64, interpolate_z: bool) -> SlamConfig {
     let mut config = SlamConfig::default();
+    config.map.interpolate_z = interpolate_z;
     config.map.free_space_stop_distance = stop;
     config
 }
@@ -90,10 +91,10 @@ fn bias_table() {
         for noisy in [false, true] {
             let f = flight(world, noisy, seconds);
             for offset in [0.0, 0.025] {
-                for stop in [0.0, 0.05, 0.1, 0.2] {
-                    let [mean, max, ex, ey] = errors_from_truth(&f, config(stop), offset);
+                for (stop, z) in [(0.0, false), (0.05, false), (0.0, true), (0.05, true)] {
+                    let [mean, max, ex, ey] = errors_from_truth(&f, config(stop, z), offset);
                     println!(
-                        "{world:12} noisy={noisy:5} offset={offset:.3} stop={stop:.2}: \
+                        "{world:12} noisy={noisy:5} offset={offset:.3} stop={stop:.2} z={z:5}: \
                          mean {:5.1} mm, max {:5.1} mm, mean ex {:+5.1} ey {:+5.1} mm",
                         mean * 1e3,
                         max * 1e3,

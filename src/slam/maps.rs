@@ -107,6 +107,7 @@ impl Maps {
         let levels = self.config.map_multi_res_levels;
         let mut map =
             OctreeMap::new(&tree, levels)?.with_vertical_search(self.config.vertical_search_cells);
+        map = map.with_z_interpolation(self.config.interpolate_z);
         if self.config.widen_unknown_space {
             map = map.with_widening(self.config.unknown_space_max_level);
         }
