@@ -86,13 +86,16 @@ pub struct MapConfig {
     /// around the endpoint's height (trilinear M) instead of reading the slice containing it.
     /// Default true: with perfect poses and attitude (`slam::bias_tests`, seed 1, 10 s, noisy
     /// URG-04LX) the per-scan error from the true pose fell 14.3 → 11.1 mm mean, 58 → 27 mm max
-    /// (corridor), 179 → 113 mm max (tilted wall).
+    /// (corridor), 179 → 113 mm max (tilted wall); tests/slam_pipeline.rs 3D RMSE 33.1 → 25.1 mm
+    /// (perfect scans), 28.5 → 23.6 mm (noisy).
     pub interpolate_z: bool,
     /// Octree insertion: a ray clears free space only up to this distance (m) before its
     /// endpoint, so the rays of later scans that graze a wall do not clear the cells earlier
-    /// scans marked occupied. 0 = OctoMap's `insertPointCloud` exactly. Default 0.05 (one cell):
-    /// with [`MapConfig::interpolate_z`], per-scan error from the true pose 11.1 → 9.2 mm mean
-    /// (corridor), 23.7 → 16.3 mm mean, 113 → 94 mm max (tilted wall); `slam::bias_tests`.
+    /// scans marked occupied. 0 = OctoMap's `insertPointCloud` exactly. Default 0: matched
+    /// from the true pose (`slam::bias_tests`) 0.05 m lowered the per-scan error (with z
+    /// interpolation 11.1 → 9.2 mm mean, corridor; 23.7 → 16.3 mm, tilted wall), but while
+    /// tracking (tests/slam_pipeline.rs) it raised the 3D RMSE (25.1 → 86.2 mm perfect scans,
+    /// 23.6 → 32.5 mm noisy): walls left behind by slightly wrong poses are never cleared.
     pub free_space_stop_distance: f64,
     /// In mode "2d", also build the octree from the 2D-SLAM poses (the paper's Fig. 3 compares
     /// these 3D maps). Default true.
@@ -120,7 +123,7 @@ impl Default for MapConfig {
             unknown_space_max_level: 15,
             vertical_search_cells: 0,
             interpolate_z: true,
-            free_space_stop_distance: 0.05,
+            free_space_stop_distance: 0.0,
             octree_in_2d_mode: true,
         }
     }
