@@ -173,19 +173,42 @@ impl Maps {
     pub(crate) fn load(&mut self, path: &Path) -> Result<()> {
         let format = map_format(path)?;
         let data = std::fs::read(path)?;
+        self.load_bytes(&data, format).map_err(|e| match e {
+            Error::InvalidArgument(msg) => {
+                Error::invalid(format!("map file {}: {msg}", path.display()))
+            }
+            other => other,
+        })
+    }
+
+    /// [`Maps::load`] from the file's bytes, the format told by its first line (`.bt` files
+    /// start with `# Octomap OcTree binary file`, `.ot` with `# Octomap OcTree file`).
+    pub(crate) fn load_map_bytes(&mut self, data: &[u8]) -> Result<()> {
+        let format = if data.starts_with(b"# Octomap OcTree binary file") {
+            MapFormat::Bt
+        } else if data.starts_with(b"# Octomap OcTree file") {
+            MapFormat::Ot
+        } else {
+            return Err(Error::format(
+                "map bytes: neither an OctoMap .bt nor .ot file",
+            ));
+        };
+        self.load_bytes(data, format)
+    }
+
+    fn load_bytes(&mut self, data: &[u8], format: MapFormat) -> Result<()> {
         let mut tree = empty_octree(&self.config)?;
         match format {
             // readBinary into a tree with our sensor model: leaves take our clamping values.
-            MapFormat::Bt => tree.read_bt_into(&data)?,
+            MapFormat::Bt => tree.read_bt_into(data)?,
             MapFormat::Ot => {
-                tree = OcTree::from_ot(&data)?;
+                tree = OcTree::from_ot(data)?;
                 apply_sensor_model(&mut tree, &self.config)?;
             }
         }
         if tree.resolution() != self.config.map_resolution {
             return Err(Error::invalid(format!(
-                "map file {} has resolution {} m, the configuration {} m",
-                path.display(),
+                "resolution {} m, the configuration {} m",
                 tree.resolution(),
                 self.config.map_resolution
             )));

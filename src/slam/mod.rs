@@ -2,7 +2,7 @@
 //!
 //! Entry points: [`Slam::new`], [`Slam::process`] → [`Estimate`] (with [`Diagnostics`]),
 //! [`Slam::map_handle`] ([`MapHandle`], for a publisher thread), [`Slam::save_map`] /
-//! [`Slam::load_map`], [`Slam::reset`], [`Slam::set_initial_pose`], [`Slam::pose`].
+//! [`Slam::load_map`] / [`Slam::load_map_bytes`], [`Slam::reset`], [`Slam::set_initial_pose`], [`Slam::pose`].
 //!
 //! ```
 //! use octoslam::config::SlamConfig;
@@ -281,6 +281,16 @@ impl Slam {
     /// [`Error::Format`] for a malformed file; the map is unchanged then.
     pub fn load_map(&mut self, path: impl AsRef<Path>) -> Result<()> {
         self.maps.load(path.as_ref())
+    }
+
+    /// [`Slam::load_map`] from the bytes of a `.bt` or `.ot` file, the format told by its
+    /// header line (no temporary file, e.g. for the C ABI).
+    ///
+    /// # Errors
+    /// [`Error::Format`] for bytes that are neither or are malformed, [`Error::InvalidArgument`]
+    /// for another resolution; the map is unchanged then.
+    pub fn load_map_bytes(&mut self, data: &[u8]) -> Result<()> {
+        self.maps.load_map_bytes(data)
     }
 }
 

@@ -201,6 +201,42 @@ fn map_files_round_trip_and_bad_paths_are_errors() {
 }
 
 #[test]
+fn map_bytes_load_like_map_files() {
+    let mut s = slam(MapMode::ThreeD);
+    s.process(&scan(1.0), &Attitude::default(), &altitude(1.0), None)
+        .unwrap();
+    let live = s.map_handle().read().clone();
+    let mut other = slam(MapMode::ThreeD);
+    other.load_map_bytes(&live.write_ot()).unwrap();
+    assert!(*other.map_handle().read() == live);
+    let bt = s.map_bytes_bt();
+    other.load_map_bytes(&bt).unwrap();
+    let mut ml = live.clone();
+    ml.to_max_likelihood();
+    ml.prune();
+    assert!(*other.map_handle().read() == ml);
+    for bad in [
+        &b""[..],
+        b"# Octomap",
+        b"# Octomap OcTree binary file\nres 0.05\n",
+    ] {
+        assert!(matches!(other.load_map_bytes(bad), Err(Error::Format(_))));
+    }
+    assert!(
+        *other.map_handle().read() == ml,
+        "a failed load changes nothing"
+    );
+    let mut coarse = SlamConfig::default();
+    coarse.map.map_resolution = 0.1;
+    coarse.grid.map_resolution = 0.1;
+    let mut coarse = Slam::new(coarse).unwrap();
+    assert!(matches!(
+        coarse.load_map_bytes(&bt),
+        Err(Error::InvalidArgument(_))
+    ));
+}
+
+#[test]
 fn a_publisher_thread_reads_while_the_pipeline_maps() {
     let mut s = slam(MapMode::ThreeD);
     let handle = s.map_handle();
