@@ -1,7 +1,8 @@
 //! The octree as an [`InterpolatedMap`]: OctoSLAM's registration target (spec `slam.md` §3).
 //!
 //! Entry points: [`OctreeMap`] (borrow an [`OcTree`] for one match), [`OctreeMap::new`],
-//! [`OctreeMap::with_widening`], [`OctreeMap::deepest_existing_depth`].
+//! [`OctreeMap::with_widening`], [`OctreeMap::with_z_interpolation`],
+//! [`OctreeMap::deepest_existing_depth`].
 //!
 //! Level ℓ of the L matched levels is octree depth 16 − ℓ: an inner node stores the max of its
 //! children (OctoMap semantics), so the pyramid costs nothing. The cell value is

@@ -43,6 +43,23 @@ mod sampling {
     }
 
     #[test]
+    fn z_interpolation_blends_the_slices_around_the_height() {
+        // One column: occupied (+2) in the slice centred at z = 1.05, free (−1) at 1.15.
+        let tree = tree_with(&[([0.05, 0.05, 1.05], 2.0), ([0.05, 0.05, 1.15], -1.0)]);
+        let map = OctreeMap::new(&tree, 1).unwrap().with_z_interpolation(true);
+        let at = |z: f64| map.sample(&Vec3::new(0.05, 0.05, z), 0).unwrap().value;
+        let (occupied, free) = (probability(2.0), probability(-1.0));
+        assert!((at(1.05) - occupied).abs() < 1e-12);
+        assert!((at(1.075) - (0.75 * occupied + 0.25 * free)).abs() < 1e-12);
+        // Below 1.05 the other slice is unknown: the known one is taken as it is.
+        assert!((at(1.01) - occupied).abs() < 1e-12);
+        // Off, the slice containing z is read.
+        let flat = OctreeMap::new(&tree, 1).unwrap();
+        let v = flat.sample(&Vec3::new(0.05, 0.05, 1.075), 0).unwrap().value;
+        assert!((v - occupied).abs() < 1e-12);
+    }
+
+    #[test]
     fn samples_equal_the_spec_formula_on_the_slice_through_the_endpoint() {
         let tree = tree_with(&[
             ([0.05, 0.05, 1.05], 1.5),
