@@ -107,6 +107,7 @@ impl Maps {
         let levels = self.config.map_multi_res_levels;
         let mut map =
             OctreeMap::new(&tree, levels)?.with_vertical_search(self.config.vertical_search_cells);
+        map = map.with_z_interpolation(self.config.interpolate_z);
         if self.config.widen_unknown_space {
             map = map.with_widening(self.config.unknown_space_max_level);
         }
@@ -172,19 +173,42 @@ impl Maps {
     pub(crate) fn load(&mut self, path: &Path) -> Result<()> {
         let format = map_format(path)?;
         let data = std::fs::read(path)?;
+        self.load_bytes(&data, format).map_err(|e| match e {
+            Error::InvalidArgument(msg) => {
+                Error::invalid(format!("map file {}: {msg}", path.display()))
+            }
+            other => other,
+        })
+    }
+
+    /// [`Maps::load`] from the file's bytes, the format told by its first line (`.bt` files
+    /// start with `# Octomap OcTree binary file`, `.ot` with `# Octomap OcTree file`).
+    pub(crate) fn load_map_bytes(&mut self, data: &[u8]) -> Result<()> {
+        let format = if data.starts_with(b"# Octomap OcTree binary file") {
+            MapFormat::Bt
+        } else if data.starts_with(b"# Octomap OcTree file") {
+            MapFormat::Ot
+        } else {
+            return Err(Error::format(
+                "map bytes: neither an OctoMap .bt nor .ot file",
+            ));
+        };
+        self.load_bytes(data, format)
+    }
+
+    fn load_bytes(&mut self, data: &[u8], format: MapFormat) -> Result<()> {
         let mut tree = empty_octree(&self.config)?;
         match format {
             // readBinary into a tree with our sensor model: leaves take our clamping values.
-            MapFormat::Bt => tree.read_bt_into(&data)?,
+            MapFormat::Bt => tree.read_bt_into(data)?,
             MapFormat::Ot => {
-                tree = OcTree::from_ot(&data)?;
+                tree = OcTree::from_ot(data)?;
                 apply_sensor_model(&mut tree, &self.config)?;
             }
         }
         if tree.resolution() != self.config.map_resolution {
             return Err(Error::invalid(format!(
-                "map file {} has resolution {} m, the configuration {} m",
-                path.display(),
+                "resolution {} m, the configuration {} m",
                 tree.resolution(),
                 self.config.map_resolution
             )));
@@ -221,11 +245,22 @@ fn insert_octree(
     let clear_distance = config
         .no_return_clear_distance
         .filter(|_| !beams.no_return_directions.is_empty());
-    let Some(distance) = clear_distance else {
+    let stop = config.free_space_stop_distance;
+    if clear_distance.is_none() && stop <= 0.0 {
         tree.insert_point_cloud(&hits, origin, &opts);
         return;
-    };
+    }
     let mut update = tree.compute_update(&hits, origin, &opts);
+    if stop > 0.0 {
+        // Free space stops `stop` before each endpoint: rays of later scans that graze a wall
+        // do not wear away the cells earlier scans marked occupied.
+        let shortened = shorten_rays(&hits, origin, stop);
+        update.free = tree.compute_update(&shortened, origin, &opts).free;
+    }
+    let Some(distance) = clear_distance else {
+        tree.apply_update(&update, false);
+        return;
+    };
     let clear_opts = InsertOptions {
         max_range: distance,
         ..InsertOptions::default()
@@ -235,6 +270,18 @@ fn insert_octree(
         .free
         .extend(tree.compute_update(&beyond, origin, &clear_opts).free);
     tree.apply_update(&update, false);
+}
+
+/// Each endpoint moved `stop` metres towards `origin`; rays shorter than that are dropped.
+fn shorten_rays(hits: &[Point3f], origin: Point3f, stop: f64) -> Vec<Point3f> {
+    let o = Vec3::new(origin[0].into(), origin[1].into(), origin[2].into());
+    hits.iter()
+        .filter_map(|h| {
+            let ray = Vec3::new(h[0].into(), h[1].into(), h[2].into()) - o;
+            let length = ray.norm();
+            (length > stop).then(|| to_f32(o + ray * ((length - stop) / length)))
+        })
+        .collect()
 }
 
 enum MapFormat {
