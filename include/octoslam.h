@@ -1243,11 +1243,11 @@ enum octoslam_status octoslam_slam_map_read_path(struct octoslam_slam *slam,
 
 /**
  * Replaces the pipeline's octree by `len` bytes of `.bt` / `.ot` data, like
- * `octoslam_slam_map_read_path()` (this version passes them through a temporary file).
+ * `octoslam_slam_map_read_path()`.
  *
  * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_FORMAT`;
  * `OCTOSLAM_STATUS_UNSUPPORTED_TREE_TYPE`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` (bad format
- * value, another resolution); `OCTOSLAM_STATUS_IO` (the temporary file);
+ * value, another resolution);
  * `OCTOSLAM_STATUS_NULL_ARGUMENT` (`slam`, or `data` with `len` > 0);
  * `OCTOSLAM_STATUS_POISONED`. On failure the map is unchanged.
  *

@@ -3,14 +3,11 @@
 //! [`octoslam_slam_map_write_buffer`] and [`octoslam_slam_map_read_path`] /
 //! [`octoslam_slam_map_read_buffer`], with `octree_io`'s format values and buffer pattern.
 //!
-//! Loading replaces the octree only (the pose and, in mode 2d, the grid stay). `Slam` loads
-//! maps from files only, so a buffer — or a file whose extension does not name its format —
-//! reaches it through a temporary file in the system's temporary directory (`TMPDIR`), created
-//! exclusively and removed afterwards.
+//! Loading replaces the octree only (the pose and, in mode 2d, the grid stay); files and
+//! buffers both reach [`Slam::load_map_bytes`] after their bytes were checked against the
+//! format the caller named.
 
 use std::ffi::c_char;
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 
 use super::boundary::{arg_mut, arg_path, arg_slice, status_boundary, Failure, FfiResult, Out};
 use super::octree::octoslam_octree;
@@ -21,14 +18,7 @@ use super::slam::{octoslam_slam, slam_ref, slam_update};
 use super::status::octoslam_status;
 use crate::slam::Slam;
 
-fn extension(f: Format) -> &'static str {
-    match f {
-        Format::Bt => "bt",
-        Format::Ot => "ot",
-    }
-}
-
-/// Refuses data the pipeline could not load, with a message that names no temporary file:
+/// Refuses data the pipeline could not load:
 /// malformed bytes (`FORMAT` / `UNSUPPORTED_TREE_TYPE`) or another resolution
 /// (`INVALID_ARGUMENT`).
 fn check_loadable(slam: &Slam, data: &[u8], f: Format) -> FfiResult<()> {
@@ -43,31 +33,10 @@ fn check_loadable(slam: &Slam, data: &[u8], f: Format) -> FfiResult<()> {
     Ok(())
 }
 
-/// Hands `data` to [`Slam::load_map`] through an exclusively created temporary file.
-fn load_through_temp_file(slam: &mut Slam, data: &[u8], f: Format) -> FfiResult<()> {
-    static COUNTER: AtomicU64 = AtomicU64::new(0);
-    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-    let name = format!("octoslam-map-{}-{n}.{}", std::process::id(), extension(f));
-    let path: PathBuf = std::env::temp_dir().join(name);
-    let written = std::fs::OpenOptions::new()
-        .write(true)
-        .create_new(true)
-        .open(&path)
-        .and_then(|mut file| std::io::Write::write_all(&mut file, data));
-    let loaded = written
-        .map_err(|e| io_failure(&path, e))
-        .and_then(|()| Ok(slam.load_map(&path)?));
-    let _ = std::fs::remove_file(&path);
-    loaded
-}
-
-fn load(slam: &mut Slam, data: &[u8], f: Format, path: Option<&Path>) -> FfiResult<()> {
+/// Checks `data` as format `f` and the pipeline's resolution, then replaces the octree.
+fn load(slam: &mut Slam, data: &[u8], f: Format) -> FfiResult<()> {
     check_loadable(slam, data, f)?;
-    let ext = path.and_then(Path::extension).and_then(|e| e.to_str());
-    match (path, ext) {
-        (Some(p), Some(e)) if e.eq_ignore_ascii_case(extension(f)) => Ok(slam.load_map(p)?),
-        _ => load_through_temp_file(slam, data, f),
-    }
+    Ok(slam.load_map_bytes(data)?)
 }
 
 /// Copies the pipeline's octree into a new tree (its log-odds and sensor model included); the
@@ -180,16 +149,16 @@ pub unsafe extern "C" fn octoslam_slam_map_read_path(
     status_boundary(|| {
         let (path, f) = (arg_path(path, "path")?, parse_format(format)?);
         let data = std::fs::read(&path).map_err(|e| io_failure(&path, e))?;
-        slam_update(slam, |s| load(s, &data, f, Some(&path)))
+        slam_update(slam, |s| load(s, &data, f))
     })
 }
 
 /// Replaces the pipeline's octree by `len` bytes of `.bt` / `.ot` data, like
-/// `octoslam_slam_map_read_path()` (this version passes them through a temporary file).
+/// `octoslam_slam_map_read_path()`.
 ///
 /// Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_FORMAT`;
 /// `OCTOSLAM_STATUS_UNSUPPORTED_TREE_TYPE`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` (bad format
-/// value, another resolution); `OCTOSLAM_STATUS_IO` (the temporary file);
+/// value, another resolution);
 /// `OCTOSLAM_STATUS_NULL_ARGUMENT` (`slam`, or `data` with `len` > 0);
 /// `OCTOSLAM_STATUS_POISONED`. On failure the map is unchanged.
 ///
@@ -208,7 +177,7 @@ pub unsafe extern "C" fn octoslam_slam_map_read_buffer(
 ) -> octoslam_status {
     status_boundary(|| {
         let (data, f) = (arg_slice(data, len, "data")?, parse_format(format)?);
-        slam_update(slam, |s| load(s, data, f, None))
+        slam_update(slam, |s| load(s, data, f))
     })
 }
 
