@@ -84,7 +84,11 @@ cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }
 run_slam() {
     local kind="$1" bag="$2" rate="$3" name="$4" config="$5" d="$work/runs/$4" slam
     mkdir -p "$d"
-    local params=("_config_file:=$config" "_stats_file:=$d/stats.txt" "_map_pub_period:=1.0")
+    # A scan waits for IMU/altitude readings at or after its stamp (up to 1 s of scan stamps or
+    # 2 s wall clock) so that it gets the same interpolated inputs as offline `octoslam run`
+    # even when the machine is loaded and those callbacks run late.
+    local params=("_config_file:=$config" "_stats_file:=$d/stats.txt" "_map_pub_period:=1.0"
+        "_sensor_timeout:=1.0" "_pending_timeout:=2.0")
     if [ "$kind" = nodelet ]; then
         spawn "$name-manager" /usr/lib/nodelet/nodelet manager __name:=octoslam_manager
         spawn "$name-loader" /usr/lib/nodelet/nodelet load octoslam_ros/OctoSlamNodelet \
