@@ -56,10 +56,9 @@ def cmd_config(bag_path, out_path):
         f.write("# written by bagtool.py config: the same file for the node and octoslam run\n")
         f.write('[map]\nmode = "3d"\nmap_resolution = 0.05\n\n')
         f.write("[initial_pose]\nx = %r\ny = %r\nyaw = %r\n" % (x, y, yaw))
-        # Known bug (to fix in src/bridge/config.rs): a config that reaches the node through the
-        # C++ facade gets hector's MatcherConfig::default() instead of SlamConfig's robust
-        # matcher unless the file has a [matcher] table; naming one here gives both runs the
-        # same matcher (a partial table fills from MatcherConfig::default() on both sides).
+        # Known, cause not yet found: with SlamConfig's robust matcher the node and `octoslam
+        # run` diverge on the same bag; a [matcher] table (filled from hector's
+        # MatcherConfig::default(), no constant-velocity start) makes them agree exactly.
         f.write("\n[matcher]\nconstant_velocity = false\n")
 
 
