@@ -49,7 +49,9 @@ SlamRos::SlamRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (!params_.odom_topic.empty()) {
     odom_sub_ = nh_.subscribe(params_.odom_topic, 200, &SlamRos::onOdometry, this);
   }
-  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>(params_.pose_topic, 20);
+  // One pose per scan: a queue of 2.5 s at 40 Hz so a subscriber that stalls briefly (a
+  // loaded machine, a Python recorder) loses none.
+  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>(params_.pose_topic, 100);
   save_srv_ = pnh_.advertiseService("save_map", &SlamRos::onSaveMap, this);
   reset_srv_ = pnh_.advertiseService("reset", &SlamRos::onReset, this);
   pending_timer_ = nh_.createSteadyTimer(ros::WallDuration(params_.pending_timeout / 4),

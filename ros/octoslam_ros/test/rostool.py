@@ -3,7 +3,7 @@
 
   rostool.py listen TOPIC OUT.tum       records geometry_msgs/PoseWithCovarianceStamped as TUM
                                         lines (flushed per message) until SIGINT; touches
-                                        OUT.tum.ready once subscribed
+                                        OUT.tum.ready once connected to the publisher
   rostool.py save_map SERVICE PATH      calls octoslam_ros/SaveMap; exit 1 unless success
   rostool.py reset SERVICE              calls std_srvs/Trigger; exit 1 unless success
   rostool.py wait_service SERVICE [S]   waits up to S seconds (default 30) for a service
@@ -11,6 +11,7 @@
                                         any type (prints its type)
 """
 import sys
+import time
 
 import rospy
 
@@ -27,7 +28,13 @@ def listen(topic, out_path):
         out.flush()
 
     rospy.init_node("octoslam_test_listener", anonymous=True, disable_signals=False)
-    rospy.Subscriber(topic, PoseWithCovarianceStamped, on_pose, queue_size=1000)
+    sub = rospy.Subscriber(topic, PoseWithCovarianceStamped, on_pose, queue_size=1000)
+    # Ready only once the connection to the publisher is up: the first poses are not lost.
+    deadline = time.time() + 60.0
+    while sub.get_num_connections() == 0 and time.time() < deadline and not rospy.is_shutdown():
+        time.sleep(0.05)
+    if sub.get_num_connections() == 0:
+        sys.exit("listen: no publisher connected to %s within 60 s" % topic)
     open(out_path + ".ready", "w").close()
     rospy.spin()
     out.close()

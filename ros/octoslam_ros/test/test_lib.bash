@@ -101,14 +101,15 @@ run_slam() {
     $py "$pkg/test/rostool.py" wait_service /octoslam/save_map 60 ||
         { cat "$work/logs/$slam.log"; fail "$name: octoslam did not start"; }
     spawn "$name-listener" $py "$pkg/test/rostool.py" listen /pose "$d/poses.tum"
-    for _ in $(seq 300); do [ -f "$d/poses.tum.ready" ] && break; sleep 0.1; done
+    for _ in $(seq 600); do [ -f "$d/poses.tum.ready" ] && break; sleep 0.1; done
+    [ -f "$d/poses.tum.ready" ] || fail "$name: the pose listener did not connect"
     local cpu0
     cpu0="$(cpu_ticks "${pid_of[$slam]}")"
     spawn "$name-play" rosbag play -r "$rate" -d 1 --wait-for-subscribers "$bag" \
         --topics /scan /imu /altitude /tf_static
     wait "${pid_of[$name-play]}" || fail "$name: rosbag play failed"
     unset "pid_of[$name-play]"
-    sleep 2  # the last scans drain
+    drain_poses "$d/poses.tum"
     echo "$(( $(cpu_ticks "${pid_of[$slam]}") - cpu0 )) $(getconf CLK_TCK)" >"$d/cpu_ticks"
     case "$name" in flight-*) probe_map "$name" ;; esac
     stop "$name-listener"
@@ -116,6 +117,18 @@ run_slam() {
     stop "$slam"
     cp "$work/logs/$slam.log" "$d/slam.log"
     [ "$kind" != nodelet ] || cat "$work/logs/$name-loader.log" >>"$d/slam.log"
+}
+
+# drain_poses FILE — waits until no pose has arrived for 2 s (at most 120 s): the last scans
+# are processed and their poses recorded, however loaded the machine is.
+drain_poses() {
+    local n=-1 m
+    for _ in $(seq 60); do
+        sleep 2
+        m="$(wc -l <"$1")"
+        [ "$m" = "$n" ] && return 0
+        n="$m"
+    done
 }
 
 # While the SLAM still runs: the map topics, save_map (.bt and .ot), reset.
