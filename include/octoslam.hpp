@@ -93,8 +93,22 @@ struct LaserScan {  // sensor_msgs/LaserScan semantics
 };
 struct Attitude { double stamp = 0, roll = 0, pitch = 0; };  // rad, from the IMU
 struct Altitude { double stamp = 0, value = 0; bool downward_range = true; };  // m; false = z
-struct MotionPrior {  // optional odometry increment in the previous base frame
-  double dx = 0, dy = 0, dyaw = 0;  // m, m, rad
+// Optional start of the match: an odometry increment in the previous base frame
+// (MotionPrior{dx, dy, dyaw}), or a yaw rate integrated over the time since the last scan
+// (MotionPrior::yawRate(r)). Only the yaw-rate kind keeps the core's constant-velocity
+// prediction of (x, y) (SlamConfig's matcher.constant_velocity); an increment replaces it.
+struct MotionPrior {
+  enum class Kind { OdometryIncrement, YawRate };
+  double dx = 0, dy = 0, dyaw = 0;  // m, m, rad (OdometryIncrement)
+  double yaw_rate = 0;              // rad/s (YawRate)
+  Kind kind = Kind::OdometryIncrement;
+
+  static MotionPrior yawRate(double rad_per_s) {
+    MotionPrior p;
+    p.yaw_rate = rad_per_s;
+    p.kind = Kind::YawRate;
+    return p;
+  }
 };
 
 struct Estimate {

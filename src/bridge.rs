@@ -93,13 +93,16 @@ pub mod ffi {
         downward_range: bool,
     }
 
-    /// An odometry increment; `present = false` means no prior.
+    /// An odometry increment, or a yaw rate when `yaw_rate_kind`; `present = false` means no
+    /// prior.
     #[derive(Debug)]
     struct PriorIn {
         present: bool,
         dx: f64,
         dy: f64,
         dyaw: f64,
+        yaw_rate_kind: bool,
+        yaw_rate: f64,
     }
 
     #[derive(Debug)]

@@ -191,7 +191,11 @@ fn sim_bag_run_eval_round_trip() {
         stdout.contains("real-time factor") && stdout.contains("position RMSE"),
         "{stdout}"
     );
-    assert_eq!(read_tum_file(&est).unwrap().len(), 40);
+    let estimate = read_tum_file(&est).unwrap();
+    assert_eq!(estimate.len(), 40);
+    // The sim clock starts at --start-time (default 1 s): ROS tools drop record time 0.
+    let truth = read_tum_file(&gt).unwrap();
+    assert_eq!((truth[0].stamp, estimate[0].stamp), (1.0, 1.0));
     assert!(
         OcTree::from_bt(&std::fs::read(&map).unwrap())
             .unwrap()

@@ -44,9 +44,10 @@ Estimate Slam::process(const LaserScan& scan, const Attitude& attitude, const Al
   const rust::Slice<const float> ranges(scan.ranges.data(), scan.ranges.size());
   const bridge::AttitudeIn att{attitude.stamp, attitude.roll, attitude.pitch};
   const bridge::AltitudeIn alt{altitude.stamp, altitude.value, altitude.downward_range};
-  bridge::PriorIn pri{false, 0.0, 0.0, 0.0};
+  bridge::PriorIn pri{false, 0.0, 0.0, 0.0, false, 0.0};
   if (prior != nullptr) {
-    pri = bridge::PriorIn{true, prior->dx, prior->dy, prior->dyaw};
+    const bool rate = prior->kind == MotionPrior::Kind::YawRate;
+    pri = bridge::PriorIn{true, prior->dx, prior->dy, prior->dyaw, rate, prior->yaw_rate};
   }
   return toEstimate(call([&] { return s->process(header, ranges, att, alt, pri); }));
 }

@@ -61,10 +61,14 @@ fn inputs_of(
         value: h.value,
         kind,
     };
-    let prior = p.present.then_some(MotionPrior::OdometryIncrement {
-        dx: p.dx,
-        dy: p.dy,
-        dyaw: p.dyaw,
+    let prior = p.present.then_some(if p.yaw_rate_kind {
+        MotionPrior::YawRate(p.yaw_rate)
+    } else {
+        MotionPrior::OdometryIncrement {
+            dx: p.dx,
+            dy: p.dy,
+            dyaw: p.dyaw,
+        }
     });
     (attitude, altitude, prior)
 }

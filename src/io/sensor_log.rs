@@ -69,6 +69,19 @@ pub struct SensorLog {
     pub notes: Vec<String>,
 }
 
+impl SensorLog {
+    /// Moves every stamp by `dt` (s): the simulator's clock starts at 0, and ROS tools treat
+    /// time 0 as "unset" (Debian's `rosbag play` drops messages recorded at 0, tf2 reads stamp
+    /// 0 as "latest"), so `octoslam sim` writes its bags from a later start.
+    pub fn shift_stamps(&mut self, dt: f64) {
+        self.scans.iter_mut().for_each(|s| s.stamp += dt);
+        self.attitudes.iter_mut().for_each(|a| a.stamp += dt);
+        self.altitudes.iter_mut().for_each(|a| a.stamp += dt);
+        self.odometry.iter_mut().for_each(|p| p.stamp += dt);
+        self.ground_truth.iter_mut().for_each(|p| p.stamp += dt);
+    }
+}
+
 fn header(seq: usize, stamp: f64, frame: &str) -> Result<Header> {
     Ok(Header {
         seq: seq as u32,

@@ -140,6 +140,26 @@ void rejectedInputsChangeNothing() {
   CHECK((slam.pose() - Eigen::Vector3d(1, 2, 0.5)).norm() == 0.0);
 }
 
+// A yaw-rate prior is the core's YawRate: with rate 0 it keeps the default matcher's
+// constant-velocity prediction and gives the same poses as no prior, bit for bit; an odometry
+// increment of zero replaces that prediction (the start is the last pose), so it may differ.
+void yawRatePrior() {
+  octoslam::Slam none, rate;
+  const octoslam::MotionPrior zero_rate = octoslam::MotionPrior::yawRate(0.0);
+  CHECK(zero_rate.kind == octoslam::MotionPrior::Kind::YawRate);
+  for (int step = 0; step <= 20; ++step) {
+    const double stamp = 0.1 * step, x = 0.05 * step;
+    const octoslam::Estimate a = none.process(scanAt(stamp, x, 0, 0), kLevel, heightAt(stamp));
+    const octoslam::Estimate b =
+        rate.process(scanAt(stamp, x, 0, 0), kLevel, heightAt(stamp), &zero_rate);
+    CHECK((a.pose - b.pose).norm() == 0.0);
+  }
+  const octoslam::MotionPrior nan_rate = octoslam::MotionPrior::yawRate(std::nan(""));
+  const Eigen::Vector3d before = rate.pose();
+  CHECK_THROWS_STATUS(rate.process(scanAt(2.1, 1.05, 0, 0), kLevel, heightAt(2.1), &nan_rate), 8);
+  CHECK((rate.pose() - before).norm() == 0.0);
+}
+
 void configs() {
   const octoslam::SlamConfig d = octoslam::SlamConfig::defaults();
   const octoslam::SlamConfig plain;
@@ -198,6 +218,7 @@ void movedFrom() {
 int main() {
   RUN(scanInPoseOut);
   RUN(rejectedInputsChangeNothing);
+  RUN(yawRatePrior);
   RUN(configs);
   RUN(movedFrom);
   return check::report("facade_slam");

@@ -244,8 +244,9 @@ bool SlamRos::priorFor(double t, const AttitudeSample& attitude, octoslam::Motio
     return true;
   }
   if (!params_.use_imu_yaw_rate || !std::isfinite(attitude.yaw_rate)) return false;
-  prior->dx = prior->dy = 0.0;
-  prior->dyaw = attitude.yaw_rate * dt;
+  // A yaw rate, not an increment: the core keeps its constant-velocity (x, y) prediction, as
+  // `octoslam run` does with the IMU's yaw rate.
+  *prior = octoslam::MotionPrior::yawRate(attitude.yaw_rate);
   return true;
 }
 

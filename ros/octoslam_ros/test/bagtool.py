@@ -7,10 +7,6 @@
                                         (~config_file) and `octoslam run --config`
   bagtool.py hostile IN.bag OUT.bag     a copy with NaN ranges, empty scans, a missing IMU
                                         stretch, an out-of-order scan and a stamp jump
-  bagtool.py playable IN.bag OUT.bag    a copy whose record times are ≥ 1 ns: Debian's rosbag
-                                        play (C++) drops messages recorded at time 0 ("Index
-                                        entry … contains invalid time"), as `octoslam sim`
-                                        writes its first scan and its only /tf_static
   bagtool.py count BAG TOPIC            number of messages on TOPIC
   bagtool.py rmse BAG EST.tum [...]     position RMSE (m) of TUM trajectories against the bag's
                                         /ground_truth at the same stamps (unaligned)
@@ -56,10 +52,6 @@ def cmd_config(bag_path, out_path):
         f.write("# written by bagtool.py config: the same file for the node and octoslam run\n")
         f.write('[map]\nmode = "3d"\nmap_resolution = 0.05\n\n')
         f.write("[initial_pose]\nx = %r\ny = %r\nyaw = %r\n" % (x, y, yaw))
-        # Known, cause not yet found: with SlamConfig's robust matcher the node and `octoslam
-        # run` diverge on the same bag; a [matcher] table (filled from hector's
-        # MatcherConfig::default(), no constant-velocity start) makes them agree exactly.
-        f.write("\n[matcher]\nconstant_velocity = false\n")
 
 
 def shifted(header, dt):
@@ -75,7 +67,7 @@ def cmd_hostile(in_path, out_path):
     with rosbag.Bag(in_path) as src, rosbag.Bag(out_path, "w") as dst:
         for topic, m, t in src.read_messages(raw=False):
             if not hasattr(m, "header"):
-                dst.write(topic, m, max(t, rospy.Time(0, 1)))  # /tf_static
+                dst.write(topic, m, t)  # /tf_static
                 continue
             rel = m.header.stamp.to_sec() - t0
             if topic == IMU and 9.0 <= rel < 11.0:
@@ -90,15 +82,8 @@ def cmd_hostile(in_path, out_path):
                     shifted(m.header, -0.5)
             if rel >= 15.0:
                 shifted(m.header, 5.0)
-            dst.write(topic, m, max(t, rospy.Time(0, 1)))
+            dst.write(topic, m, t)
     print("%s: %d scans with faults" % (out_path, n_scan))
-
-
-def cmd_playable(in_path, out_path):
-    tiny = rospy.Time(0, 1)
-    with rosbag.Bag(in_path) as src, rosbag.Bag(out_path, "w") as dst:
-        for topic, m, t in src.read_messages(raw=True):
-            dst.write(topic, m, max(t, tiny), raw=True)
 
 
 def cmd_count(bag_path, topic):
@@ -143,8 +128,7 @@ def cmd_rmse(bag_path, *tums):
 
 
 def main(argv):
-    commands = {"config": cmd_config, "hostile": cmd_hostile, "playable": cmd_playable,
-                "count": cmd_count,
+    commands = {"config": cmd_config, "hostile": cmd_hostile, "count": cmd_count,
                 "rmse": cmd_rmse}
     if len(argv) < 2 or argv[1] not in commands:
         raise SystemExit(__doc__)

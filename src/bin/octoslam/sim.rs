@@ -1,8 +1,8 @@
-//! `octoslam sim --world NAME --seed N [--sensor urg04lx|utm30lx] [--duration S] --out F.bag` —
-//! simulates a flight through a built-in world and records it as a ROS 1 bag: the scan on
-//! `/scan` (frame `laser`), the IMU on `/imu`, the ultrasonic altitude on `/altitude` (frame
-//! `base_link`), the true pose on `/ground_truth` (`geometry_msgs/PoseStamped` in `map`) and
-//! the laser mounting on `/tf_static`.
+//! `octoslam sim --world NAME --seed N [--sensor urg04lx|utm30lx] [--duration S] [--start-time S]
+//! --out F.bag` — simulates a flight through a built-in world and records it as a ROS 1 bag,
+//! stamped from `--start-time` (default 1 s): the scan on `/scan` (frame `laser`), the IMU on
+//! `/imu`, the ultrasonic altitude on `/altitude` (frame `base_link`), the true pose on
+//! `/ground_truth` (`geometry_msgs/PoseStamped` in `map`) and the laser mounting on `/tf_static`.
 
 use std::io::{BufWriter, Write};
 use std::path::PathBuf;
@@ -58,9 +58,21 @@ pub struct Args {
     /// Output bag.
     #[arg(long)]
     out: PathBuf,
+    /// Stamp of the flight's start (s). Not 0: ROS reads time 0 as "unset" (Debian's `rosbag
+    /// play` drops messages recorded at 0, among them the only `/tf_static`).
+    #[arg(long, default_value_t = 1.0, value_parser = start_time)]
+    start_time: f64,
     /// Also write the ground truth as a TUM trajectory (for `octoslam eval`).
     #[arg(long, value_name = "F.tum")]
     ground_truth_tum: Option<PathBuf>,
+}
+
+/// `--start-time`: a finite stamp > 0.
+fn start_time(text: &str) -> std::result::Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(t) if t.is_finite() && t > 0.0 => Ok(t),
+        _ => Err(format!("{text:?} is not a stamp > 0 (s)")),
+    }
 }
 
 /// The topics `sim` writes and `run` reads by default.
@@ -129,10 +141,12 @@ pub fn run(a: &Args) -> Result<()> {
     };
     let flight = simulate(&config)?;
     let file = std::fs::File::create(&a.out).map_err(|e| with_path(&a.out)(e.into()))?;
-    let mut out = write_sensor_log(BufWriter::new(file), &flight_to_log(&flight), &sim_topics())?;
+    let mut log = flight_to_log(&flight);
+    log.shift_stamps(a.start_time);
+    let mut out = write_sensor_log(BufWriter::new(file), &log, &sim_topics())?;
     out.flush()?;
     if let Some(path) = &a.ground_truth_tum {
-        write_tum_file(path, &ground_truth(&flight)).map_err(with_path(path))?;
+        write_tum_file(path, &log.ground_truth).map_err(with_path(path))?;
     }
     let bytes = std::fs::metadata(&a.out)?.len();
     println!(
