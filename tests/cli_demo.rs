@@ -139,6 +139,7 @@ fn sim_bag_run_eval_round_trip() {
         dir.join("est.tum"),
         dir.join("m.bt"),
     );
+    let diag = dir.join("diag.csv");
     let stdout = ok(&[
         "sim",
         "--world",
@@ -178,7 +179,18 @@ fn sim_bag_run_eval_round_trip() {
         s(&est),
         "--map",
         s(&map),
+        "--diagnostics",
+        s(&diag),
     ]);
+    let csv = std::fs::read_to_string(&diag).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 41, "{csv}");
+    assert!(lines[0].starts_with("stamp,x,y,yaw,") && lines[1].starts_with("1.000000000,"));
+    let columns = lines[0].split(',').count();
+    assert!(
+        lines.iter().all(|l| l.split(',').count() == columns),
+        "{csv}"
+    );
     assert!(
         stdout.contains("scans: 40 total, 40 used, 0 skipped"),
         "{stdout}"

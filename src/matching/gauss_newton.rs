@@ -5,6 +5,7 @@
 //! step halving), [`LevelOutcome`].
 
 use super::covariance::hessian_eigenvalues;
+use super::degeneracy::remap_step;
 use super::{InterpolatedMap, MatcherConfig, PlanarPose, StabilizedScan};
 use crate::math::{wrap_angle, Mat3, Vec3};
 
@@ -112,7 +113,8 @@ pub fn solve_regularised(
         return None;
     }
     let gradient = eq.gradient + weights.component_mul(to_prior);
-    let mut step = hessian.cholesky()?.solve(&gradient);
+    let step = hessian.cholesky()?.solve(&gradient);
+    let mut step = remap_step(&eq.hessian, &step, to_prior, config.degeneracy_ratio);
     if !step.iter().all(|v| v.is_finite()) {
         return None;
     }

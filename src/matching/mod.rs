@@ -9,6 +9,7 @@
 //! [`InterpolatedMap`]; the matcher never knows which one it is registering against.
 
 pub mod covariance;
+pub mod degeneracy;
 pub mod gauss_newton;
 pub mod map_access;
 mod multires;
@@ -78,6 +79,15 @@ pub struct MatcherConfig {
     /// since the last scan (a constant-velocity model; the yaw still comes from the yaw-rate
     /// prior, if any). `false` = the last pose (hector).
     pub constant_velocity: bool,
+    /// Degenerate directions (see [`degeneracy`]): a step's components along eigenvectors of
+    /// the data Hessian H with eigenvalues below this ratio × H's largest (ψ counted at 1 m)
+    /// are replaced by the pull to the prediction. 0 = off (hector, and the default: on the
+    /// simulated 60 s flights, 3D constant mapping, corridor / tilted-wall seeds 1–4, RMSE (m)
+    /// 0.76 0.29 0.25 0.87 / 0.47 0.26 0.45 0.87 off; 3.00 0.61 0.17 0.39 / 0.36 0.22 0.64
+    /// 0.91 at 0.03; 0.08–0.10 lets corridors slide further. In a corridor's fresh slice the
+    /// axis is not unconstrained but wrongly constrained by the last scans inserted, λ_min ≈
+    /// 2–5 % of λ_max: the remedy is not this threshold alone.)
+    pub degeneracy_ratio: f64,
 }
 
 impl Default for MatcherConfig {
@@ -96,6 +106,7 @@ impl Default for MatcherConfig {
             level_checks: false,
             min_points_per_level: 0,
             constant_velocity: false,
+            degeneracy_ratio: 0.0,
         }
     }
 }
@@ -139,6 +150,9 @@ impl MatcherConfig {
         }
         if !nonneg(self.prior_weight_translation) || !nonneg(self.prior_weight_rotation) {
             return bad("prior weights must be finite and >= 0");
+        }
+        if !(self.degeneracy_ratio.is_finite() && (0.0..1.0).contains(&self.degeneracy_ratio)) {
+            return bad("degeneracy_ratio must be in [0, 1)");
         }
         Ok(())
     }

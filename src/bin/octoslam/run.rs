@@ -1,10 +1,11 @@
 //! `octoslam run (--bag F | --carmen F) [topics] [--mode 3d|2d] [--mapping constant|threshold]
-//! [--config F.toml] [--trajectory out.tum] [--map out.bt]` — replays recorded sensor data
-//! through the SLAM with a progress bar, writes the trajectory and the map, and ends with a
-//! summary: scans used and skipped by reason, beams skipped by reason, time per scan, real-time
+//! [--config F.toml] [--trajectory out.tum] [--map out.bt] [--diagnostics out.csv]` — replays
+//! recorded sensor data through the SLAM with a progress bar, writes the trajectory, the map and
+//! the per-scan diagnostics, and ends with a summary: scans used and skipped by reason, beams skipped by reason, time per scan, real-time
 //! factor, where the laser transform came from, and the error against the ground truth (bag
 //! `/ground_truth`) or the corrected poses (CARMEN) when there are any.
 
+mod diagnostics_csv;
 pub mod replay;
 mod summary;
 
@@ -87,6 +88,10 @@ pub struct Args {
     /// Write the octree (`.bt` or `.ot`).
     #[arg(long, value_name = "OUT.bt")]
     map: Option<PathBuf>,
+    /// Write one CSV line per registered scan: pose, covariance diagonal, H's eigenvalues,
+    /// endpoints matched / used, GN steps per level, residual, mapped, stage times.
+    #[arg(long, value_name = "OUT.csv")]
+    diagnostics: Option<PathBuf>,
 }
 
 /// Everything a replay needs, from a bag or a CARMEN log.
@@ -277,8 +282,16 @@ pub fn run(a: &Args) -> Result<()> {
         priors: input.priors.clone(),
     };
     let bar = progress_bar(streams.scans.len());
-    let ReplayOutput { trajectory, stats } = replay(&mut slam, &streams, &|| bar.inc(1));
+    let ReplayOutput {
+        trajectory,
+        estimates,
+        stats,
+    } = replay(&mut slam, &streams, &|| bar.inc(1));
     bar.finish_and_clear();
+    if let Some(path) = &a.diagnostics {
+        diagnostics_csv::write(path, &estimates).map_err(with_path(path))?;
+        input.notes.push(format!("diagnostics: {}", path.display()));
+    }
     if let Some(path) = &a.trajectory {
         write_tum_file(path, &trajectory).map_err(with_path(path))?;
         input.notes.push(format!(

@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use octoslam::io::{altitude_at, attitude_at, odometry_increment, StampedPose};
 use octoslam::scan::{Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, SkipCounts};
-use octoslam::slam::Slam;
+use octoslam::slam::{Estimate, Slam};
 use octoslam::Error;
 
 /// A reading this far (s) from a scan stamp is used when no interpolation is possible (the scan
@@ -69,6 +69,8 @@ pub struct ReplayStats {
 pub struct ReplayOutput {
     /// `map_from_base` at every used scan.
     pub trajectory: Vec<StampedPose>,
+    /// The estimate of every used scan (for `run --diagnostics`).
+    pub estimates: Vec<Estimate>,
     /// Counters and timings.
     pub stats: ReplayStats,
 }
@@ -155,6 +157,7 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
         ..Default::default()
     };
     let mut trajectory = Vec::with_capacity(streams.scans.len());
+    let mut estimates = Vec::with_capacity(streams.scans.len());
     let mut last_used: Option<f64> = None;
     for (k, scan) in streams.scans.iter().enumerate() {
         on_scan();
@@ -176,6 +179,7 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
                 stats.beams_total += scan.ranges.len();
                 trajectory.push(StampedPose::new(scan.stamp, estimate.map_from_base));
                 last_used = Some(scan.stamp);
+                estimates.push(estimate);
             }
             Err(e @ Error::Rejected(_)) | Err(e @ Error::NonFinite(_)) => {
                 skip(&mut stats, e.to_string())
@@ -187,7 +191,11 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
         stats.data_span_s = b.stamp - a.stamp;
     }
     stats.wall = started.elapsed();
-    ReplayOutput { trajectory, stats }
+    ReplayOutput {
+        trajectory,
+        estimates,
+        stats,
+    }
 }
 
 fn add_skips(total: &mut SkipCounts, s: &SkipCounts) {
