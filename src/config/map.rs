@@ -49,7 +49,16 @@ pub struct MapConfig {
     pub map_multi_res_levels: usize,
     /// OctoMap `prob_hit`. Default 0.7.
     pub prob_hit: f64,
-    /// OctoMap `prob_miss`. Default 0.4.
+    /// OctoMap `prob_miss` of the SLAM's octree. Default 0.45, not OctoMap's 0.4: a 2D scanner's
+    /// rays graze the walls of its own scan plane, and at 0.4 two grazing misses undo a hit, so
+    /// walls erode in a pattern that follows the sensor's own path (the matcher then reads
+    /// structure along a featureless wall; tests/registration.rs, corridor covariance) and a
+    /// tilted wall loses the slices it was seen in. Measured (`octoslam run`, 3D, constant
+    /// mapping, simulated 60 s flights, seeds 1–16, mean position RMSE): tilted wall 0.565 m at
+    /// 0.4 → 0.370 m at 0.45 (0.48: 0.346 m on seeds 1–8, but tests/slam_pipeline.rs perfect
+    /// scans 25 → 72 mm); corridor 0.468 → 0.567 m (same median; two flights that reach a
+    /// fresh slice under the ceiling fail worse). tests/slam_pipeline.rs 3D RMSE 25.1 → 24.0 mm
+    /// (perfect), 23.6 → 20.7 mm (noisy). The tree stays OctoMap-exact for the parameter given.
     pub prob_miss: f64,
     /// OctoMap `clamping_thres_min`. Default 0.12 (octomap_server's).
     pub clamping_thres_min: f64,
@@ -112,7 +121,7 @@ impl Default for MapConfig {
             map_resolution: 0.05,
             map_multi_res_levels: 3,
             prob_hit: 0.7,
-            prob_miss: 0.4,
+            prob_miss: 0.45,
             clamping_thres_min: 0.12,
             clamping_thres_max: 0.97,
             occupancy_thres: 0.5,

@@ -209,7 +209,7 @@ mod tests {
                 m.clamping_thres_min,
                 m.clamping_thres_max
             ),
-            (0.7, 0.4, 0.12, 0.97)
+            (0.7, 0.45, 0.12, 0.97)
         );
         assert_eq!(c.base_from_laser(), Iso3::identity());
     }
