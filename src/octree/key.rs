@@ -84,7 +84,7 @@ impl KeySpace {
     /// `floor(c / res)` as OctoMap computes it (multiplication by `1/res` in f64), widened to i64
     /// so that huge values cannot wrap. NaN stays NaN-derived garbage: callers check finiteness.
     fn cell_index(&self, c: f64) -> i64 {
-        (self.resolution_factor * c).floor() as i64
+        floor(self.resolution_factor * c) as i64
     }
 
     /// `coordToKeyChecked(double)`: the key of coordinate `c` (m) on one axis.
@@ -135,7 +135,7 @@ impl KeySpace {
 
     /// `(int)floor(rf * c)` with x86-64's cvttsd2si semantics (INT_MIN for NaN and overflow).
     fn cpp_int_floor(&self, c: f64) -> i32 {
-        let f = (self.resolution_factor * c).floor();
+        let f = floor(self.resolution_factor * c);
         if f.is_nan() || f >= 2147483648.0 || f < -2147483648.0 {
             i32::MIN
         } else {
@@ -214,11 +214,42 @@ pub fn compute_index_key(level: u8, key: OcTreeKey) -> OcTreeKey {
     OcTreeKey([key[0] & mask, key[1] & mask, key[2] & mask])
 }
 
+/// `x.floor()` inline (the baseline x86-64 target has no rounding instruction, so `f64::floor`
+/// is a call into libm, a good part of a search). Equal to it for every input, except that a
+/// zero result may be +0 where `floor` gives −0: callers convert the result to an integer.
+#[inline]
+fn floor(x: f64) -> f64 {
+    if !(x.abs() < 4503599627370496.0) {
+        return x; // |x| ≥ 2^52 is an integer already; NaN and ±inf stay as they are
+    }
+    let t = x as i64 as f64; // x truncated toward zero, exact here
+    if t > x {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
 /// `computeChildIdx(key, bit)`: which of the 8 children (bit0 = x, bit1 = y, bit2 = z) holds
 /// `key` when descending through the level that tests `bit` (15 at the root).
 #[inline]
 pub fn compute_child_idx(key: OcTreeKey, bit: u32) -> usize {
     (((key[0] >> bit) & 1) | (((key[1] >> bit) & 1) << 1) | (((key[2] >> bit) & 1) << 2)) as usize
+}
+
+/// Every [`compute_child_idx`] of `key`'s root-to-leaf path at once: the child index at depth
+/// `d` (1..=16, i.e. `bit = 16 - d`) is `(child_path(key) >> (3 * (16 - d))) & 7`.
+#[inline]
+pub fn child_path(key: OcTreeKey) -> u64 {
+    // spread the 16 bits of an axis to every third bit (bit b moves to 3b)
+    let spread = |k: u16| {
+        let mut x = u64::from(k);
+        x = (x | x << 16) & 0x0000_00FF_0000_FF;
+        x = (x | x << 8) & 0x0000_F00F_00F0_0F;
+        x = (x | x << 4) & 0x00C3_0C30_C30C_30C3;
+        (x | x << 2) & 0x0249_2492_4924_9249
+    };
+    spread(key[0]) | spread(key[1]) << 1 | spread(key[2]) << 2
 }
 
 /// `computeChildKey(pos, center_offset_key, parent_key)`: center key of child `pos` of the node
@@ -241,6 +272,7 @@ pub fn compute_child_key(pos: usize, center_offset: u16, parent: OcTreeKey) -> O
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::{Rng, SeedableRng};
 
     #[test]
     fn spec_examples_at_0_1() {
@@ -293,6 +325,47 @@ mod tests {
             compute_index_key(1, OcTreeKey([101, 100, 7])).0,
             [100, 100, 6]
         );
+    }
+
+    #[test]
+    fn inline_floor_equals_libm_floor() {
+        let mut r = rand::rngs::StdRng::seed_from_u64(3);
+        let special = [
+            0.0,
+            -0.5,
+            0.5,
+            -1.0,
+            1.0,
+            -1e-300,
+            4503599627370495.5,
+            -4503599627370495.5,
+        ];
+        let special = special
+            .into_iter()
+            .chain([2f64.powi(52), -2f64.powi(60), 1e300, -1e300]);
+        let random: Vec<f64> = (0..100_000).map(|_| f64::from_bits(r.random())).collect();
+        let scaled: Vec<f64> = (0..100_000).map(|_| r.random_range(-1e6..1e6)).collect();
+        for x in special.chain(random).chain(scaled) {
+            let (a, b) = (floor(x), x.floor());
+            assert!(a == b || (a.is_nan() && b.is_nan()), "{x:e}: {a} vs {b}");
+        }
+        assert!(floor(f64::INFINITY).is_infinite() && floor(f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn child_path_holds_every_child_index() {
+        let keys = [[0, 0, 0], [65535; 3], [32768, 1, 40000], [12345, 54321, 7]];
+        for k in keys.map(OcTreeKey) {
+            let p = child_path(k);
+            assert_eq!(p >> 48, 0);
+            for bit in 0..16 {
+                assert_eq!(
+                    (p >> (3 * bit)) as usize & 7,
+                    compute_child_idx(k, bit),
+                    "{k:?}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -9,6 +9,7 @@
 //! so no pointer-per-node layout leaks into the API.
 
 pub mod batch;
+mod blocks;
 mod chunked;
 pub mod insert;
 pub mod io;

@@ -1,8 +1,8 @@
 //! Point and key lookup: OctoMap's `search(key, depth)` (spec §8.1), and [`PathCache`], a
 //! depth-16 search that resumes from the last search's path (for keys walked cell by cell).
 
-use super::key::{adjust_key_at_depth, compute_child_idx, OcTreeKey, Point3f};
-use super::storage::{NodeRef, NONE};
+use super::key::{adjust_key_at_depth, child_path, compute_child_idx, OcTreeKey, Point3f};
+use super::storage::{InnerBlock, NodeRef, ABSENT, FIRST_BLOCK, NONE};
 use super::tree::OcTree;
 use crate::Result;
 
@@ -72,7 +72,7 @@ impl OcTree {
                 });
             }
             let blk = &st.inner[block as usize];
-            if blk.mask & (1 << i) == 0 {
+            if !blk.exists(i) {
                 return None;
             }
             node = NodeRef {
@@ -87,11 +87,13 @@ impl OcTree {
 
     /// OctoMap `search(key, depth)`: the node at `depth` (0 = 16) on the key's path, a pruned
     /// leaf covering it, or `None` for unknown space.
+    #[inline]
     pub fn search(&self, key: OcTreeKey, depth: u8) -> Option<Found> {
-        self.search_node(key, depth).map(|n| Found {
-            value: self.store.value(n),
-            depth: n.depth,
-            has_children: self.store.has_children(n),
+        let w = self.walk(key, depth);
+        w.found.then_some(Found {
+            value: w.value,
+            depth: w.node.depth,
+            has_children: w.has_children,
         })
     }
 
@@ -99,6 +101,7 @@ impl OcTree {
     ///
     /// # Errors
     /// NaN/inf or out-of-bounds coordinates.
+    #[inline]
     pub fn search_point(&self, point: Point3f, depth: u8) -> Result<Option<Found>> {
         let key = self.keys.point_to_key_checked(point)?;
         Ok(self.search(key, depth))
@@ -110,10 +113,30 @@ impl OcTree {
             .map(|f| self.params.is_occupied(f.value))
     }
 
+    /// [`OcTree::search`]'s node.
+    #[cfg(test)]
     pub(crate) fn search_node(&self, key: OcTreeKey, depth: u8) -> Option<NodeRef> {
+        let w = self.walk(key, depth);
+        w.found.then_some(w.node)
+    }
+
+    /// The search itself, without a data-dependent branch: where a walk ends is random, so a
+    /// branch there would be mispredicted and would hold up the next (independent) search.
+    /// A walk that leaves the tree reads the sentinel block its last code names, which leads
+    /// back to itself, so every level is one load.
+    #[inline]
+    fn walk(&self, key: OcTreeKey, depth: u8) -> Walk {
         let st = &self.store;
-        if !st.has_root {
-            return None;
+        if !st.has_root || st.root_children == NONE {
+            let node = NodeRef::ROOT;
+            let (value, has_children) = (st.root_value, false);
+            let found = st.has_root;
+            return Walk {
+                found,
+                node,
+                value,
+                has_children,
+            };
         }
         let depth = if depth == 0 || depth > 16 { 16 } else { depth };
         let key = if depth < 16 {
@@ -121,36 +144,73 @@ impl OcTree {
         } else {
             key
         };
-        // Walk block to block: `node` is the current node, `block` its children's block.
-        let mut node = NodeRef::ROOT;
-        let mut block = st.root_children;
-        for bit in (16 - depth as u32..16).rev() {
-            if block == NONE {
-                return Some(node); // a childless node covers the key (pruned leaf)
-            }
-            let i = compute_child_idx(key, bit);
-            let child_depth = node.depth + 1;
-            if child_depth == 16 {
-                let blk = &st.leaf[block as usize];
-                return (blk.mask & (1 << i) != 0).then_some(NodeRef {
-                    depth: 16,
-                    slot: i as u8,
-                    block,
-                });
-            }
-            let blk = &st.inner[block as usize];
-            if blk.mask & (1 << i) == 0 {
-                return None;
-            }
-            node = NodeRef {
-                depth: child_depth,
-                slot: i as u8,
-                block,
+        let path = child_path(key);
+        let slot = |d: u8| ((path >> (3 * (16 - u32::from(d)))) & 7) as usize;
+        // (the common full-depth walk gets its own copy, unrolled)
+        let (code, block, reached) = if depth == 16 {
+            descend(&st.inner, st.root_children, path, 15)
+        } else {
+            descend(&st.inner, st.root_children, path, depth)
+        };
+        let (s, inner) = (slot(reached), &st.inner[block as usize]);
+        let node = NodeRef {
+            depth: reached,
+            slot: s as u8,
+            block,
+        };
+        if depth < 16 {
+            let (found, has_children) = (code != ABSENT, code >= FIRST_BLOCK);
+            return Walk {
+                found,
+                node,
+                value: inner.value[s],
+                has_children,
             };
-            block = blk.child[i];
         }
-        Some(node)
+        // the leaf level (the sentinel codes index the leaf arena's two empty blocks)
+        let (i, leaf) = (slot(16), &st.leaf[code as usize]);
+        let in_leaf = code >= FIRST_BLOCK;
+        let leaf_node = NodeRef {
+            depth: 16,
+            slot: i as u8,
+            block: code,
+        };
+        Walk {
+            found: (code == NONE) | (leaf.mask & (1 << i) != 0),
+            node: if in_leaf { leaf_node } else { node },
+            value: if in_leaf {
+                leaf.value[i]
+            } else {
+                inner.value[s]
+            },
+            has_children: false,
+        }
     }
+}
+
+/// The inner levels of [`OcTree::walk`]: from the root's children block `root`, `levels`
+/// blocks along `path` ([`child_path`]). Returns `code`, the block the walk is in after them (its
+/// last child code once it has left the tree), and `block`, the last real block, the
+/// `reached`-th one read.
+#[inline(always)]
+fn descend(inner: &[InnerBlock], root: u32, path: u64, levels: u8) -> (u32, u32, u8) {
+    let (mut code, mut block, mut reached) = (root, NONE, 0u8);
+    for d in 1..levels + 1 {
+        let real = code >= FIRST_BLOCK;
+        block = if real { code } else { block };
+        reached += u8::from(real);
+        let slot = (path >> (3 * (16 - u32::from(d)))) & 7;
+        code = inner[code as usize].child[slot as usize];
+    }
+    (code, block, reached)
+}
+
+/// Where [`OcTree::walk`] ended: the node found (meaningless when `!found`) and its value.
+struct Walk {
+    found: bool,
+    node: NodeRef,
+    value: f32,
+    has_children: bool,
 }
 
 #[cfg(test)]
@@ -158,6 +218,60 @@ mod tests {
     use super::*;
     use crate::octree::InsertOptions;
     use rand::{Rng, SeedableRng};
+
+    /// OctoMap's `search` written plainly on the storage API, node by node.
+    fn search_by_steps(t: &OcTree, key: OcTreeKey, depth: u8) -> Option<Found> {
+        let st = &t.store;
+        if !st.has_root {
+            return None;
+        }
+        let depth = if depth == 0 || depth > 16 { 16 } else { depth };
+        let key = adjust_key_at_depth(key, depth);
+        let mut n = NodeRef::ROOT;
+        for bit in (16 - u32::from(depth)..16).rev() {
+            if !st.has_children(n) {
+                break;
+            }
+            n = st.child(n, compute_child_idx(key, bit))?;
+        }
+        let (value, has_children) = (st.value(n), st.has_children(n));
+        Some(Found {
+            value,
+            depth: n.depth,
+            has_children,
+        })
+    }
+
+    /// The branch-free search equals the plain one at every depth, on a tree with pruned
+    /// parts, unknown space and deleted nodes; and on empty and root-only trees.
+    #[test]
+    fn search_equals_search_by_steps() {
+        let mut r = rand::rngs::StdRng::seed_from_u64(9);
+        let mut t = OcTree::new(0.1).unwrap();
+        let mut keys = vec![OcTreeKey::ROOT];
+        assert_eq!(t.search(OcTreeKey::ROOT, 0), None);
+        for round in 0..3 {
+            let cloud: Vec<Point3f> = (0..2000)
+                .map(|_| std::array::from_fn(|_| r.random_range(-2.0f32..2.0)))
+                .collect();
+            t.insert_point_cloud(&cloud, [0.0; 3], &InsertOptions::default());
+            for _ in 0..20_000 {
+                let k = OcTreeKey(std::array::from_fn(|_| r.random_range(32700..32836)));
+                keys.push(k);
+                let d = r.random_range(0..=17);
+                assert_eq!(t.search(k, d), search_by_steps(&t, k, d), "{k:?} {d}");
+            }
+            if round == 1 {
+                for &k in keys.iter().step_by(7) {
+                    t.delete_node(k, r.random_range(1..=16));
+                }
+            }
+        }
+        let mut root_only = OcTree::new(0.1).unwrap();
+        root_only.store.create_root();
+        let found = root_only.search(OcTreeKey::ROOT, 3);
+        assert_eq!(found.map(|f| (f.depth, f.has_children)), Some((0, false)));
+    }
 
     /// The cached search equals the plain one along random walks (steps of one cell and jumps).
     #[test]

@@ -1,9 +1,13 @@
 //! Node storage: an arena of 8-child blocks instead of OctoMap's pointer-per-node layout.
 //!
-//! A node that has children owns one *block* holding its eight child slots (value + existence
-//! bit). Blocks whose children sit at depth 16 can never have grandchildren, so they live in a
+//! A node that has children owns one *block* holding its eight child slots (value + existence).
+//! Blocks whose children sit at depth 16 can never have grandchildren, so they live in a
 //! separate, smaller arena ([`LeafBlock`]: values and mask only); all other blocks are
-//! [`InnerBlock`]s that also hold, per child, the index of that child's own block.
+//! [`InnerBlock`]s that hold, per child, one *code* telling existence and the child's own block
+//! at once: [`ABSENT`], [`NONE`] (exists, childless) or a block index. An inner block is one
+//! 64-byte cache line, so a search touches one line per level.
+//!
+//! Block indices 0 and 1 of both arenas are sentinels that are never allocated (`blocks.rs`).
 //!
 //! OctoMap semantics carried over exactly: a node "has children" iff at least one child exists
 //! (we free a block the moment its mask becomes empty, which is OctoMap's all-NULL array);
@@ -12,25 +16,9 @@
 //!
 //! Entry points: [`Storage`], [`NodeRef`].
 
+use super::blocks::{push_index, push_inner};
+pub(crate) use super::blocks::{InnerBlock, LeafBlock, ABSENT, FIRST_BLOCK, NONE};
 use super::chunked::Chunked;
-
-/// "No block" marker for child-block indices.
-pub(crate) const NONE: u32 = u32::MAX;
-
-/// Eight children at depth < 16: values, existence mask and each child's own block index.
-#[derive(Clone, Debug)]
-pub(crate) struct InnerBlock {
-    pub value: [f32; 8],
-    pub child: [u32; 8],
-    pub mask: u8,
-}
-
-/// Eight children at depth 16 (always leaves): values and existence mask.
-#[derive(Clone, Debug)]
-pub(crate) struct LeafBlock {
-    pub value: [f32; 8],
-    pub mask: u8,
-}
 
 /// One node: the root (`depth == 0`) or slot `slot` of block `block` at `depth` 1..=16.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -55,7 +43,7 @@ pub(crate) struct Storage {
     pub has_root: bool,
     pub root_value: f32,
     pub root_children: u32,
-    pub inner: Chunked<InnerBlock>,
+    pub inner: Vec<InnerBlock>,
     pub leaf: Chunked<LeafBlock>,
     inner_free: Vec<u32>,
     leaf_free: Vec<u32>,
@@ -66,10 +54,9 @@ pub(crate) struct Storage {
 impl Storage {
     /// An empty tree (no root).
     pub fn new() -> Self {
-        Storage {
-            root_children: NONE,
-            ..Default::default()
-        }
+        let mut st = Storage::default();
+        st.clear();
+        st
     }
 
     /// Drops every node (OctoMap `clear()`), keeping the arenas' capacity.
@@ -79,6 +66,16 @@ impl Storage {
         self.root_children = NONE;
         self.inner.clear();
         self.leaf.clear();
+        for code in [ABSENT, NONE] {
+            self.inner.push(InnerBlock {
+                value: [0.0; 8],
+                child: [code; 8],
+            });
+            self.leaf.push(LeafBlock {
+                value: [0.0; 8],
+                mask: 0,
+            });
+        }
         self.inner_free.clear();
         self.leaf_free.clear();
         self.size = 0;
@@ -143,7 +140,7 @@ impl Storage {
         if child_depth == 16 {
             self.leaf[b as usize].mask
         } else {
-            self.inner[b as usize].mask
+            self.inner[b as usize].mask()
         }
     }
 
@@ -179,15 +176,14 @@ impl Storage {
         } else {
             let blk = InnerBlock {
                 value: [value; 8],
-                child: [NONE; 8],
-                mask,
+                child: std::array::from_fn(|i| if mask & (1 << i) != 0 { NONE } else { ABSENT }),
             };
             match self.inner_free.pop() {
                 Some(b) => {
                     self.inner[b as usize] = blk;
                     b
                 }
-                None => push_index(&mut self.inner, blk),
+                None => push_inner(&mut self.inner, blk),
             }
         }
     }
@@ -197,7 +193,7 @@ impl Storage {
             self.leaf[b as usize].mask = 0;
             self.leaf_free.push(b);
         } else {
-            self.inner[b as usize].mask = 0;
+            self.inner[b as usize].child = [ABSENT; 8];
             self.inner_free.push(b);
         }
     }
@@ -227,7 +223,6 @@ impl Storage {
             blk.value[i] = 0.0;
         } else {
             let blk = &mut self.inner[b as usize];
-            blk.mask |= 1 << i;
             blk.value[i] = 0.0;
             blk.child[i] = NONE;
         }
@@ -262,8 +257,9 @@ impl Storage {
             blk.value[0]
         } else {
             let blk = &self.inner[b as usize];
+            // every child exists and is childless
             let equal = blk.value.iter().all(|&v| v == blk.value[0]);
-            if blk.mask != 0xFF || !equal || blk.child.iter().any(|&c| c != NONE) {
+            if !equal || blk.child.iter().any(|&c| c != NONE) {
                 return false;
             }
             blk.value[0]
@@ -287,7 +283,7 @@ impl Storage {
             (&blk.value, blk.mask)
         } else {
             let blk = &self.inner[b as usize];
-            (&blk.value, blk.mask)
+            (&blk.value, blk.mask())
         };
         let mut m = f32::MIN;
         for (i, &v) in vals.iter().enumerate() {
@@ -310,8 +306,8 @@ impl Storage {
             blk.mask
         } else {
             let blk = &mut self.inner[b as usize];
-            blk.mask &= !(1 << i);
-            blk.mask
+            blk.child[i] = ABSENT;
+            blk.mask()
         };
         self.size -= 1;
         if mask == 0 {
@@ -343,18 +339,18 @@ impl Storage {
     }
 
     /// Calls `f(value, has_children)` for every existing node, in arena order (no traversal;
-    /// freed blocks have an empty mask and are skipped).
+    /// the sentinels are skipped, freed blocks have an empty mask).
     pub fn for_each_node(&self, mut f: impl FnMut(f32, bool)) {
         if !self.has_root {
             return;
         }
         f(self.root_value, self.root_children != NONE);
-        for blk in self.inner.iter() {
-            for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+        for blk in self.inner.iter().skip(FIRST_BLOCK as usize) {
+            for i in (0..8).filter(|&i| blk.exists(i)) {
                 f(blk.value[i], blk.child[i] != NONE);
             }
         }
-        for blk in self.leaf.iter() {
+        for blk in self.leaf.iter().skip(FIRST_BLOCK as usize) {
             for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
                 f(blk.value[i], false);
             }
@@ -372,15 +368,8 @@ impl Storage {
 
     /// Bytes held by the arenas (capacity, i.e. what is really allocated).
     pub fn heap_bytes(&self) -> usize {
-        self.inner.heap_bytes()
+        self.inner.capacity() * std::mem::size_of::<InnerBlock>()
             + self.leaf.heap_bytes()
             + (self.inner_free.capacity() + self.leaf_free.capacity()) * 4
     }
-}
-
-fn push_index<T>(v: &mut Chunked<T>, item: T) -> u32 {
-    let i = v.len();
-    assert!(i < NONE as usize, "octree arena exceeds 2^32 - 1 blocks");
-    v.push(item);
-    i as u32
 }

@@ -54,7 +54,7 @@ impl OcTree {
             return;
         }
         let blk = &self.store.inner[b as usize];
-        for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+        for i in (0..8).filter(|&i| blk.exists(i)) {
             let c = if blk.child[i] != NONE {
                 3
             } else {
@@ -63,7 +63,7 @@ impl OcTree {
             bits |= c << (2 * i);
         }
         out.extend_from_slice(&bits.to_le_bytes());
-        for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+        for i in (0..8).filter(|&i| blk.exists(i)) {
             if blk.child[i] != NONE {
                 self.write_bt_block(blk.child[i], child_depth + 1, out);
             }

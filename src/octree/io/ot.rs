@@ -48,7 +48,7 @@ impl OcTree {
             return;
         }
         let blk = &self.store.inner[b as usize];
-        for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
+        for i in (0..8).filter(|&i| blk.exists(i)) {
             out.extend_from_slice(&blk.value[i].to_le_bytes());
             let c = blk.child[i];
             if c == NONE {
