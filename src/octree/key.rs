@@ -83,14 +83,16 @@ impl KeySpace {
 
     /// `floor(c / res)` as OctoMap computes it (multiplication by `1/res` in f64), widened to i64
     /// so that huge values cannot wrap. NaN stays NaN-derived garbage: callers check finiteness.
+    #[inline]
     fn cell_index(&self, c: f64) -> i64 {
-        floor(self.resolution_factor * c) as i64
+        floor_i64(self.resolution_factor * c)
     }
 
     /// `coordToKeyChecked(double)`: the key of coordinate `c` (m) on one axis.
     ///
     /// # Errors
     /// [`Error::NonFinite`] for NaN/inf, [`Error::OutOfBounds`] outside `[-32768·res, 32768·res)`.
+    #[inline]
     pub fn coord_to_key_checked(&self, c: f64) -> Result<u16> {
         if !c.is_finite() {
             return Err(Error::NonFinite(format!("coordinate {c}")));
@@ -110,6 +112,7 @@ impl KeySpace {
     ///
     /// # Errors
     /// As [`KeySpace::coord_to_key_checked`] for the first failing axis.
+    #[inline]
     pub fn point_to_key_checked(&self, p: Point3f) -> Result<OcTreeKey> {
         Ok(OcTreeKey([
             self.coord_to_key_checked(p[0] as f64)?,
@@ -135,11 +138,12 @@ impl KeySpace {
 
     /// `(int)floor(rf * c)` with x86-64's cvttsd2si semantics (INT_MIN for NaN and overflow).
     fn cpp_int_floor(&self, c: f64) -> i32 {
-        let f = floor(self.resolution_factor * c);
-        if f.is_nan() || f >= 2147483648.0 || f < -2147483648.0 {
+        // (floor(x) is out of i32's range exactly when x is)
+        let x = self.resolution_factor * c;
+        if x.is_nan() || x >= 2147483648.0 || x < -2147483648.0 {
             i32::MIN
         } else {
-            f as i32
+            floor_i64(x) as i32
         }
     }
 
@@ -214,20 +218,13 @@ pub fn compute_index_key(level: u8, key: OcTreeKey) -> OcTreeKey {
     OcTreeKey([key[0] & mask, key[1] & mask, key[2] & mask])
 }
 
-/// `x.floor()` inline (the baseline x86-64 target has no rounding instruction, so `f64::floor`
-/// is a call into libm, a good part of a search). Equal to it for every input, except that a
-/// zero result may be +0 where `floor` gives −0: callers convert the result to an integer.
+/// `x.floor() as i64` without a call or a branch (the baseline x86-64 target has no rounding
+/// instruction, so `f64::floor` calls libm, whose branches on the sign of `x` are mispredicted
+/// for random points and stall the searches after them). Equal for every non-NaN `x`.
 #[inline]
-fn floor(x: f64) -> f64 {
-    if !(x.abs() < 4503599627370496.0) {
-        return x; // |x| ≥ 2^52 is an integer already; NaN and ±inf stay as they are
-    }
-    let t = x as i64 as f64; // x truncated toward zero, exact here
-    if t > x {
-        t - 1.0
-    } else {
-        t
-    }
+fn floor_i64(x: f64) -> i64 {
+    let t = x as i64; // toward zero, saturating
+    t.saturating_sub(i64::from(t as f64 > x))
 }
 
 /// `computeChildIdx(key, bit)`: which of the 8 children (bit0 = x, bit1 = y, bit2 = z) holds
@@ -241,16 +238,30 @@ pub fn compute_child_idx(key: OcTreeKey, bit: u32) -> usize {
 /// `d` (1..=16, i.e. `bit = 16 - d`) is `(child_path(key) >> (3 * (16 - d))) & 7`.
 #[inline]
 pub fn child_path(key: OcTreeKey) -> u64 {
-    // spread the 16 bits of an axis to every third bit (bit b moves to 3b)
-    let spread = |k: u16| {
-        let mut x = u64::from(k);
-        x = (x | x << 16) & 0x0000_00FF_0000_FF;
-        x = (x | x << 8) & 0x0000_F00F_00F0_0F;
-        x = (x | x << 4) & 0x00C3_0C30_C30C_30C3;
-        (x | x << 2) & 0x0249_2492_4924_9249
+    // a byte of each axis at a time: SPREAD[b] has bit j of b at bit 3j
+    let byte = |shift: u32| {
+        let [x, y, z] = key
+            .0
+            .map(|k| u64::from(SPREAD[usize::from((k >> shift) as u8)]));
+        x | y << 1 | z << 2
     };
-    spread(key[0]) | spread(key[1]) << 1 | spread(key[2]) << 2
+    byte(8) << 24 | byte(0)
 }
+
+/// `SPREAD[b]`: the bits of byte `b` moved to every third bit (bit j to bit 3j).
+static SPREAD: [u32; 256] = {
+    let mut t = [0u32; 256];
+    let mut b = 0;
+    while b < 256 {
+        let mut j = 0;
+        while j < 8 {
+            t[b] |= ((b as u32 >> j) & 1) << (3 * j);
+            j += 1;
+        }
+        b += 1;
+    }
+    t
+};
 
 /// `computeChildKey(pos, center_offset_key, parent_key)`: center key of child `pos` of the node
 /// with center key `parent`, where `center_offset = 32768 >> child_depth`.
@@ -345,11 +356,10 @@ mod tests {
             .chain([2f64.powi(52), -2f64.powi(60), 1e300, -1e300]);
         let random: Vec<f64> = (0..100_000).map(|_| f64::from_bits(r.random())).collect();
         let scaled: Vec<f64> = (0..100_000).map(|_| r.random_range(-1e6..1e6)).collect();
-        for x in special.chain(random).chain(scaled) {
-            let (a, b) = (floor(x), x.floor());
-            assert!(a == b || (a.is_nan() && b.is_nan()), "{x:e}: {a} vs {b}");
+        for x in special.chain(random).chain(scaled).filter(|x| !x.is_nan()) {
+            assert_eq!(floor_i64(x), x.floor() as i64, "{x:e}");
         }
-        assert!(floor(f64::INFINITY).is_infinite() && floor(f64::NAN).is_nan());
+        assert_eq!(floor_i64(f64::NEG_INFINITY), i64::MIN);
     }
 
     #[test]
