@@ -239,12 +239,9 @@ pub fn compute_child_idx(key: OcTreeKey, bit: u32) -> usize {
 #[inline]
 pub fn child_path(key: OcTreeKey) -> u64 {
     // a byte of each axis at a time: SPREAD[b] has bit j of b at bit 3j
-    let byte = |shift: u32| {
-        let [x, y, z] = key
-            .0
-            .map(|k| u64::from(SPREAD[usize::from((k >> shift) as u8)]));
-        x | y << 1 | z << 2
-    };
+    let spread = |k: u16, shift: u32| u64::from(SPREAD[usize::from((k >> shift) as u8)]);
+    let byte =
+        |shift| spread(key[0], shift) | spread(key[1], shift) << 1 | spread(key[2], shift) << 2;
     byte(8) << 24 | byte(0)
 }
 
