@@ -2,10 +2,11 @@
 //! visited 0..7 (spec §8.2).
 //!
 //! Entry points: [`OcTree::iter_tree`], [`OcTree::iter_leafs`], [`OcTree::iter_leafs_bbx`],
-//! yielding [`NodeInfo`].
+//! yielding [`NodeInfo`]; `OcTree::for_each_leaf`, the leaf iterator as a plain recursion (for
+//! whole-tree statistics).
 
 use super::key::{compute_child_key, compute_index_key, KeySpace, OcTreeKey, Point3f};
-use super::storage::NodeRef;
+use super::storage::{NodeRef, ABSENT, NONE};
 use super::tree::OcTree;
 use crate::Result;
 
@@ -93,6 +94,48 @@ impl OcTree {
         let lo = self.keys.point_to_key_checked(min)?;
         let hi = self.keys.point_to_key_checked(max)?;
         Ok(self.iter_leafs_bbx(lo, hi, max_depth))
+    }
+}
+
+impl OcTree {
+    /// `f(key, depth, true)` for every leaf in [`OcTree::iter_leafs`]`(0)`'s order, by
+    /// recursion over the blocks (no stack of entries, no value reads); before descending into
+    /// a node with children, `f(key, depth, false)`, and its subtree is skipped if that is false.
+    pub(crate) fn walk_leafs(&self, mut f: impl FnMut(OcTreeKey, u8, bool) -> bool) {
+        let st = &self.store;
+        if !st.has_root {
+            return;
+        }
+        if st.root_children == NONE {
+            f(OcTreeKey::ROOT, 0, true);
+            return;
+        }
+        self.leafs_below(st.root_children, 1, OcTreeKey::ROOT, &mut f);
+    }
+
+    /// [`OcTree::walk_leafs`] under the node with key `parent` whose children (at
+    /// `child_depth`) are block `b`.
+    fn leafs_below<F>(&self, b: u32, child_depth: u8, parent: OcTreeKey, f: &mut F)
+    where
+        F: FnMut(OcTreeKey, u8, bool) -> bool,
+    {
+        let offset = (32768u32 >> child_depth) as u16;
+        if child_depth == 16 {
+            let mask = self.store.leaf[b as usize].mask;
+            for i in (0..8).filter(|i| mask & (1 << i) != 0) {
+                f(compute_child_key(i, offset, parent), 16, true);
+            }
+            return;
+        }
+        let codes = self.store.inner[b as usize].child;
+        for (i, &c) in codes.iter().enumerate().filter(|(_, &c)| c != ABSENT) {
+            let key = compute_child_key(i, offset, parent);
+            if c == NONE {
+                f(key, child_depth, true);
+            } else if f(key, child_depth, false) {
+                self.leafs_below(c, child_depth + 1, key, f);
+            }
+        }
     }
 }
 

@@ -169,9 +169,10 @@ impl KeySpace {
             0 => 0.0,
             d if d >= 16 => self.key_to_coord(key),
             d => {
-                let cells = (1u32 << (16 - d as u32)) as f64;
-                ((((key as f64) - TREE_MAX_VAL as f64) / cells).floor() + 0.5)
-                    * self.size_lookup[d as usize]
+                // OctoMap's floor((key - 32768) / 2^(16-d)): the quotient is exact in f64, so
+                // its floor is the arithmetic shift (and no libm call)
+                let cell = (i32::from(key) - TREE_MAX_VAL as i32) >> (16 - u32::from(d));
+                (f64::from(cell) + 0.5) * self.size_lookup[d as usize]
             }
         }
     }
@@ -357,6 +358,18 @@ mod tests {
             assert_eq!(floor_i64(x), x.floor() as i64, "{x:e}");
         }
         assert_eq!(floor_i64(f64::NEG_INFINITY), i64::MIN);
+    }
+
+    #[test]
+    fn key_to_coord_at_depth_is_octomaps_formula() {
+        let ks = KeySpace::new(0.05).unwrap();
+        for key in (0..=u16::MAX).step_by(7).chain([0, 32767, 32768, 65535]) {
+            for d in 1..16u8 {
+                let cells = f64::from(1u32 << (16 - d));
+                let c = (((f64::from(key) - 32768.0) / cells).floor() + 0.5) * ks.node_size(d);
+                assert_eq!(ks.key_to_coord_at_depth(key, d).to_bits(), c.to_bits());
+            }
+        }
     }
 
     #[test]

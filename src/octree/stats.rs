@@ -1,6 +1,7 @@
 //! Statistics: metric extent, volume, node and leaf counts, OctoMap's `memoryUsage` formula beside
 //! the bytes we really hold (spec §8.3).
 
+use super::key::{OcTreeKey, TREE_MAX_VAL};
 use super::storage::NodeRef;
 use super::tree::OcTree;
 
@@ -21,12 +22,15 @@ impl OcTree {
         }
         let mut lo = [f64::MAX; 3];
         let mut hi = [-f64::MAX; 3];
-        for leaf in self.iter_leafs(0) {
-            let size = leaf.size(&self.keys);
+        self.walk_leafs(|key, depth, leaf| {
+            if !leaf {
+                return self.may_extend(key, depth, &lo, &hi);
+            }
+            let size = self.keys.node_size(depth);
             let half = size / 2.0;
-            let c = leaf.center(&self.keys);
             for i in 0..3 {
-                let x = c[i] - half;
+                let c = self.keys.key_to_coord_at_depth(key[i], depth);
+                let x = c - half;
                 if x < lo[i] {
                     lo[i] = x;
                 }
@@ -35,8 +39,22 @@ impl OcTree {
                     hi[i] = x;
                 }
             }
-        }
+            true
+        });
         (lo, hi)
+    }
+
+    /// Whether a leaf below the node (`key`, `depth` ≥ 1) could lie outside the box `lo..hi`
+    /// found so far. Its leaves' bounds, however rounded, are within a few ulps of the node's
+    /// exact extent, so a node inside the box by a billionth of its size cannot change it.
+    fn may_extend(&self, key: OcTreeKey, depth: u8, lo: &[f64; 3], hi: &[f64; 3]) -> bool {
+        let size = self.keys.node_size(depth);
+        (0..3).any(|i| {
+            let cell = (i32::from(key[i]) - TREE_MAX_VAL as i32) >> (16 - u32::from(depth));
+            let lower = f64::from(cell) * size;
+            let margin = 1e-9 * (lower.abs() + size);
+            lower - margin < lo[i] || lower + size + margin > hi[i]
+        })
     }
 
     /// OctoMap `getMetricMin` (m).
@@ -71,10 +89,7 @@ impl OcTree {
 
     /// OctoMap `getNumLeafNodes()`: nodes without children.
     pub fn num_leaf_nodes(&self) -> usize {
-        let mut n = 0;
-        self.store
-            .for_each_node(|_, has_children| n += usize::from(!has_children));
-        n
+        self.store.num_childless()
     }
 
     /// Nodes at or beyond a clamping bound (`isNodeAtThreshold`), inner nodes included, as
@@ -136,14 +151,18 @@ impl OcTree {
         }
         let mut lo = [f64::MAX; 3];
         let mut hi = [-f64::MAX; 3];
-        for leaf in self.iter_leafs(0) {
-            let half = leaf.size(&self.keys) / 2.0;
-            let c = leaf.center(&self.keys);
-            for i in 0..3 {
-                lo[i] = lo[i].min(c[i] - half);
-                hi[i] = hi[i].max(c[i] + half);
+        self.walk_leafs(|key, depth, leaf| {
+            if !leaf {
+                return self.may_extend(key, depth, &lo, &hi);
             }
-        }
+            let half = self.keys.node_size(depth) / 2.0;
+            for i in 0..3 {
+                let c = self.keys.key_to_coord_at_depth(key[i], depth);
+                lo[i] = lo[i].min(c - half);
+                hi[i] = hi[i].max(c + half);
+            }
+            true
+        });
         let r = self.resolution();
         let cells = ((hi[0] - lo[0]) / r) * ((hi[1] - lo[1]) / r) * ((hi[2] - lo[2]) / r);
         (cells * 4.0) as u64
@@ -166,6 +185,39 @@ mod tests {
 
     /// The arena scans count what the traversals count, and the arena-wide max-likelihood
     /// pass gives every node the clamp its own value asks for.
+    /// The pruned walks give the bounds of a walk over every leaf, bit for bit.
+    #[test]
+    fn pruned_bounds_equal_full_scans() {
+        let mut r = rand::rngs::StdRng::seed_from_u64(4);
+        for res in [0.05, 0.1, 0.3] {
+            let mut t = OcTree::new(res).unwrap();
+            for _ in 0..3 {
+                let o: Point3f = std::array::from_fn(|_| r.random_range(-5.0f32..5.0));
+                let cloud: Vec<Point3f> = (0..1500)
+                    .map(|_| std::array::from_fn(|i| o[i] + r.random_range(-4.0f32..4.0)))
+                    .collect();
+                t.insert_point_cloud(&cloud, o, &InsertOptions::default());
+                let (mut lo, mut hi) = ([f64::MAX; 3], [-f64::MAX; 3]);
+                let (mut glo, mut ghi) = ([f64::MAX; 3], [-f64::MAX; 3]);
+                for l in t.iter_leafs(0) {
+                    let (size, c) = (l.size(&t.keys), l.center(&t.keys));
+                    for i in 0..3 {
+                        lo[i] = lo[i].min(c[i] - size / 2.0);
+                        hi[i] = hi[i].max(c[i] - size / 2.0 + size);
+                        glo[i] = glo[i].min(c[i] - size / 2.0);
+                        ghi[i] = ghi[i].max(c[i] + size / 2.0);
+                    }
+                }
+                let bits = |v: [f64; 3]| v.map(f64::to_bits);
+                let (a, b) = t.metric_bounds();
+                assert_eq!((bits(a), bits(b)), (bits(lo), bits(hi)));
+                let r = t.resolution();
+                let cells = (0..3).map(|i| (ghi[i] - glo[i]) / r).product::<f64>();
+                assert_eq!(t.memory_full_grid(), (cells * 4.0) as u64);
+            }
+        }
+    }
+
     #[test]
     fn arena_scans_equal_traversals() {
         let mut r = rand::rngs::StdRng::seed_from_u64(9);
@@ -177,6 +229,15 @@ mod tests {
             t.insert_point_cloud(&cloud, [0.0; 3], &InsertOptions::default());
         }
         assert_eq!(t.num_leaf_nodes(), t.iter_leafs(0).count());
+        let leafs: Vec<_> = t.iter_leafs(0).map(|l| (l.key, l.depth)).collect();
+        let mut walked = Vec::new();
+        t.walk_leafs(|key, depth, leaf| {
+            if leaf {
+                walked.push((key, depth));
+            }
+            true
+        });
+        assert_eq!(walked, leafs);
         let p = *t.params();
         let at = t
             .iter_tree(0)

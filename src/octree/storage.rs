@@ -357,6 +357,22 @@ impl Storage {
         }
     }
 
+    /// Number of existing nodes without children (OctoMap `getNumLeafNodes`).
+    pub fn num_childless(&self) -> usize {
+        if !self.has_root || self.root_children == NONE {
+            return usize::from(self.has_root);
+        }
+        let skip = FIRST_BLOCK as usize;
+        let inner = self.inner.iter().skip(skip);
+        let childless = inner.map(|b| b.child.iter().filter(|&&c| c == NONE).count());
+        let leafs = self
+            .leaf
+            .iter()
+            .skip(skip)
+            .map(|b| b.mask.count_ones() as usize);
+        childless.sum::<usize>() + leafs.sum::<usize>()
+    }
+
     /// Replaces every value (of existing and freed slots alike) by `f(value)`.
     pub fn map_values(&mut self, f: impl Fn(f32) -> f32) {
         self.root_value = f(self.root_value);
