@@ -95,11 +95,8 @@ impl OcTree {
     /// Nodes at or beyond a clamping bound (`isNodeAtThreshold`), inner nodes included, as
     /// graph2tree's statistics count them.
     pub fn num_thresholded_nodes(&self) -> usize {
-        let mut n = 0;
         let p = self.params;
-        self.store
-            .for_each_node(|v, _| n += usize::from(p.is_at_threshold(v)));
-        n
+        self.store.count_nodes(|v, _| p.is_at_threshold(v))
     }
 
     /// Leaves per depth (index = depth 0..=16).

@@ -338,23 +338,25 @@ impl Storage {
         self.set_children(n, NONE);
     }
 
-    /// Calls `f(value, has_children)` for every existing node, in arena order (no traversal;
-    /// the sentinels are skipped, freed blocks have an empty mask).
-    pub fn for_each_node(&self, mut f: impl FnMut(f32, bool)) {
+    /// Number of existing nodes with `pred(value, has_children)`, in one pass over the arenas.
+    /// `pred` also sees the slots of absent children (with whatever value they hold) and its
+    /// answer there is dropped: no branch on existence, which is random from slot to slot.
+    pub fn count_nodes(&self, pred: impl Fn(f32, bool) -> bool) -> usize {
         if !self.has_root {
-            return;
+            return 0;
         }
-        f(self.root_value, self.root_children != NONE);
+        let mut n = usize::from(pred(self.root_value, self.root_children != NONE));
         for blk in self.inner.iter().skip(FIRST_BLOCK as usize) {
-            for i in (0..8).filter(|&i| blk.exists(i)) {
-                f(blk.value[i], blk.child[i] != NONE);
+            for (&v, &c) in blk.value.iter().zip(&blk.child) {
+                n += usize::from((c != ABSENT) & pred(v, c != NONE));
             }
         }
         for blk in self.leaf.iter().skip(FIRST_BLOCK as usize) {
-            for i in (0..8).filter(|i| blk.mask & (1 << i) != 0) {
-                f(blk.value[i], false);
+            for (i, &v) in blk.value.iter().enumerate() {
+                n += usize::from((blk.mask >> i) & 1 != 0) & usize::from(pred(v, false));
             }
         }
+        n
     }
 
     /// Number of existing nodes without children (OctoMap `getNumLeafNodes`).
