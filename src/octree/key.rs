@@ -138,9 +138,9 @@ impl KeySpace {
 
     /// `(int)floor(rf * c)` with x86-64's cvttsd2si semantics (INT_MIN for NaN and overflow).
     fn cpp_int_floor(&self, c: f64) -> i32 {
-        // (floor(x) is out of i32's range exactly when x is)
+        // floor(x) is out of i32's range exactly when x is (NaN is in no range)
         let x = self.resolution_factor * c;
-        if x.is_nan() || x >= 2147483648.0 || x < -2147483648.0 {
+        if !(-2147483648.0..2147483648.0).contains(&x) {
             i32::MIN
         } else {
             floor_i64(x) as i32
@@ -358,6 +358,26 @@ mod tests {
             assert_eq!(floor_i64(x), x.floor() as i64, "{x:e}");
         }
         assert_eq!(floor_i64(f64::NEG_INFINITY), i64::MIN);
+    }
+
+    /// Unchecked keys wrap like OctoMap's x86-64 build: INT_MIN (NaN, overflow) → 32768.
+    #[test]
+    fn unchecked_keys_of_bad_coordinates() {
+        let ks = KeySpace::new(0.1).unwrap();
+        for c in [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e300,
+            -1e300,
+            214748364.8,
+        ] {
+            assert_eq!(ks.coord_to_key(c), 32768, "{c}");
+        }
+        assert_eq!(ks.coord_to_key(-214748364.8), 32768);
+        assert_eq!(ks.coord_to_key(-0.05), 32767);
+        assert_eq!(ks.coord_to_key(3276.75), 65535);
+        assert_eq!(ks.coord_to_key(3276.85), 0);
     }
 
     #[test]
