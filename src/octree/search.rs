@@ -1,7 +1,8 @@
 //! Point and key lookup: OctoMap's `search(key, depth)` (spec §8.1), and [`PathCache`], a
 //! depth-16 search that resumes from the last search's path (for keys walked cell by cell).
 
-use super::key::{adjust_key_at_depth, child_path, compute_child_idx, OcTreeKey, Point3f};
+use super::key::{adjust_key_at_depth, compute_child_idx, OcTreeKey, Point3f};
+use super::key_bits::child_path;
 use super::storage::{InnerBlock, NodeRef, ABSENT, FIRST_BLOCK, NONE};
 use super::tree::OcTree;
 use crate::Result;
