@@ -4,6 +4,7 @@
 //! Entry points: [`OcTreeKey`], [`KeySpace`] (`coord_to_key_checked`, `key_to_coord`, …),
 //! [`adjust_key_at_depth`], [`compute_child_idx`], [`compute_child_key`], [`compute_index_key`].
 
+use super::key_bits::floor_i64;
 use crate::error::{Error, Result};
 
 /// Depth of every tree: 16 levels below the root.
@@ -83,14 +84,16 @@ impl KeySpace {
 
     /// `floor(c / res)` as OctoMap computes it (multiplication by `1/res` in f64), widened to i64
     /// so that huge values cannot wrap. NaN stays NaN-derived garbage: callers check finiteness.
+    #[inline]
     fn cell_index(&self, c: f64) -> i64 {
-        (self.resolution_factor * c).floor() as i64
+        floor_i64(self.resolution_factor * c)
     }
 
     /// `coordToKeyChecked(double)`: the key of coordinate `c` (m) on one axis.
     ///
     /// # Errors
     /// [`Error::NonFinite`] for NaN/inf, [`Error::OutOfBounds`] outside `[-32768·res, 32768·res)`.
+    #[inline]
     pub fn coord_to_key_checked(&self, c: f64) -> Result<u16> {
         if !c.is_finite() {
             return Err(Error::NonFinite(format!("coordinate {c}")));
@@ -110,6 +113,7 @@ impl KeySpace {
     ///
     /// # Errors
     /// As [`KeySpace::coord_to_key_checked`] for the first failing axis.
+    #[inline]
     pub fn point_to_key_checked(&self, p: Point3f) -> Result<OcTreeKey> {
         Ok(OcTreeKey([
             self.coord_to_key_checked(p[0] as f64)?,
@@ -135,11 +139,12 @@ impl KeySpace {
 
     /// `(int)floor(rf * c)` with x86-64's cvttsd2si semantics (INT_MIN for NaN and overflow).
     fn cpp_int_floor(&self, c: f64) -> i32 {
-        let f = (self.resolution_factor * c).floor();
-        if f.is_nan() || f >= 2147483648.0 || f < -2147483648.0 {
+        // floor(x) is out of i32's range exactly when x is (NaN is in no range)
+        let x = self.resolution_factor * c;
+        if !(-2147483648.0..2147483648.0).contains(&x) {
             i32::MIN
         } else {
-            f as i32
+            floor_i64(x) as i32
         }
     }
 
@@ -165,9 +170,10 @@ impl KeySpace {
             0 => 0.0,
             d if d >= 16 => self.key_to_coord(key),
             d => {
-                let cells = (1u32 << (16 - d as u32)) as f64;
-                ((((key as f64) - TREE_MAX_VAL as f64) / cells).floor() + 0.5)
-                    * self.size_lookup[d as usize]
+                // OctoMap's floor((key - 32768) / 2^(16-d)): the quotient is exact in f64, so
+                // its floor is the arithmetic shift (and no libm call)
+                let cell = (i32::from(key) - TREE_MAX_VAL as i32) >> (16 - u32::from(d));
+                (f64::from(cell) + 0.5) * self.size_lookup[d as usize]
             }
         }
     }
@@ -293,6 +299,37 @@ mod tests {
             compute_index_key(1, OcTreeKey([101, 100, 7])).0,
             [100, 100, 6]
         );
+    }
+
+    #[test]
+    fn unchecked_keys_of_bad_coordinates() {
+        let ks = KeySpace::new(0.1).unwrap();
+        for c in [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e300,
+            -1e300,
+            214748364.8,
+        ] {
+            assert_eq!(ks.coord_to_key(c), 32768, "{c}");
+        }
+        assert_eq!(ks.coord_to_key(-214748364.8), 32768);
+        assert_eq!(ks.coord_to_key(-0.05), 32767);
+        assert_eq!(ks.coord_to_key(3276.75), 65535);
+        assert_eq!(ks.coord_to_key(3276.85), 0);
+    }
+
+    #[test]
+    fn key_to_coord_at_depth_is_octomaps_formula() {
+        let ks = KeySpace::new(0.05).unwrap();
+        for key in (0..=u16::MAX).step_by(7).chain([0, 32767, 32768, 65535]) {
+            for d in 1..16u8 {
+                let cells = f64::from(1u32 << (16 - d));
+                let c = (((f64::from(key) - 32768.0) / cells).floor() + 0.5) * ks.node_size(d);
+                assert_eq!(ks.key_to_coord_at_depth(key, d).to_bits(), c.to_bits());
+            }
+        }
     }
 
     #[test]

@@ -9,11 +9,13 @@
 //! so no pointer-per-node layout leaks into the API.
 
 pub mod batch;
+mod blocks;
 mod chunked;
 pub mod insert;
 pub mod io;
 pub mod iter;
 pub mod key;
+mod key_bits;
 mod keyset;
 pub mod params;
 pub mod pose;
