@@ -8,6 +8,7 @@
 //! the maps are built from perfect scans, the matched scan is a perfect scan from the truth.
 
 use nalgebra::Rotation3;
+use octoslam::config::MapConfig;
 use octoslam::grid2d::{GridConfig, GridPyramid};
 use octoslam::matching::octree_map::OctreeMap;
 use octoslam::matching::{match_scan, MatchResult, MatcherConfig, StabilizedScan};
@@ -183,8 +184,20 @@ fn grid(world: &World, views: &[View], levels: usize) -> GridPyramid {
 }
 
 /// The 5 cm octree from scans at `views`, each repeated at heights 0.3 … 2.5 m.
+/// The SLAM's octree (`MapConfig`'s sensor model: hit 0.7, miss 0.45, clamping 0.12 / 0.97)
+/// with the views' scans inserted at every height 0.3 … 2.5 m.
 fn octree(world: &World, views: &[View]) -> OcTree {
     let mut tree = OcTree::new(0.05).expect("resolution");
+    let map = MapConfig::default();
+    let params = tree.params_mut();
+    params.set_prob_hit(map.prob_hit).expect("prob_hit");
+    params.set_prob_miss(map.prob_miss).expect("prob_miss");
+    params
+        .set_clamping_thres_min(map.clamping_thres_min)
+        .expect("clamping min");
+    params
+        .set_clamping_thres_max(map.clamping_thres_max)
+        .expect("clamping max");
     let f = |p: &Vec3| [p.x as f32, p.y as f32, p.z as f32];
     for v in views {
         for k in 0..=44 {
@@ -456,12 +469,13 @@ fn featureless_corridor_covariance_2d_is_large_along_and_small_across() {
     assert_corridor_covariance("2D");
 }
 
-/// Measured: σ along 3.8 mm, across 0.63 mm (ratio 6), H's smallest eigenvalue 1.7·10³ of
-/// 2.5·10⁵ — the octree built from these grazing scans is not featureless along the walls
-/// (OctoMap's free-space updates from grazing rays erode wall voxels unevenly, unlike hector's
-/// grid update). Kept as a failing check rather than loosened.
+/// Measured: σ along 5.1 mm, across 0.39 mm (ratio 13), H's smallest eigenvalue 3.8·10² of
+/// 2.4·10⁵ with the SLAM's sensor model (miss 0.45); with OctoMap's (miss 0.4) ratio 6 and
+/// 1.7·10³ — the octree built from these grazing scans is not featureless along the walls
+/// (free-space updates from grazing rays erode wall voxels unevenly, unlike hector's grid
+/// update; a weaker miss erodes less). Kept as a failing check rather than loosened.
 #[test]
-#[ignore = "fails: 3D featureless-corridor covariance ratio is only ~6 (see doc comment)"]
+#[ignore = "fails: 3D featureless-corridor covariance ratio is only ~13 (see doc comment)"]
 fn featureless_corridor_covariance_3d_is_large_along_and_small_across() {
     assert_corridor_covariance("3D");
 }
