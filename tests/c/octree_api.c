@@ -15,30 +15,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "check.h"
 #include "octoslam.h"
-
-static int failures = 0;
-
-#define CHECK(cond)                                                                   \
-    do {                                                                              \
-        if (!(cond)) {                                                                \
-            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond);  \
-            failures++;                                                               \
-        }                                                                             \
-    } while (0)
-
-#define CHECK_STATUS(call, expected)                                                  \
-    do {                                                                              \
-        octoslam_status got_ = (call);                                                \
-        if (got_ != (expected)) {                                                     \
-            fprintf(stderr, "%s:%d: %s -> %d (%s), expected %s; detail: %s\n",        \
-                    __FILE__, __LINE__, #call, (int)got_, octoslam_status_str(got_),  \
-                    #expected, octoslam_last_error_message());                        \
-            failures++;                                                               \
-        }                                                                             \
-    } while (0)
-
-#define CHECK_OK(call) CHECK_STATUS(call, OCTOSLAM_STATUS_OK)
 
 static octoslam_point3f pt(float x, float y, float z) {
     octoslam_point3f p;

@@ -1,5 +1,5 @@
 /*
- * Shared by the SLAM C API tests (slam_api.c, slam_threads.c): the check macros and the
+ * Shared by the SLAM C API tests (slam_api.c, slam_threads.c): the check macros (check.h) and the
  * synthetic box room, whose ranges are computed analytically from the true pose.
  * Functions are `static inline` so that a test using only some of them builds warning-free.
  */
@@ -11,30 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "check.h"
 #include "octoslam.h"
-
-static int failures = 0;
-
-#define CHECK(cond)                                                                   \
-    do {                                                                              \
-        if (!(cond)) {                                                                \
-            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond);  \
-            failures++;                                                               \
-        }                                                                             \
-    } while (0)
-
-#define CHECK_STATUS(call, expected)                                                  \
-    do {                                                                              \
-        octoslam_status got_ = (call);                                                \
-        if (got_ != (expected)) {                                                     \
-            fprintf(stderr, "%s:%d: %s -> %d (%s), expected %s; detail: %s\n",        \
-                    __FILE__, __LINE__, #call, (int)got_, octoslam_status_str(got_),  \
-                    #expected, octoslam_last_error_message());                        \
-            failures++;                                                               \
-        }                                                                             \
-    } while (0)
-
-#define CHECK_OK(call) CHECK_STATUS(call, OCTOSLAM_STATUS_OK)
 
 #define PI 3.14159265358979323846
 #define BEAMS 720
