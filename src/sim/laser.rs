@@ -62,6 +62,20 @@ pub struct LaserModel {
 }
 
 impl LaserModel {
+    /// The same geometry with exact ranges: no range noise, no random or grazing dropouts
+    /// (beams past the range or hitting nothing still return none).
+    pub fn without_noise(mut self) -> LaserModel {
+        self.noise = RangeNoise {
+            near_limit: 0.0,
+            near_sigma: 0.0,
+            far_sigma: 0.0,
+            far_fraction: 0.0,
+        };
+        self.dropout_probability = 0.0;
+        self.grazing_dropout_probability = 0.0;
+        self
+    }
+
     /// Hokuyo URG-04LX: 240°, 683 beams (0.352°), 0.02–5.6 m, 10 Hz, σ = 1 cm below 1 m and
     /// 1 % of the range beyond.
     pub fn urg_04lx() -> LaserModel {
@@ -225,18 +239,6 @@ mod tests {
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
-    fn noiseless(mut m: LaserModel) -> LaserModel {
-        m.noise = RangeNoise {
-            near_limit: 0.0,
-            near_sigma: 0.0,
-            far_sigma: 0.0,
-            far_fraction: 0.0,
-        };
-        m.dropout_probability = 0.0;
-        m.grazing_dropout_probability = 0.0;
-        m
-    }
-
     #[test]
     fn models_match_the_spec_table() {
         let urg = LaserModel::urg_04lx();
@@ -261,7 +263,7 @@ mod tests {
     #[test]
     fn tilted_wall_seen_at_two_altitudes() {
         let w = World::by_name("tilted_wall").unwrap();
-        let m = noiseless(LaserModel::utm_30lx());
+        let m = LaserModel::utm_30lx().without_noise();
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         let centre = (m.beams - 1) / 2; // the beam along the laser x axis
         let range_at = |z: f64, rng: &mut ChaCha8Rng| {
@@ -279,7 +281,7 @@ mod tests {
         let w = World::by_name("corridor").unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(2);
         // Looking down the corridor through the end window: +inf; sideways the walls.
-        let m = noiseless(LaserModel::utm_30lx());
+        let m = LaserModel::utm_30lx().without_noise();
         let s = m.scan(
             &w,
             &iso3_from_xyz_rpy(2.0, 0.0, 1.7, 0.0, 0.0, 0.0),
@@ -323,11 +325,13 @@ mod tests {
         let w = World::by_name("office").unwrap();
         let m = LaserModel {
             dropout_probability: 0.05,
-            ..noiseless(LaserModel::urg_04lx())
+            ..LaserModel::urg_04lx().without_noise()
         };
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         let pose = iso3_from_xyz_rpy(7.0, 6.0, 1.0, 0.0, 0.0, 0.3);
-        let clean = noiseless(LaserModel::urg_04lx()).scan(&w, &pose, 0.0, &mut rng);
+        let clean = LaserModel::urg_04lx()
+            .without_noise()
+            .scan(&w, &pose, 0.0, &mut rng);
         let dropped = m.scan(&w, &pose, 0.0, &mut rng);
         let lost = clean
             .ranges

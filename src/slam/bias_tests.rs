@@ -5,21 +5,15 @@
 
 use super::*;
 use crate::scan::AltitudeKind;
-use crate::sim::{simulate, Flight, LaserModel, RangeNoise, SensorModel, SimConfig};
+use crate::sim::{simulate, Flight, LaserModel, SensorModel, SimConfig};
 
 /// A flight of `seconds` in `world`, with the URG-04LX's noise and dropouts or without.
 fn flight(world: &str, noisy: bool, seconds: f64) -> Flight {
-    let mut laser = LaserModel::urg_04lx();
-    if !noisy {
-        laser.noise = RangeNoise {
-            near_limit: 1.0,
-            near_sigma: 0.0,
-            far_sigma: 0.0,
-            far_fraction: 0.0,
-        };
-        laser.dropout_probability = 0.0;
-        laser.grazing_dropout_probability = 0.0;
-    }
+    let laser = if noisy {
+        LaserModel::urg_04lx()
+    } else {
+        LaserModel::urg_04lx().without_noise()
+    };
     let config = SimConfig {
         world: world.into(),
         seed: 1,
