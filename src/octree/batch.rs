@@ -201,4 +201,21 @@ mod tests {
             assert_eq!(unmorton_fast(morton(OcTreeKey(k))), OcTreeKey(k));
         }
     }
+
+    /// The search reads a key's whole path from its Morton code.
+    #[test]
+    fn morton_holds_every_child_index() {
+        let keys = [[0, 0, 0], [65535; 3], [32768, 1, 40000], [12345, 54321, 7]];
+        for k in keys.map(OcTreeKey) {
+            let p = morton(k);
+            assert_eq!(p >> 48, 0);
+            for bit in 0..16 {
+                assert_eq!(
+                    (p >> (3 * bit)) as usize & 7,
+                    crate::octree::key::compute_child_idx(k, bit),
+                    "{k:?}"
+                );
+            }
+        }
+    }
 }

@@ -1,8 +1,8 @@
 //! Point and key lookup: OctoMap's `search(key, depth)` (spec §8.1), and [`PathCache`], a
 //! depth-16 search that resumes from the last search's path (for keys walked cell by cell).
 
+use super::batch::morton;
 use super::key::{adjust_key_at_depth, compute_child_idx, OcTreeKey, Point3f};
-use super::key_bits::child_path;
 use super::storage::{InnerBlock, NodeRef, ABSENT, FIRST_BLOCK, NONE};
 use super::tree::OcTree;
 use crate::Result;
@@ -145,7 +145,7 @@ impl OcTree {
         } else {
             key
         };
-        let path = child_path(key);
+        let path = morton(key); // every child index of the path: 3 bits per depth
         let slot = |d: u8| ((path >> (3 * (16 - u32::from(d)))) & 7) as usize;
         // (the common full-depth walk gets its own copy, unrolled)
         let (code, block, reached) = if depth == 16 {
@@ -190,7 +190,7 @@ impl OcTree {
 }
 
 /// The inner levels of [`OcTree::walk`]: from the root's children block `root`, `levels`
-/// blocks along `path` ([`child_path`]). Returns `code`, the block the walk is in after them (its
+/// blocks along `path` (the key's [`morton`] code). Returns `code`, the block the walk is in after them (its
 /// last child code once it has left the tree), and `block`, the last real block, the
 /// `reached`-th one read.
 #[inline(always)]
