@@ -16,6 +16,7 @@ use crate::grid2d::GridPyramid;
 use crate::matching::octree_map::OctreeMap;
 use crate::matching::{match_scan, MatchResult, StabilizedScan};
 use crate::math::{Vec2, Vec3};
+use crate::octree::io::header::{BT_MAGIC, OT_MAGIC};
 use crate::octree::{InsertOptions, OcTree, Point3f};
 use crate::scan::PlanarPose;
 use crate::{Error, Result};
@@ -181,12 +182,12 @@ impl Maps {
         })
     }
 
-    /// [`Maps::load`] from the file's bytes, the format told by its first line (`.bt` files
-    /// start with `# Octomap OcTree binary file`, `.ot` with `# Octomap OcTree file`).
+    /// [`Maps::load`] from the file's bytes, the format told by its first line ([`BT_MAGIC`] or
+    /// [`OT_MAGIC`]).
     pub(crate) fn load_map_bytes(&mut self, data: &[u8]) -> Result<()> {
-        let format = if data.starts_with(b"# Octomap OcTree binary file") {
+        let format = if data.starts_with(BT_MAGIC.as_bytes()) {
             MapFormat::Bt
-        } else if data.starts_with(b"# Octomap OcTree file") {
+        } else if data.starts_with(OT_MAGIC.as_bytes()) {
             MapFormat::Ot
         } else {
             return Err(Error::format(
