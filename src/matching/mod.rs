@@ -8,6 +8,7 @@
 //! The octree and the 2D grid ([`crate::grid2d::GridPyramid`]) both implement
 //! [`InterpolatedMap`]; the matcher never knows which one it is registering against.
 
+mod brick_cache;
 pub mod covariance;
 pub mod degeneracy;
 pub mod gauss_newton;

@@ -21,16 +21,15 @@
 //! endpoints towards their centres (and adjacent heights can share only a very coarse ancestor),
 //! so the tracking error grows; `SlamConfig` leaves it off by default.
 //!
-//! The cells read are cached for the life of the `OctreeMap` (std's hashing costs more than a
-//! search, so the cache uses a multiplicative hash): a match took ≈4× less time with it.
+//! The cells read are cached for the life of the `OctreeMap`, fetched from the tree 64 at a
+//! time ([`super::brick_cache`]).
 
+use super::brick_cache::{pack, BrickCache, PackedMap};
 use super::map_access::{sample_lattice, CellLattice, InterpolatedMap, MapSample};
 use crate::math::Vec3;
-use crate::octree::{probability, OcTree, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
+use crate::octree::{OcTree, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
 use crate::{Error, Result};
 use std::cell::RefCell;
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
 
 /// Coarsest lattice level whose nodes (depth 1) sit on the cell lattice.
 pub const MAX_LATTICE_LEVEL: usize = TREE_DEPTH as usize - 1;
@@ -48,35 +47,12 @@ pub struct OctreeMap<'a> {
     cache: RefCell<Cache>,
 }
 
-/// A multiplicative hash for the packed keys below (std's SipHash costs more than a search).
-#[derive(Default)]
-struct PackedKeyHasher(u64);
-
-impl Hasher for PackedKeyHasher {
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.write_u64(u64::from(b) ^ self.0.rotate_left(8));
-        }
-    }
-    fn write_u64(&mut self, v: u64) {
-        self.0 = (v ^ (v >> 31)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    }
-    fn finish(&self) -> u64 {
-        self.0
-    }
-}
-
-type PackedMap<V> = HashMap<u64, V, BuildHasherDefault<PackedKeyHasher>>;
-
-/// Cell probabilities by (level, key) (`None` = unknown) and deepest existing depths by key.
+/// Cell probabilities by level and key (read a brick at a time) and deepest existing depths by
+/// key.
 #[derive(Debug, Clone, Default)]
 struct Cache {
-    cells: PackedMap<Option<f64>>,
+    cells: BrickCache,
     deepest: PackedMap<Option<u8>>,
-}
-
-fn pack(level: usize, key: OcTreeKey) -> u64 {
-    (level as u64) << 48 | u64::from(key[0]) << 32 | u64::from(key[1]) << 16 | u64::from(key[2])
 }
 
 impl<'a> OctreeMap<'a> {
@@ -178,16 +154,10 @@ impl<'a> OctreeMap<'a> {
     /// Occupancy probability of the node at `level` holding depth-16 key `key` (`None` if
     /// unknown).
     fn node_probability(&self, key: OcTreeKey, level: usize) -> Option<f64> {
-        let packed = pack(level, key);
-        if let Some(&p) = self.cache.borrow().cells.get(&packed) {
-            return p;
-        }
-        let p = self
-            .tree
-            .search(key, TREE_DEPTH - level as u8)
-            .map(|found| probability(f64::from(found.value)));
-        self.cache.borrow_mut().cells.insert(packed, p);
-        p
+        self.cache
+            .borrow_mut()
+            .cells
+            .probability(self.tree, key, level)
     }
 
     /// The cell's value, or for an unknown cell the column's nearest known values below and

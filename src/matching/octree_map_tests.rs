@@ -5,7 +5,7 @@ mod sampling {
     use super::super::*;
     use crate::matching::bilinear_sample;
     use crate::math::Vec2;
-    use crate::octree::Point3f;
+    use crate::octree::{probability, Point3f};
 
     const RES: f64 = 0.1;
 

@@ -10,6 +10,7 @@
 
 pub mod batch;
 mod blocks;
+pub mod brick;
 mod chunked;
 pub mod insert;
 pub mod io;

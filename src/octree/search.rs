@@ -115,7 +115,6 @@ impl OcTree {
     }
 
     /// [`OcTree::search`]'s node.
-    #[cfg(test)]
     pub(crate) fn search_node(&self, key: OcTreeKey, depth: u8) -> Option<NodeRef> {
         let w = self.walk(key, depth);
         w.found.then_some(w.node)
