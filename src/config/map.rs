@@ -43,6 +43,20 @@ pub struct MapConfig {
     pub map_update_distance_thresh: f64,
     /// Threshold policy: yaw turned since the last insertion (rad). hector: 0.9.
     pub map_update_angle_thresh: f64,
+    /// Threshold policy, mode "3d" only: height change since the last insertion (m) that also
+    /// triggers one. A 2D scanner sees a new slice of the world whenever the vehicle climbs or
+    /// tilts; hector's planar thresholds never map it, so the octree has nothing at the new
+    /// height (the paper's "pose has changed by a certain amount", read for the 6-DoF pose).
+    /// 0 = off (hector's rule). Default 0.025 (half a 5 cm cell). Measured (`octoslam run`, 3D,
+    /// threshold mapping, simulated 60 s URG-04LX flights, seeds 1–8, mean position RMSE):
+    /// tilted wall 1.656 m off → 0.378 m at 0.025 m / 0.01 rad (0.513 at 0.05 / 0.02, 0.620 at
+    /// 0.1 / 0.05, 0.983 at 0.05 m without tilt); corridor 2.357 → 0.799 m (0.874, 1.243,
+    /// 1.209). Same flights, 2D threshold: 0.512 / 2.641 m; 3D constant: 0.426 / 0.623 m.
+    pub map_update_height_thresh: f64,
+    /// Threshold policy, mode "3d" only: roll or pitch change since the last insertion (rad)
+    /// that also triggers one (a tilt of 0.01 rad moves the slice 2.5 cm at 2.5 m). 0 = off.
+    /// Default 0.01 (see `map_update_height_thresh` for the measurement).
+    pub map_update_tilt_thresh: f64,
     /// Finest cell edge (m): the octree's leaf and the 2D grid's finest cell. hector: 0.05.
     pub map_resolution: f64,
     /// Matching levels L (octree depths 16 … 17 − L; grid cells r … 2^(L−1)·r). hector: 3.
@@ -118,6 +132,8 @@ impl Default for MapConfig {
             mapping: MappingPolicy::Auto,
             map_update_distance_thresh: 0.4,
             map_update_angle_thresh: 0.9,
+            map_update_height_thresh: 0.025,
+            map_update_tilt_thresh: 0.01,
             map_resolution: 0.05,
             map_multi_res_levels: 3,
             prob_hit: 0.7,
@@ -157,6 +173,9 @@ impl MapConfig {
         let nonneg = |v: f64| v.is_finite() && v >= 0.0;
         if !nonneg(self.map_update_distance_thresh) || !nonneg(self.map_update_angle_thresh) {
             return bad("map_update_distance_thresh/_angle_thresh must be finite and >= 0");
+        }
+        if !nonneg(self.map_update_height_thresh) || !nonneg(self.map_update_tilt_thresh) {
+            return bad("map_update_height_thresh/_tilt_thresh must be finite and >= 0");
         }
         if !(self.map_resolution.is_finite() && self.map_resolution > 0.0) {
             return bad("map_resolution must be finite and > 0");

@@ -36,7 +36,7 @@ pub use estimate::{Diagnostics, Estimate, StageTimes};
 pub use maps::MapHandle;
 pub use projection::{PreparedScan, StabilizedBeams};
 
-use crate::config::{MappingPolicy, SlamConfig};
+use crate::config::{MapConfig, MapMode, MappingPolicy, SlamConfig};
 use crate::grid2d::GridPyramid;
 use crate::matching::MatchResult;
 use crate::math::{wrap_angle, Iso3};
@@ -51,10 +51,19 @@ use std::path::Path;
 struct Track {
     pose: PlanarPose,
     stamp: Option<f64>,
-    last_mapped: Option<PlanarPose>,
+    last_mapped: Option<MappedAt>,
     scans_mapped: usize,
     /// Estimated (ẋ, ẏ) in the map frame (m/s), from the last two registered poses.
     velocity: Option<(f64, f64)>,
+}
+
+/// Where the last inserted scan was taken: planar pose, height (m), roll and pitch (rad).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct MappedAt {
+    pose: PlanarPose,
+    z: f64,
+    roll: f64,
+    pitch: f64,
 }
 
 /// OctoSLAM: registers each scan against the map (3D octree, or the 2D baseline grid) and
@@ -129,7 +138,13 @@ impl Slam {
             .register(&prepared.matched(), &predicted, &self.config)?;
         let matching = clock.lap();
         // Constant mapping inserts every scan, threshold mapping only after enough motion (§4).
-        let mapped = self.wants_map(&matched.pose);
+        let here = MappedAt {
+            pose: matched.pose,
+            z: prepared.z,
+            roll: attitude.roll,
+            pitch: attitude.pitch,
+        };
+        let mapped = self.wants_map(&here);
         if mapped {
             let (beams, z) = (&prepared.beams, prepared.z);
             self.maps.insert(beams, &matched.pose, z, &self.config)?;
@@ -139,7 +154,7 @@ impl Slam {
             matching,
             mapping: clock.lap(),
         };
-        self.commit(scan.stamp, &matched, mapped);
+        self.commit(scan.stamp, &matched, mapped.then_some(here));
         Ok(Estimate {
             stamp: scan.stamp,
             map_from_base: matched.pose.map_from_base(prepared.z, attitude),
@@ -178,20 +193,25 @@ impl Slam {
     }
 
     /// Constant: always. Threshold: on the first scan, then after moving more than
-    /// `map_update_distance_thresh` or turning more than `map_update_angle_thresh`.
-    fn wants_map(&self, pose: &PlanarPose) -> bool {
+    /// `map_update_distance_thresh` or turning more than `map_update_angle_thresh`, and in mode
+    /// "3d" after a height or roll/pitch change beyond `map_update_height_thresh` /
+    /// `map_update_tilt_thresh` (when set).
+    fn wants_map(&self, here: &MappedAt) -> bool {
         let map = &self.config.map;
         match (map.effective_mapping(), self.track.last_mapped) {
             (MappingPolicy::Constant | MappingPolicy::Auto, _) | (_, None) => true,
             (MappingPolicy::Threshold, Some(last)) => {
-                let moved = (pose.x - last.x).hypot(pose.y - last.y);
-                let turned = wrap_angle(pose.yaw - last.yaw).abs();
-                moved > map.map_update_distance_thresh || turned > map.map_update_angle_thresh
+                let (pose, at) = (&here.pose, &last.pose);
+                let moved = (pose.x - at.x).hypot(pose.y - at.y);
+                let turned = wrap_angle(pose.yaw - at.yaw).abs();
+                let planar =
+                    moved > map.map_update_distance_thresh || turned > map.map_update_angle_thresh;
+                planar || (map.mode == MapMode::ThreeD && moved_in_3d(here, &last, map))
             }
         }
     }
 
-    fn commit(&mut self, stamp: f64, matched: &MatchResult, mapped: bool) {
+    fn commit(&mut self, stamp: f64, matched: &MatchResult, mapped: Option<MappedAt>) {
         let dt = self.track.stamp.map_or(0.0, |last| stamp - last);
         if dt > 0.0 && self.track.stamp.is_some() {
             let last = self.track.pose;
@@ -206,8 +226,8 @@ impl Slam {
         }
         self.track.pose = matched.pose;
         self.track.stamp = Some(stamp);
-        if mapped {
-            self.track.last_mapped = Some(matched.pose);
+        if mapped.is_some() {
+            self.track.last_mapped = mapped;
             self.track.scans_mapped += 1;
         }
     }
@@ -292,6 +312,20 @@ impl Slam {
     pub fn load_map_bytes(&mut self, data: &[u8]) -> Result<()> {
         self.maps.load_map_bytes(data)
     }
+}
+
+/// The 3D part of the threshold rule: height or roll/pitch changed beyond its (set) threshold.
+fn moved_in_3d(here: &MappedAt, last: &MappedAt, map: &MapConfig) -> bool {
+    let beyond = |change: f64, thresh: f64| thresh > 0.0 && change.abs() > thresh;
+    beyond(here.z - last.z, map.map_update_height_thresh)
+        || beyond(
+            wrap_angle(here.roll - last.roll),
+            map.map_update_tilt_thresh,
+        )
+        || beyond(
+            wrap_angle(here.pitch - last.pitch),
+            map.map_update_tilt_thresh,
+        )
 }
 
 #[cfg(test)]

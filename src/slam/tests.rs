@@ -2,7 +2,6 @@
 //! change nothing, priors move the start, mapping policies, map files, the shared handle.
 
 use super::*;
-use crate::config::MapMode;
 use crate::scan::AltitudeKind;
 
 fn scan(stamp: f64) -> LaserScan {
@@ -159,6 +158,57 @@ fn threshold_mapping_waits_for_motion() {
     }
     // A round room has no yaw information: the turn of the prior stays and triggers mapping.
     assert_eq!(counts, vec![4, 2]);
+}
+
+/// In mode 3d a climb or a tilt beyond its threshold maps a scan (a new slice for the octree);
+/// in mode 2d, and with the 3D thresholds off, only planar motion does.
+#[test]
+fn threshold_mapping_in_3d_also_waits_for_height_and_tilt() {
+    let steps: [(f64, f64); 5] = [
+        (1.0, 0.0),
+        (1.01, 0.0),
+        (1.04, 0.0),
+        (1.04, 0.005),
+        (1.04, 0.02),
+    ];
+    let mapped = |mode: MapMode, thresholds: (f64, f64)| {
+        let mut config = SlamConfig::default();
+        config.map.mode = mode;
+        config.map.mapping = MappingPolicy::Threshold;
+        (
+            config.map.map_update_height_thresh,
+            config.map.map_update_tilt_thresh,
+        ) = thresholds;
+        let mut s = Slam::new(config).unwrap();
+        let mut flags = Vec::new();
+        for (i, &(z, roll)) in steps.iter().enumerate() {
+            let attitude = Attitude {
+                roll,
+                ..Attitude::default()
+            };
+            let e = s.process(&scan(0.1 * i as f64), &attitude, &altitude(z), None);
+            flags.push(e.unwrap().diagnostics.mapped);
+        }
+        flags
+    };
+    let defaults = {
+        let m = MapConfig::default();
+        (m.map_update_height_thresh, m.map_update_tilt_thresh)
+    };
+    assert_eq!(defaults, (0.025, 0.01));
+    // first scan; +1 cm: no; +4 cm: yes; roll 0.005: no; roll 0.02: yes
+    assert_eq!(
+        mapped(MapMode::ThreeD, defaults),
+        [true, false, true, false, true]
+    );
+    assert_eq!(
+        mapped(MapMode::ThreeD, (0.0, 0.0)),
+        [true, false, false, false, false]
+    );
+    assert_eq!(
+        mapped(MapMode::TwoD, defaults),
+        [true, false, false, false, false]
+    );
 }
 
 #[test]
