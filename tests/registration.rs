@@ -471,9 +471,15 @@ fn featureless_corridor_covariance_2d_is_large_along_and_small_across() {
 
 /// Measured: σ along 5.1 mm, across 0.39 mm (ratio 13), H's smallest eigenvalue 3.8·10² of
 /// 2.4·10⁵ with the SLAM's sensor model (miss 0.45); with OctoMap's (miss 0.4) ratio 6 and
-/// 1.7·10³ — the octree built from these grazing scans is not featureless along the walls
-/// (free-space updates from grazing rays erode wall voxels unevenly, unlike hector's grid
-/// update; a weaker miss erodes less). Kept as a failing check rather than loosened.
+/// 1.7·10³ — the octree built from these grazing scans is not featureless along the walls:
+/// a ray that meets a wall at a grazing angle crosses the wall's own row of cells for
+/// (distance to the cell edge) / tan(angle) before its endpoint and marks those cells free, so
+/// the wall row ends up 0.6–0.97 in a pattern that depends on where the views were (hector's
+/// grid has the same rays but no clamping, so its walls saturate). Tried (2026-12-17): views
+/// every 0.1–0.25 m and off the lattice (ratio 13–16), clamping max 0.99 / 0.999 (11), free
+/// space stopped `0.025 m / sin(incidence)` before each endpoint (32; the wall row becomes
+/// 0.96–0.97 with a few 0.91 cells), 0.05 m / sin (31, the free row next to the wall then
+/// erodes instead). Kept as a failing check rather than loosened.
 #[test]
 #[ignore = "fails: 3D featureless-corridor covariance ratio is only ~13 (see doc comment)"]
 fn featureless_corridor_covariance_3d_is_large_along_and_small_across() {
