@@ -53,15 +53,31 @@ struct Brick {
 const MAX_BRICK_LEVEL: usize = TREE_DEPTH as usize - 3;
 
 /// Node probabilities by (level, key), read a brick at a time.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub(crate) struct BrickCache {
     index: PackedMap<u32>,
     bricks: Vec<Brick>,
-    /// The last brick read: its packed key and index.
-    last: Option<(u64, u32)>,
+    /// The bricks read last, by the parity of their coordinates: the eight cells around an
+    /// endpoint lie in at most a 2×2×2 group of bricks, whose eight parities differ, so one
+    /// endpoint's reads find their bricks here without hashing. (packed key, index).
+    recent: [(u64, u32); 8],
     /// Levels too coarse for bricks (only the unknown-space widening reads them): per cell.
     coarse: PackedMap<Option<f64>>,
 }
+
+impl Default for BrickCache {
+    fn default() -> Self {
+        Self {
+            index: PackedMap::default(),
+            bricks: Vec::new(),
+            recent: [(NO_BRICK, 0); 8],
+            coarse: PackedMap::default(),
+        }
+    }
+}
+
+/// A packed key no brick has (level bits beyond any level).
+const NO_BRICK: u64 = u64::MAX;
 
 impl BrickCache {
     /// Occupancy probability of the node at `level` (depth 16 − level) holding `key`, as
@@ -71,12 +87,16 @@ impl BrickCache {
             return self.coarse_probability(tree, key, level);
         }
         let depth = TREE_DEPTH - level as u8;
-        let id = pack(level, OcTreeKey(key.0.map(|k| k >> (level + 2))));
-        let b = match self.last {
-            Some((last, b)) if last == id => b,
+        let brick_key = key.0.map(|k| k >> (level + 2));
+        let id = pack(level, OcTreeKey(brick_key));
+        let slot = usize::from(brick_key[0] & 1)
+            | usize::from(brick_key[1] & 1) << 1
+            | usize::from(brick_key[2] & 1) << 2;
+        let b = match self.recent[slot] {
+            (recent, b) if recent == id => b,
             _ => {
                 let b = self.brick(tree, id, key, depth);
-                self.last = Some((id, b));
+                self.recent[slot] = (id, b);
                 b
             }
         };

@@ -6,6 +6,7 @@
 //! Entry points: [`OcTree::read_brick`], [`brick_index`], [`BRICK_CELLS`].
 
 use super::key::OcTreeKey;
+use super::storage::{ABSENT, NONE};
 use super::tree::OcTree;
 
 /// Nodes in one brick (4 per axis).
@@ -41,21 +42,31 @@ impl OcTree {
             return Some(out);
         };
         let st = &self.store;
-        if !st.has_children(top) {
+        let block = st.children(top);
+        if block == NONE {
             return Some([Some(st.value(top)); BRICK_CELLS]);
         }
+        // `top` is at depth ≤ 14, so its children are inner nodes: their block is read once.
+        let children = &st.inner[block as usize];
         for c in 0..8 {
-            let Some(child) = st.child(top, c) else {
+            let code = children.child[c];
+            if code == ABSENT {
                 continue;
-            };
-            let child_value = st.value(child);
-            let childless = !st.has_children(child);
-            for g in 0..8 {
-                out[slot_of(c, g)] = if childless {
-                    Some(child_value)
-                } else {
-                    st.child(child, g).map(|n| st.value(n))
-                };
+            }
+            if code == NONE {
+                for g in 0..8 {
+                    out[slot_of(c, g)] = Some(children.value[c]);
+                }
+            } else if depth == 16 {
+                let leaves = &st.leaf[code as usize];
+                for g in 0..8 {
+                    out[slot_of(c, g)] = (leaves.mask & (1 << g) != 0).then_some(leaves.value[g]);
+                }
+            } else {
+                let grand = &st.inner[code as usize];
+                for g in 0..8 {
+                    out[slot_of(c, g)] = (grand.child[g] != ABSENT).then_some(grand.value[g]);
+                }
             }
         }
         Some(out)
