@@ -81,9 +81,9 @@ const MAX_INDEX: f64 = (1u64 << 52) as f64;
 /// Bilinear M and ∇M at map point (x, y) on a lattice of spacing `s`, reading the four cells
 /// around it through `cell_probability(ix, iy)`. `None` if x, y or s is non-finite, s ≤ 0, or
 /// the point is absurdly far away.
-pub fn bilinear_sample<F>(x: f64, y: f64, s: f64, cell_probability: F) -> Option<MapSample>
+pub fn bilinear_sample<F>(x: f64, y: f64, s: f64, mut cell_probability: F) -> Option<MapSample>
 where
-    F: Fn(i64, i64) -> f64,
+    F: FnMut(i64, i64) -> f64,
 {
     if !(s.is_finite() && s > 0.0) {
         return None;

@@ -25,7 +25,7 @@
 //! time ([`super::brick_cache`]).
 
 use super::brick_cache::{pack, BrickCache, PackedMap};
-use super::map_access::{sample_lattice, CellLattice, InterpolatedMap, MapSample};
+use super::map_access::{bilinear_sample, sample_lattice, CellLattice, InterpolatedMap, MapSample};
 use crate::math::Vec3;
 use crate::octree::{OcTree, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
 use crate::{Error, Result};
@@ -186,26 +186,75 @@ impl OctreeMap<'_> {
     /// Cell `(ix, iy)` at `level` interpolated in z between the slices centred below and above
     /// `z` (see [`OctreeMap::with_z_interpolation`]).
     fn z_interpolated(&self, ix: i64, iy: i64, level: usize, z: f64) -> f64 {
-        let s = self.cell_spacing(level);
-        let w = z / s - 0.5;
         let (Some(kx), Some(ky)) = (cell_key(ix, level), cell_key(iy, level)) else {
             return 0.5;
         };
-        let w0 = w.floor();
-        let slice = |k: f64| {
-            let kz = cell_key(k as i64, level)?;
-            let key = OcTreeKey([kx, ky, kz]);
+        let Some(slices) = ZSlices::around(z, self.cell_spacing(level), level) else {
+            return 0.5;
+        };
+        let slice = |kz: Option<u16>| {
+            let key = OcTreeKey([kx, ky, kz?]);
             if self.vertical_search == 0 {
                 self.node_probability(key, level)
             } else {
                 Some(self.column_probability(key, level))
             }
         };
-        if !w0.is_finite() || w0.abs() > f64::from(TREE_MAX_VAL) {
-            return 0.5;
+        slices.blend(slice(slices.below), slice(slices.above))
+    }
+
+    /// [`sample_lattice`] with z interpolation and no vertical search (the pipeline's default),
+    /// the cache borrowed once for the eight cells and the slices found once: same values.
+    fn sample_z_interpolated(&self, point_in_map: &Vec3, level: usize) -> Option<MapSample> {
+        if level >= self.lattice_levels() {
+            return None;
         }
-        let f = w - w0;
-        match (slice(w0), slice(w0 + 1.0)) {
+        let s = self.cell_spacing(level);
+        let slices = ZSlices::around(point_in_map.z, s, level);
+        let mut cache = self.cache.borrow_mut();
+        bilinear_sample(point_in_map.x, point_in_map.y, s, |ix, iy| {
+            let (Some(kx), Some(ky), Some(slices)) =
+                (cell_key(ix, level), cell_key(iy, level), slices.as_ref())
+            else {
+                return 0.5;
+            };
+            let mut slice = |kz: Option<u16>| {
+                let key = OcTreeKey([kx, ky, kz?]);
+                cache.cells.probability(self.tree, key, level)
+            };
+            let below = slice(slices.below);
+            slices.blend(below, slice(slices.above))
+        })
+    }
+}
+
+/// The two slices of cells at one level whose centres enclose a height: their z keys (`None`
+/// beyond the tree) and the weight of the upper one.
+struct ZSlices {
+    below: Option<u16>,
+    above: Option<u16>,
+    above_weight: f64,
+}
+
+impl ZSlices {
+    /// The slices around height `z` (m) at spacing `s`; `None` for a non-finite or absurd `z`.
+    fn around(z: f64, s: f64, level: usize) -> Option<Self> {
+        let w = z / s - 0.5;
+        let w0 = w.floor();
+        if !w0.is_finite() || w0.abs() > f64::from(TREE_MAX_VAL) {
+            return None;
+        }
+        Some(Self {
+            below: cell_key(w0 as i64, level),
+            above: cell_key((w0 + 1.0) as i64, level),
+            above_weight: w - w0,
+        })
+    }
+
+    /// Linear in z between the two slices' values; one known slice gives its value, none 0.5.
+    fn blend(&self, below: Option<f64>, above: Option<f64>) -> f64 {
+        let f = self.above_weight;
+        match (below, above) {
             (Some(below), Some(above)) => (1.0 - f) * below + f * above,
             (Some(p), None) | (None, Some(p)) => p,
             (None, None) => 0.5,
@@ -265,6 +314,9 @@ impl InterpolatedMap for OctreeMap<'_> {
             return None;
         }
         let used = self.sampling_level(point_in_map, level)?;
+        if self.interpolate_z && self.vertical_search == 0 {
+            return self.sample_z_interpolated(point_in_map, used);
+        }
         sample_lattice(self, point_in_map, used)
     }
 }
