@@ -90,6 +90,26 @@ fn merge_tables(base: &mut toml::Table, over: toml::Table) {
 }
 
 impl SlamConfig {
+    /// The preset `octoslam run --carmen` uses without `--config`: a ground robot's planar logs
+    /// (CARMEN) in mode "2d" with the odometry prior, four matching levels (40 cm coarsest cells
+    /// for the larger motion between keyframes), 12 fine / 8 coarse Gauss–Newton steps and a
+    /// stronger pull towards the odometry prediction (200 instead of 40). Measured (keyframe
+    /// relative error against the corrected poses, mean, from [`SlamConfig::default`] in mode
+    /// "2d"): Intel 0.0479 m / 1.167° → 0.0351 m / 0.819°, ACES 0.0460 / 0.606 → 0.0424 /
+    /// 0.377, FR079 0.0249 / 0.500 → 0.0249 / 0.493. Tried and worse overall: 5 levels, 20 / 12
+    /// steps, prior weights 500, a rotation weight of 1000, 4 levels alone.
+    pub fn for_planar_logs() -> Self {
+        let mut config = Self::default();
+        config.map.mode = MapMode::TwoD;
+        config.map.map_multi_res_levels = 4;
+        config.grid.map_multi_res_levels = 4;
+        config.matcher.fine_iterations = 12;
+        config.matcher.coarse_iterations = 8;
+        config.matcher.prior_weight_translation = 200.0;
+        config.matcher.prior_weight_rotation = 200.0;
+        config
+    }
+
     /// Checks every section.
     ///
     /// # Errors
@@ -212,6 +232,19 @@ mod tests {
             (0.7, 0.45, 0.12, 0.97)
         );
         assert_eq!(c.base_from_laser(), Iso3::identity());
+    }
+
+    #[test]
+    fn planar_log_preset_is_2d_valid_and_keeps_grid_and_map_levels_equal() {
+        let c = SlamConfig::for_planar_logs();
+        c.validate().unwrap();
+        assert_eq!(c.map.mode, MapMode::TwoD);
+        assert_eq!(
+            (c.map.map_multi_res_levels, c.grid.map_multi_res_levels),
+            (4, 4)
+        );
+        let d = SlamConfig::default();
+        assert_eq!((c.filter, c.frames), (d.filter, d.frames));
     }
 
     #[test]

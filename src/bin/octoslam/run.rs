@@ -220,12 +220,12 @@ pub fn planar(t: &Iso3) -> PlanarPose {
 fn configure(a: &Args, input: &mut Input) -> Result<SlamConfig> {
     let mut config = match &a.config {
         Some(path) => SlamConfig::load(path).map_err(with_path(path))?,
+        None if input.carmen => SlamConfig::for_planar_logs(),
         None => SlamConfig::default(),
     };
     match a.mode {
         Some(Mode::ThreeD) => config.map.mode = MapMode::ThreeD,
         Some(Mode::TwoD) => config.map.mode = MapMode::TwoD,
-        None if input.carmen && a.config.is_none() => config.map.mode = MapMode::TwoD,
         None => {}
     }
     match a.mapping {
