@@ -120,6 +120,15 @@ pub struct MapConfig {
     /// tracking (tests/slam_pipeline.rs) it raised the 3D RMSE (25.1 → 86.2 mm perfect scans,
     /// 23.6 → 32.5 mm noisy): walls left behind by slightly wrong poses are never cleared.
     pub free_space_stop_distance: f64,
+    /// Octree insertion: a ray clears free space only up to `margin / sin(α)` before its
+    /// endpoint (at most 0.5 m), α the angle between the ray and the surface it hit (estimated
+    /// from the neighbouring endpoints of the scan): the cells a grazing ray crosses within
+    /// `margin` of the surface — the wall's own row — are not worn away. 0 = off (default).
+    /// Measured (`octoslam run`, 3D, constant mapping, simulated flights, seeds 1–8, mean
+    /// position RMSE; off: tilted wall 0.426 m, corridor 0.623 m): 0.025 m → 0.360 / 0.872 m,
+    /// 0.0125 m → 0.410 / 0.609 m — mixed, so off. In tests/registration.rs's corridor octree
+    /// 0.025 m raised the covariance ratio along/across from 13 to 32.
+    pub free_space_grazing_margin: f64,
     /// In mode "2d", also build the octree from the 2D-SLAM poses (the paper's Fig. 3 compares
     /// these 3D maps). Default true.
     pub octree_in_2d_mode: bool,
@@ -149,6 +158,7 @@ impl Default for MapConfig {
             vertical_search_cells: 0,
             interpolate_z: true,
             free_space_stop_distance: 0.0,
+            free_space_grazing_margin: 0.0,
             octree_in_2d_mode: true,
         }
     }
@@ -186,8 +196,8 @@ impl MapConfig {
         if self.vertical_search_cells > 1024 {
             return bad("vertical_search_cells must be in 0..=1024");
         }
-        if !nonneg(self.free_space_stop_distance) {
-            return bad("free_space_stop_distance must be finite and >= 0");
+        if !nonneg(self.free_space_stop_distance) || !nonneg(self.free_space_grazing_margin) {
+            return bad("free_space_stop_distance/_grazing_margin must be finite and >= 0");
         }
         if self.unknown_space_max_level > 15 {
             return bad("unknown_space_max_level must be in 0..=15");
