@@ -18,15 +18,18 @@ use super::key::OcTreeKey;
 const MAX_WORDS: u64 = 1 << 26;
 
 /// Two key sets over one box, "occupied" and "free": one 64-bit word per brick and set, the two
-/// words side by side, so a ray's consecutive cells mostly hit the same cache line. Keys outside
-/// the box go to hash sets.
+/// words side by side (`[occupied, free]`), so a ray's consecutive cells mostly hit the same
+/// cache line. Keys outside the box go to hash sets.
 #[derive(Clone)]
 pub(crate) struct ScanKeySets {
-    lo: [u32; 3],
-    bricks: [u64; 3],
-    words: Vec<u64>,
+    /// First key of the box per axis (a multiple of 4).
+    pub(super) lo: [u32; 3],
+    /// Bricks per axis (all 0 when the box was too large for a bitmap).
+    pub(super) bricks: [u64; 3],
+    /// `[occupied, free]` words per brick, x fastest, then y, then z.
+    pub(super) words: Vec<[u64; 2]>,
     /// Morton code of the first cell of every brick that holds a key, in first-touch order.
-    touched: Vec<u64>,
+    pub(super) touched: Vec<u64>,
     outside: [HashSet<u64>; 2],
 }
 
@@ -38,7 +41,7 @@ impl ScanKeySets {
             std::array::from_fn(|i| (u64::from(hi[i]) - u64::from(lo[i])) / 4 + 1);
         let n = bricks[0] * bricks[1] * bricks[2];
         let bricks = if n <= MAX_WORDS { bricks } else { [0; 3] };
-        let words = vec![0; 2 * (bricks[0] * bricks[1] * bricks[2]) as usize];
+        let words = vec![[0; 2]; (bricks[0] * bricks[1] * bricks[2]) as usize];
         ScanKeySets {
             lo,
             bricks,
@@ -48,13 +51,13 @@ impl ScanKeySets {
         }
     }
 
-    /// Word index (of the occupied word) of `k`'s brick, if inside the box.
+    /// Index of `k`'s brick in `words`, if inside the box.
     #[inline]
-    fn locate(&self, k: OcTreeKey) -> Option<usize> {
+    pub(super) fn locate(&self, k: OcTreeKey) -> Option<usize> {
         let b: [u64; 3] =
             std::array::from_fn(|i| u64::from(u32::from(k[i]).wrapping_sub(self.lo[i]) >> 2));
         if b[0] < self.bricks[0] && b[1] < self.bricks[1] && b[2] < self.bricks[2] {
-            Some(2 * ((b[2] * self.bricks[1] + b[1]) * self.bricks[0] + b[0]) as usize)
+            Some(((b[2] * self.bricks[1] + b[1]) * self.bricks[0] + b[0]) as usize)
         } else {
             None
         }
@@ -63,19 +66,13 @@ impl ScanKeySets {
     /// The bit of `k` in its brick's word: the low 6 bits of its Morton code.
     #[inline]
     fn bit(k: OcTreeKey) -> u64 {
-        let (x, y, z) = (
-            u64::from(k[0] & 3),
-            u64::from(k[1] & 3),
-            u64::from(k[2] & 3),
-        );
-        let i = (x & 1) | (y & 1) << 1 | (z & 1) << 2 | (x & 2) << 2 | (y & 2) << 3 | (z & 2) << 4;
-        1 << i
+        brick_bit(u32::from(k[0]), u32::from(k[1]), u32::from(k[2]))
     }
 
     /// Records `k`'s brick as touched when both of its words are still empty.
     #[inline]
     fn touch(&mut self, w: usize, k: OcTreeKey) {
-        if self.words[w] | self.words[w + 1] == 0 {
+        if self.words[w] == [0; 2] {
             self.touched.push(morton(OcTreeKey(k.0.map(|c| c & !3))));
         }
     }
@@ -87,8 +84,8 @@ impl ScanKeySets {
             Some(w) => {
                 self.touch(w, k);
                 let m = Self::bit(k);
-                let new = self.words[w] & m == 0;
-                self.words[w] |= m;
+                let new = self.words[w][0] & m == 0;
+                self.words[w][0] |= m;
                 new
             }
             None => self.outside[0].insert(morton(k)),
@@ -101,14 +98,14 @@ impl ScanKeySets {
         match self.locate(k) {
             Some(w) => {
                 let m = Self::bit(k);
-                let (occ, free) = (self.words[w], self.words[w + 1]);
+                let [occ, free] = self.words[w];
                 if (occ | free) & m != 0 {
                     return false;
                 }
                 if occ | free == 0 {
                     self.touched.push(morton(OcTreeKey(k.0.map(|c| c & !3))));
                 }
-                self.words[w + 1] = free | m;
+                self.words[w][1] = free | m;
                 true
             }
             None => {
@@ -118,6 +115,26 @@ impl ScanKeySets {
         }
     }
 }
+
+/// The bit of cell (x, y, z) (low two bits of each used) in its brick's word: 1 << the low 6 bits
+/// of the cell's Morton code, read from a 64-entry table.
+#[inline]
+pub(super) fn brick_bit(x: u32, y: u32, z: u32) -> u64 {
+    BRICK_BIT[((x & 3) | (y & 3) << 2 | (z & 3) << 4) as usize]
+}
+
+/// `BRICK_BIT[x | y << 2 | z << 4]` for x, y, z in 0..4: the cell's bit in Morton order.
+static BRICK_BIT: [u64; 64] = {
+    let mut t = [0u64; 64];
+    let mut i = 0;
+    while i < 64 {
+        let (x, y, z) = (i & 3, (i >> 2) & 3, (i >> 4) & 3);
+        let m = (x & 1) | (y & 1) << 1 | (z & 1) << 2 | (x & 2) << 2 | (y & 2) << 3 | (z & 2) << 4;
+        t[i] = 1 << m;
+        i += 1;
+    }
+    t
+};
 
 /// Calls `emit(code, occupied)` for every key of the union of `sets` in ascending Morton order.
 ///
@@ -146,8 +163,8 @@ pub(crate) fn for_each_sorted(sets: &[ScanKeySets], mut emit: impl FnMut(u64, bo
         let w = first
             .locate(unmorton_fast(b))
             .expect("touched bricks lie in the box");
-        let occ = first.words[w];
-        let free = sets.iter().fold(0, |acc, s| acc | s.words[w + 1]);
+        let occ = first.words[w][0];
+        let free = sets.iter().fold(0, |acc, s| acc | s.words[w][1]);
         while let Some(&(c, o)) = out_iter.peek().filter(|&&(c, _)| c < b) {
             emit(c, o);
             out_iter.next();

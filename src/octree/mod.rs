@@ -10,6 +10,7 @@
 
 pub mod batch;
 mod blocks;
+mod brick_walk;
 mod chunked;
 pub mod insert;
 pub mod io;

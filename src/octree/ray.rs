@@ -80,23 +80,7 @@ impl Dda {
     /// OctoMap's argmin with ties going to the higher axis.
     #[inline]
     fn next_dim(&self) -> usize {
-        let t = &self.t_max;
-        if t[0] < t[1] {
-            if t[0] < t[2] {
-                0
-            } else {
-                2
-            }
-        } else if t[1] < t[2] {
-            1
-        } else {
-            2
-        }
-    }
-
-    #[inline]
-    fn min_t(&self) -> f64 {
-        self.t_max[0].min(self.t_max[1]).min(self.t_max[2])
+        next_dim(&self.t_max)
     }
 }
 
@@ -233,23 +217,109 @@ pub(crate) fn trace_ray(
     ke: OcTreeKey,
     mut emit: impl FnMut(OcTreeKey),
 ) {
-    if ko == ke {
-        return;
+    if let Some(mut walk) = RayWalk::start(keys, origin, end, ko, ke) {
+        emit(ko);
+        walk.run(emit);
     }
-    emit(ko);
-    let v = sub(end, origin);
-    let length = norm(v) as f32;
-    let dir = [v[0] / length, v[1] / length, v[2] / length];
-    let mut dda = Dda::new(keys, origin, dir, ko, true);
-    let mut cur = ko;
-    loop {
-        let dim = dda.next_dim();
-        cur[dim] = cur[dim].wrapping_add(dda.step[dim] as u16);
-        dda.t_max[dim] += dda.t_delta[dim];
-        if cur == ke || dda.min_t() > f64::from(length) {
-            return;
+}
+
+/// computeRayKeys' DDA state between two steps, so that a specialised tracer (the scan key sets'
+/// brick walk) can run the same arithmetic itself and hand the rest of a ray back to [`RayWalk::run`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RayWalk {
+    /// Sign of the direction per axis (0, ±1).
+    pub step: [i32; 3],
+    /// Ray parameter of the next cell border per axis (f64::MAX for a zero component).
+    pub t_max: [f64; 3],
+    /// Parameter advance per cell per axis.
+    pub t_delta: [f64; 3],
+    /// The current cell.
+    pub cur: OcTreeKey,
+    /// The end point's cell (never emitted).
+    pub end: OcTreeKey,
+    /// Segment length, f32 as in OctoMap, widened for the f64 comparison.
+    pub length: f64,
+}
+
+impl RayWalk {
+    /// computeRayKeys' setup; `None` when both ends share a cell (an empty ray).
+    pub fn start(
+        keys: &KeySpace,
+        origin: Point3f,
+        end: Point3f,
+        ko: OcTreeKey,
+        ke: OcTreeKey,
+    ) -> Option<Self> {
+        if ko == ke {
+            return None;
         }
-        emit(cur);
+        let v = sub(end, origin);
+        let length = norm(v) as f32;
+        let dir = [v[0] / length, v[1] / length, v[2] / length];
+        let dda = Dda::new(keys, origin, dir, ko, true);
+        Some(RayWalk {
+            step: dda.step,
+            t_max: dda.t_max,
+            t_delta: dda.t_delta,
+            cur: ko,
+            end: ke,
+            length: f64::from(length),
+        })
+    }
+
+    /// The rest of the ray: steps, emitting every cell up to the end cell (excluded) or the
+    /// overshoot guard (the smallest border parameter beyond the length).
+    pub fn run(&mut self, mut emit: impl FnMut(OcTreeKey)) {
+        loop {
+            let dim = self.next_dim();
+            self.cur[dim] = self.cur[dim].wrapping_add(self.step[dim] as u16);
+            self.t_max[dim] += self.t_delta[dim];
+            if !self.emit_unless_done(&mut emit) {
+                return;
+            }
+        }
+    }
+
+    /// The second half of a step, for a tracer that has just stepped `cur` and `t_max` itself:
+    /// the termination tests and `emit`, then [`RayWalk::run`].
+    pub fn resume_after_step(&mut self, mut emit: impl FnMut(OcTreeKey)) {
+        if self.emit_unless_done(&mut emit) {
+            self.run(emit);
+        }
+    }
+
+    /// computeRayKeys' two stops (end cell reached, or every border beyond the length), else
+    /// `emit(cur)`; false when the ray is done.
+    #[inline]
+    fn emit_unless_done(&self, emit: &mut impl FnMut(OcTreeKey)) -> bool {
+        let t = &self.t_max;
+        if self.cur == self.end || t[0].min(t[1]).min(t[2]) > self.length {
+            return false;
+        }
+        emit(self.cur);
+        true
+    }
+
+    /// OctoMap's argmin with ties going to the higher axis.
+    #[inline]
+    fn next_dim(&self) -> usize {
+        next_dim(&self.t_max)
+    }
+}
+
+/// OctoMap's argmin of the three border parameters, ties going to the higher axis.
+#[inline]
+pub(crate) fn next_dim(t: &[f64; 3]) -> usize {
+    if t[0] < t[1] {
+        if t[0] < t[2] {
+            0
+        } else {
+            2
+        }
+    } else if t[1] < t[2] {
+        1
+    } else {
+        2
     }
 }
 

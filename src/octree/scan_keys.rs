@@ -13,7 +13,7 @@ use rayon::prelude::*;
 use super::insert::cut_at_range;
 use super::key::{OcTreeKey, Point3f};
 use super::keyset::{for_each_sorted, ScanKeySets};
-use super::ray::{norm, sub, trace_ray};
+use super::ray::{norm, sub, RayWalk};
 use super::tree::OcTree;
 
 /// Fewest rays per thread worth a parallel split.
@@ -97,9 +97,10 @@ impl OcTree {
         }
         if let Some(ko) = s.origin_key {
             for &(end, ke) in rays {
-                trace_ray(&self.keys, origin, end, ko, ke, |k| {
-                    sets.insert_free_unless_occupied(k);
-                });
+                if let Some(walk) = RayWalk::start(&self.keys, origin, end, ko, ke) {
+                    sets.insert_free_unless_occupied(ko);
+                    sets.trace_free(walk);
+                }
             }
         }
         sets
