@@ -81,9 +81,23 @@ pub fn unmorton_fast(code: u64) -> OcTreeKey {
     OcTreeKey([compact(code), compact(code >> 1), compact(code >> 2)])
 }
 
+/// The open nodes of the batch walk: the path from the root to the deepest node whose items are
+/// still being applied. A node is finalised (prune-or-max) when it is popped, i.e. right after
+/// its last item, as the recursion over the sorted items would.
+struct Path {
+    node: [NodeRef; 16],
+    /// Depth of the deepest open node (`node[..=top]` are open).
+    top: usize,
+}
+
 impl OcTree {
     /// Applies `items` (sorted by `code`, distinct keys) as if each were `updateNode(key, delta,
     /// lazy)`, in one traversal. The result equals any sequential order of those calls.
+    ///
+    /// The traversal walks the items in order with the open path on a stack: an item shares
+    /// its path with the previous one down to the depth of their first differing child index
+    /// (the leading zeros of the two codes' xor), so only the rest of the path is closed and
+    /// opened, instead of splitting the item range by child index on every level.
     pub fn update_batch(&mut self, items: &[BatchItem], lazy: bool) {
         if items.is_empty() {
             return;
@@ -97,7 +111,89 @@ impl OcTree {
             self.store.create_root();
             root_is_new = true;
         }
-        self.batch_recurs(NodeRef::ROOT, root_is_new, items, lazy);
+        if self.skips(NodeRef::ROOT, root_is_new, items).is_some() {
+            return;
+        }
+        let mut path = Path {
+            node: [NodeRef::ROOT; 16],
+            top: 0,
+        };
+        let mut i = 0;
+        while i < items.len() {
+            i = self.walk_item(&mut path, items, i);
+            let keep = items.get(i).map_or(0, |next| {
+                let differ = (items[i - 1].code ^ next.code).leading_zeros() - 16;
+                (differ / 3) as usize
+            });
+            while path.top > keep {
+                self.finalize(path.node[path.top], lazy);
+                path.top -= 1;
+            }
+        }
+        self.finalize(NodeRef::ROOT, lazy);
+    }
+
+    /// Opens the path of `items[i]` below the open path and applies the items of its depth-15
+    /// node, or skips the items of a pruned node on the way that all stop early. Returns the
+    /// index of the first item not handled.
+    fn walk_item(&mut self, path: &mut Path, items: &[BatchItem], i: usize) -> usize {
+        let code = items[i].code;
+        while path.top < 15 {
+            let parent = path.node[path.top];
+            let idx = ((code >> (3 * (15 - path.top))) & 7) as usize;
+            let (child, is_new) = match self.store.child(parent, idx) {
+                Some(c) => (c, false),
+                None => (self.store.create_child(parent, idx), true),
+            };
+            if let Some(end) = self.skips(child, is_new, &items[i..]) {
+                return i + end;
+            }
+            path.top += 1;
+            path.node[path.top] = child;
+        }
+        let run = items[i..]
+            .iter()
+            .position(|it| it.code >> 3 != code >> 3)
+            .unwrap_or(items.len() - i);
+        let node = path.node[15];
+        if self.change_detection {
+            self.leaves_tracked(node, &items[i..i + run]);
+        } else {
+            self.batch_leaves(node, &items[i..i + run]);
+        }
+        i + run
+    }
+
+    /// Prepares `node` (at the depth its `NodeRef` tells) for the leading items of `items`
+    /// that lie below it. A pruned leaf (childless, not new) is where a search for each of
+    /// those keys stops: if every one of them would stop early there, returns how many to skip;
+    /// otherwise the node is expanded (OctoMap's `expandNode`) and `None` returned.
+    fn skips(&mut self, node: NodeRef, is_new: bool, items: &[BatchItem]) -> Option<usize> {
+        if is_new || self.store.has_children(node) {
+            return None;
+        }
+        let shift = 3 * (16 - u32::from(node.depth));
+        let prefix = items[0].code >> shift;
+        let end = items
+            .iter()
+            .position(|it| it.code >> shift != prefix)
+            .unwrap_or(items.len());
+        let v = self.store.value(node);
+        if items[..end].iter().all(|it| self.aborts(v, it.delta)) {
+            return Some(end);
+        }
+        self.store.expand_node(node);
+        None
+    }
+
+    /// `updateNodeRecurs`' work on the way up, once per node after its last item: prune, or
+    /// else take the children's maximum (nothing with `lazy`).
+    #[inline]
+    fn finalize(&mut self, node: NodeRef, lazy: bool) {
+        if !lazy && !self.store.prune_node(node) {
+            let m = self.store.max_child_value(node);
+            self.store.set_value(node, m);
+        }
     }
 
     /// True when `updateNode(_, delta)` would stop early on a node of log-odds `v`.
@@ -107,35 +203,21 @@ impl OcTree {
             || (delta <= 0.0 && v <= self.params.clamping_thres_min)
     }
 
-    fn batch_recurs(&mut self, node: NodeRef, is_new: bool, items: &[BatchItem], lazy: bool) {
-        if node.depth == 16 {
-            let it = items[0];
-            let v = self.store.value(node);
+    /// The leaf level with change detection: each item's depth-16 child of `node`, created if
+    /// absent, updated unless it stops early, and its change recorded.
+    fn leaves_tracked(&mut self, node: NodeRef, items: &[BatchItem]) {
+        for it in items {
+            let idx = (it.code & 7) as usize;
+            let (leaf, is_new) = match self.store.child(node, idx) {
+                Some(c) => (c, false),
+                None => (self.store.create_child(node, idx), true),
+            };
+            let v = self.store.value(leaf);
             if is_new || !self.aborts(v, it.delta) {
                 let after = self.params.add_clamped(v, it.delta);
-                self.store.set_value(node, after);
-                if self.change_detection {
-                    self.track_change(unmorton(it.code), is_new, v, after);
-                }
+                self.store.set_value(leaf, after);
+                self.track_change(unmorton(it.code), is_new, v, after);
             }
-            return;
-        }
-        if !is_new && !self.store.has_children(node) {
-            // A search for any of these keys stops here (a pruned leaf).
-            let v = self.store.value(node);
-            if items.iter().all(|it| self.aborts(v, it.delta)) {
-                return;
-            }
-            self.store.expand_node(node);
-        }
-        if node.depth == 15 && !self.change_detection {
-            self.batch_leaves(node, items);
-        } else {
-            self.batch_children(node, items, lazy);
-        }
-        if !lazy && !self.store.prune_node(node) {
-            let m = self.store.max_child_value(node);
-            self.store.set_value(node, m);
         }
     }
 
@@ -162,25 +244,6 @@ impl OcTree {
             }
         }
         st.size += created;
-    }
-
-    /// Splits `items` by `node`'s child index and recurses into each child (created if absent).
-    fn batch_children(&mut self, node: NodeRef, items: &[BatchItem], lazy: bool) {
-        let shift = 3 * (15 - u32::from(node.depth));
-        let mut start = 0;
-        while start < items.len() {
-            let idx = ((items[start].code >> shift) & 7) as usize;
-            let mut end = start + 1;
-            while end < items.len() && ((items[end].code >> shift) & 7) as usize == idx {
-                end += 1;
-            }
-            let (child, child_new) = match self.store.child(node, idx) {
-                Some(c) => (c, false),
-                None => (self.store.create_child(node, idx), true),
-            };
-            self.batch_recurs(child, child_new, &items[start..end], lazy);
-            start = end;
-        }
     }
 }
 
