@@ -11,6 +11,7 @@
 pub mod batch;
 mod blocks;
 pub mod brick;
+mod brick_walk;
 mod chunked;
 pub mod insert;
 pub mod io;
