@@ -161,7 +161,7 @@ mod tests {
         let mut cache = BrickCache::default();
         for _ in 0..20_000 {
             let key = OcTreeKey(std::array::from_fn(|_| {
-                32768 + r.random_range(-70i32..70) as u16
+                (32768 + r.random_range(-70i32..70)) as u16
             }));
             let level = r.random_range(0..16usize);
             let want = t

@@ -104,7 +104,7 @@ mod tests {
         }
         for _ in 0..400 {
             let key = OcTreeKey(std::array::from_fn(|_| {
-                32768 + r.random_range(-48i32..48) as u16
+                (32768 + r.random_range(-48i32..48)) as u16
             }));
             for depth in 3..=16u8 {
                 let brick = t.read_brick(key, depth).unwrap();
