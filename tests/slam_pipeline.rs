@@ -244,21 +244,31 @@ fn three_d_tracks_noisy_scans_and_two_d_does_not() {
     compare_modes("noisy", NOISY);
 }
 
+/// Hector's planar rule (0.4 m, 0.9 rad) maps under a quarter of the scans in both modes; in
+/// mode 3d the default height/tilt triggers (0.025 m, 0.01 rad) also map the new slices a
+/// tilting 2D scanner sees — most scans of this flight, still fewer than constant mapping.
 #[test]
 fn threshold_mapping_inserts_fewer_scans() {
     let threshold = run(config(MapMode::ThreeD, MappingPolicy::Threshold), PERFECT);
+    let mut planar_config = config(MapMode::ThreeD, MappingPolicy::Threshold);
+    planar_config.map.map_update_height_thresh = 0.0;
+    planar_config.map.map_update_tilt_thresh = 0.0;
+    let planar = run(planar_config, PERFECT);
     let hector = run(config(MapMode::TwoD, MappingPolicy::Threshold), PERFECT);
     println!(
         "threshold mapping, perfect scans: 3D {} of {SCANS} scans mapped, RMSE {:.1} mm; \
-         2D {} mapped, RMSE {:.1} mm",
+         3D with the planar rule only {} mapped, RMSE {:.1} mm; 2D {} mapped, RMSE {:.1} mm",
         threshold.mapped,
         threshold.rmse * 1e3,
+        planar.mapped,
+        planar.rmse * 1e3,
         hector.mapped,
         hector.rmse * 1e3
     );
     // Constant mapping maps all SCANS (asserted in `compare_modes`).
-    assert!(threshold.mapped < SCANS / 4 && hector.mapped < SCANS / 4);
-    assert!(threshold.mapped >= 1 && hector.mapped >= 1);
+    assert!(planar.mapped < SCANS / 4 && hector.mapped < SCANS / 4);
+    assert!(planar.mapped >= 1 && hector.mapped >= 1);
+    assert!(threshold.mapped > planar.mapped && threshold.mapped < SCANS);
 }
 
 #[test]
