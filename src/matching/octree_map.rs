@@ -186,21 +186,14 @@ impl OctreeMap<'_> {
     /// Cell `(ix, iy)` at `level` interpolated in z between the slices centred below and above
     /// `z` (see [`OctreeMap::with_z_interpolation`]).
     fn z_interpolated(&self, ix: i64, iy: i64, level: usize, z: f64) -> f64 {
-        let (Some(kx), Some(ky)) = (cell_key(ix, level), cell_key(iy, level)) else {
-            return 0.5;
-        };
-        let Some(slices) = ZSlices::around(z, self.cell_spacing(level), level) else {
-            return 0.5;
-        };
-        let slice = |kz: Option<u16>| {
-            let key = OcTreeKey([kx, ky, kz?]);
+        let slices = ZSlices::around(z, self.cell_spacing(level), level);
+        blend_column(ix, iy, level, slices.as_ref(), |key| {
             if self.vertical_search == 0 {
                 self.node_probability(key, level)
             } else {
                 Some(self.column_probability(key, level))
             }
-        };
-        slices.blend(slice(slices.below), slice(slices.above))
+        })
     }
 
     /// [`sample_lattice`] with z interpolation and no vertical search (the pipeline's default),
@@ -213,19 +206,29 @@ impl OctreeMap<'_> {
         let slices = ZSlices::around(point_in_map.z, s, level);
         let mut cache = self.cache.borrow_mut();
         bilinear_sample(point_in_map.x, point_in_map.y, s, |ix, iy| {
-            let (Some(kx), Some(ky), Some(slices)) =
-                (cell_key(ix, level), cell_key(iy, level), slices.as_ref())
-            else {
-                return 0.5;
-            };
-            let mut slice = |kz: Option<u16>| {
-                let key = OcTreeKey([kx, ky, kz?]);
+            blend_column(ix, iy, level, slices.as_ref(), |key| {
                 cache.cells.probability(self.tree, key, level)
-            };
-            let below = slice(slices.below);
-            slices.blend(below, slice(slices.above))
+            })
         })
     }
+}
+
+/// Cell `(ix, iy)` at `level` blended in z between `slices`, each slice's node read by `read`
+/// (`None` = unknown); 0.5 beyond the tree or without slices.
+fn blend_column(
+    ix: i64,
+    iy: i64,
+    level: usize,
+    slices: Option<&ZSlices>,
+    mut read: impl FnMut(OcTreeKey) -> Option<f64>,
+) -> f64 {
+    let (Some(kx), Some(ky), Some(slices)) = (cell_key(ix, level), cell_key(iy, level), slices)
+    else {
+        return 0.5;
+    };
+    let mut slice = |kz: Option<u16>| read(OcTreeKey([kx, ky, kz?]));
+    let below = slice(slices.below);
+    slices.blend(below, slice(slices.above))
 }
 
 /// The two slices of cells at one level whose centres enclose a height: their z keys (`None`

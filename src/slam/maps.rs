@@ -284,22 +284,23 @@ const MAX_GRAZING_STOP: f64 = 0.5;
 /// α between the ray and the surface through the neighbouring endpoints (taken as
 /// perpendicular when the neighbours are missing or too far apart to be the same surface).
 fn free_space_stops(hits: &[Point3f], origin: Point3f, stop: f64, margin: f64) -> Vec<f64> {
+    if margin <= 0.0 {
+        return vec![stop; hits.len()];
+    }
     let v = |p: &Point3f| Vec3::new(p[0].into(), p[1].into(), p[2].into());
     let o = v(&origin);
     (0..hits.len())
         .map(|i| {
-            if margin <= 0.0 {
-                return stop;
-            }
             let ray = v(&hits[i]) - o;
             let (a, b) = (
                 v(&hits[i.saturating_sub(1)]),
                 v(&hits[(i + 1).min(hits.len() - 1)]),
             );
             let along = b - a;
-            let same_surface = along.norm() > 1e-9 && along.norm() < (0.2 * ray.norm()).max(0.3);
-            let sin = if same_surface && ray.norm() > 1e-9 {
-                ray.normalize().cross(&along.normalize()).norm()
+            let (range, span) = (ray.norm(), along.norm());
+            let same_surface = span > 1e-9 && span < (0.2 * range).max(0.3);
+            let sin = if same_surface && range > 1e-9 {
+                (ray / range).cross(&(along / span)).norm()
             } else {
                 1.0
             };
