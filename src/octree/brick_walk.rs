@@ -10,7 +10,6 @@
 //! cell still gets exactly the generic treatment. The arithmetic (f64 border parameters, f32
 //! length, ties to the higher axis, both stops) is computeRayKeys' own, operation for operation.
 
-use super::batch::morton;
 use super::key::OcTreeKey;
 use super::keyset::{brick_bit, ScanKeySets};
 use super::ray::RayWalk;
@@ -128,14 +127,7 @@ impl ScanKeySets {
             return Flow::Done;
         }
         let m = brick_bit(w.cur[0], w.cur[1], w.cur[2]);
-        let [occ, free] = self.words[w.brick];
-        if (occ | free) & m == 0 {
-            if occ | free == 0 {
-                self.touched
-                    .push(morton(OcTreeKey(w.cur.map(|c| (c & !3) as u16))));
-            }
-            self.words[w.brick][1] = free | m;
-        }
+        self.mark_free(w.brick, m, OcTreeKey(w.cur.map(|c| c as u16)));
         Flow::Next
     }
 }

@@ -77,6 +77,21 @@ impl ScanKeySets {
         }
     }
 
+    /// Sets free bit `m` of brick word `w` (holding `k`) unless the cell is in either set; true
+    /// when newly free. Records the brick as touched when both its words were empty.
+    #[inline(always)]
+    pub(super) fn mark_free(&mut self, w: usize, m: u64, k: OcTreeKey) -> bool {
+        let [occ, free] = self.words[w];
+        if (occ | free) & m != 0 {
+            return false;
+        }
+        if occ | free == 0 {
+            self.touched.push(morton(OcTreeKey(k.0.map(|c| c & !3))));
+        }
+        self.words[w][1] = free | m;
+        true
+    }
+
     /// Inserts `k` into the occupied set; true when it was not there yet.
     #[inline]
     pub fn insert_occupied(&mut self, k: OcTreeKey) -> bool {
@@ -96,18 +111,7 @@ impl ScanKeySets {
     #[inline]
     pub fn insert_free_unless_occupied(&mut self, k: OcTreeKey) -> bool {
         match self.locate(k) {
-            Some(w) => {
-                let m = Self::bit(k);
-                let [occ, free] = self.words[w];
-                if (occ | free) & m != 0 {
-                    return false;
-                }
-                if occ | free == 0 {
-                    self.touched.push(morton(OcTreeKey(k.0.map(|c| c & !3))));
-                }
-                self.words[w][1] = free | m;
-                true
-            }
+            Some(w) => self.mark_free(w, Self::bit(k), k),
             None => {
                 let c = morton(k);
                 !self.outside[0].contains(&c) && self.outside[1].insert(c)
