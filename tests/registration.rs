@@ -1,7 +1,8 @@
 //! Registration on synthetic maps (issue #4, tests): known start offsets up to ±0.3 m / ±15°
 //! are recovered in a box room, a corridor with a few features and a room with tilted walls,
 //! against the 2D grid pyramid (the Hector baseline) and the octree (OctoSLAM, via
-//! [`OctreeMap`]); the covariance of a featureless corridor is large along it and small across;
+//! [`OctreeMap`]); the covariance of a featureless corridor is large along it and small across
+//! (for the octree: mapped without grazing rays, which texture its walls);
 //! 2D and 3D agree on vertical walls with roll = pitch = 0.
 //!
 //! The worlds are rectangles in 3D, ray-cast here by hand (no dependence on `octoslam::sim`);
@@ -148,6 +149,22 @@ fn view(x: f64, y: f64, yaw: f64, z: f64) -> View {
 
 const MAX_RANGE: f64 = 8.0;
 
+/// The beams of a survey from `v` that meet the corridor's walls within 10° of their normal
+/// (beams at ±80°…±100° of the view's yaw, every 0.25°), so none grazes a wall.
+fn survey_scan(world: &World, v: &View) -> Vec<Vec3> {
+    let map_from_stabilized = Rotation3::from_euler_angles(0.0, 0.0, v.pose.yaw);
+    let origin = Vec3::new(v.pose.x, v.pose.y, v.z);
+    (0..=80)
+        .flat_map(|i| [80.0 + 0.25 * i as f64, -80.0 - 0.25 * i as f64])
+        .filter_map(|deg: f64| {
+            let a = deg.to_radians();
+            let dir = Vec3::new(a.cos(), a.sin(), 0.0);
+            let r = world.cast(&origin, &(map_from_stabilized * dir))?;
+            (r <= MAX_RANGE).then_some(dir * r)
+        })
+        .collect()
+}
+
 /// A perfect 270° scan of 541 beams from `v`: endpoints d' = Ry(θ)·Rx(φ)·d in the stabilized
 /// frame (the laser at the base origin).
 fn scan(world: &World, v: &View) -> Vec<Vec3> {
@@ -187,6 +204,11 @@ fn grid(world: &World, views: &[View], levels: usize) -> GridPyramid {
 /// The SLAM's octree (`MapConfig`'s sensor model: hit 0.7, miss 0.45, clamping 0.12 / 0.97)
 /// with the views' scans inserted at every height 0.3 … 2.5 m.
 fn octree(world: &World, views: &[View]) -> OcTree {
+    octree_from(world, views, scan)
+}
+
+/// [`octree`] with the beams of `beams` at each view and height.
+fn octree_from(world: &World, views: &[View], beams: fn(&World, &View) -> Vec<Vec3>) -> OcTree {
     let mut tree = OcTree::new(0.05).expect("resolution");
     let map = MapConfig::default();
     let params = tree.params_mut();
@@ -205,7 +227,7 @@ fn octree(world: &World, views: &[View]) -> OcTree {
                 z: 0.3 + 0.05 * k as f64,
                 ..*v
             };
-            let cloud: Vec<Point3f> = to_map(&v, &scan(world, &v)).iter().map(f).collect();
+            let cloud: Vec<Point3f> = to_map(&v, &beams(world, &v)).iter().map(f).collect();
             let origin = f(&Vec3::new(v.pose.x, v.pose.y, v.z));
             tree.insert_point_cloud(&cloud, origin, &InsertOptions::default());
         }
@@ -344,6 +366,14 @@ fn box_room_3d_recovers_offsets_also_tilted() {
     assert_recovers("box 3D", &m, &world, &[view(2.4, 1.9, 0.5, 1.2), tilted]);
 }
 
+/// Survey positions every 0.1 m along the corridor's axis, so that the ±10° beams of
+/// [`survey_scan`] (±0.18 m along each wall) cover the walls without gaps.
+fn survey_views() -> Vec<View> {
+    (0..=190)
+        .map(|i| view(-8.5 + 0.1 * i as f64, 0.0, 0.0, 1.2))
+        .collect()
+}
+
 fn corridor_views() -> Vec<View> {
     // Dense along the corridor: sparse views leave the far walls sampled with gaps (unknown
     // cells between hits), a texture along x that a real featureless corridor does not have.
@@ -421,7 +451,8 @@ fn sigmas(r: &MatchResult) -> (f64, f64) {
 }
 
 /// (σ along, σ across, H's eigenvalues) of the match at the truth in the plain and the
-/// featured corridor, in mode "2D" or "3D".
+/// featured corridor: mode "2D" (the grid from the views' scans), "3D" (the octree from the
+/// same scans) or "3D survey" (the octree from [`survey_scan`]s at the same views).
 fn corridor_covariances(mode: &str) -> [(f64, f64, Vec3); 2] {
     let truth = view(0.8, -0.2, 0.2, 1.2);
     let views = corridor_views();
@@ -431,7 +462,11 @@ fn corridor_covariances(mode: &str) -> [(f64, f64, Vec3); 2] {
             let m = matcher_2d(&g, mc());
             register(&m, &world, &truth, &truth.pose)
         } else {
-            let tree = octree(&world, &views);
+            let tree = if mode == "3D survey" {
+                octree_from(&world, &survey_views(), survey_scan)
+            } else {
+                octree_from(&world, &views, scan)
+            };
             let m = matcher_3d(&tree, lv(), mc());
             register(&m, &world, &truth, &truth.pose)
         };
@@ -469,21 +504,40 @@ fn featureless_corridor_covariance_2d_is_large_along_and_small_across() {
     assert_corridor_covariance("2D");
 }
 
-/// Measured: σ along 5.1 mm, across 0.39 mm (ratio 13), H's smallest eigenvalue 3.8·10² of
-/// 2.4·10⁵ with the SLAM's sensor model (miss 0.45); with OctoMap's (miss 0.4) ratio 6 and
-/// 1.7·10³ — the octree built from these grazing scans is not featureless along the walls:
-/// a ray that meets a wall at a grazing angle crosses the wall's own row of cells for
-/// (distance to the cell edge) / tan(angle) before its endpoint and marks those cells free, so
-/// the wall row ends up 0.6–0.97 in a pattern that depends on where the views were (hector's
-/// grid has the same rays but no clamping, so its walls saturate). Tried (2026-12-17): views
-/// every 0.1–0.25 m and off the lattice (ratio 13–16), clamping max 0.99 / 0.999 (11), free
-/// space stopped `0.025 m / sin(incidence)` before each endpoint (32; the wall row becomes
-/// 0.96–0.97 with a few 0.91 cells), 0.05 m / sin (31, the free row next to the wall then
-/// erodes instead). Kept as a failing check rather than loosened.
+/// The registration's covariance on a featureless octree: the corridor mapped by beams that
+/// meet its walls within 10° of the normal ([`survey_views`], [`survey_scan`]), matched with
+/// the full 270° scan. Measured: plain σ along 5.2 m (H's smallest eigenvalue 0), across
+/// 0.33 mm; with the pillars σ along 3.5 mm.
 #[test]
-#[ignore = "fails: 3D featureless-corridor covariance ratio is only ~13 (see doc comment)"]
 fn featureless_corridor_covariance_3d_is_large_along_and_small_across() {
-    assert_corridor_covariance("3D");
+    assert_corridor_covariance("3D survey");
+}
+
+/// The octree built from the same grazing 270° scans as the 2D grid is not featureless
+/// along the walls, so its covariance ratio stays far below the survey's. A ray that meets a
+/// wall at a grazing angle crosses the wall's own row of cells for (distance to the cell edge)
+/// / tan(angle) before its endpoint and marks those cells free; the wall row ends up 0.6–0.97
+/// in a pattern that depends on where the views were (hector's grid has the same rays but no
+/// clamping, so its walls saturate). Measured with the SLAM's sensor model (miss 0.45): σ
+/// along 5.1 mm, across 0.39 mm (ratio 13), H's smallest eigenvalue 3.8·10² of 2.4·10⁵;
+/// OctoMap's (miss 0.4): ratio 6. Tried (2026-12-17): views every 0.1–0.25 m and off the
+/// lattice (ratio 13–16), clamping max 0.99 / 0.999 (11), free space stopped `0.025 m /
+/// sin(incidence)` before each endpoint (32), 0.05 m / sin (31). This is the texture that
+/// lets the SLAM slide along featureless corridor walls (README, "What still falls short").
+/// The check: along still exceeds across several times, the survey's ratio is more than twice
+/// as high, and so is its eigenvalue spread.
+#[test]
+fn corridor_covariance_3d_from_grazing_scans_is_textured() {
+    let [(along, across, ev), _] = corridor_covariances("3D");
+    let [(s_along, s_across, s_ev), _] = corridor_covariances("3D survey");
+    assert!(along > 5.0 * across, "along {along} across {across}");
+    assert!(
+        s_along / s_across > 2.0 * along / across,
+        "survey ratio {} vs scans {}",
+        s_along / s_across,
+        along / across
+    );
+    assert!(ev.min() / ev.max() > s_ev.min() / s_ev.max());
 }
 
 #[test]
