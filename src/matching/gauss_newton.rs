@@ -49,8 +49,8 @@ pub fn normal_equations<M: InterpolatedMap + ?Sized>(
         points_total: scan.points_in_stabilized.len(),
         ..Default::default()
     };
-    for d in scan.points_in_stabilized {
-        let Some(m) = map.sample(&pose.transform(d, scan.z), level) else {
+    for (i, d) in scan.points_in_stabilized.iter().enumerate() {
+        let Some(m) = map.sample_endpoint(i, &pose.transform(d, scan.z), level) else {
             continue;
         };
         let e = 1.0 - m.value;

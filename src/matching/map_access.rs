@@ -43,6 +43,20 @@ pub trait InterpolatedMap {
     /// outside the stored part of a map read as unknown (0.5), so such points add nothing to H.
     /// Maps without height (the 2D grid) ignore `point_in_map.z`.
     fn sample(&self, point_in_map: &Vec3, level: usize) -> Option<MapSample>;
+
+    /// [`InterpolatedMap::sample`] for endpoint `index` of the scan being matched: the same
+    /// value. A map may keep state per endpoint for the life of one match (the octree reuses
+    /// the four cells of the endpoint's previous sample while the endpoint stays between the
+    /// same cell centres, as it does in most Gauss–Newton steps).
+    fn sample_endpoint(
+        &self,
+        index: usize,
+        point_in_map: &Vec3,
+        level: usize,
+    ) -> Option<MapSample> {
+        let _ = index;
+        self.sample(point_in_map, level)
+    }
 }
 
 /// A map made of square cells on the shared lattice (module docs): enough to implement
@@ -85,6 +99,20 @@ pub fn bilinear_sample<F>(x: f64, y: f64, s: f64, mut cell_probability: F) -> Op
 where
     F: FnMut(i64, i64) -> f64,
 {
+    let (ix, iy, fx, fy) = bilinear_cell(x, y, s)?;
+    let m = [
+        cell_probability(ix, iy),
+        cell_probability(ix + 1, iy),
+        cell_probability(ix, iy + 1),
+        cell_probability(ix + 1, iy + 1),
+    ];
+    Some(bilinear(fx, fy, m, s))
+}
+
+/// Where `(x, y)` sits on the lattice of spacing `s`: the cell `(i0, j0)` whose centre is the
+/// lower-left of the four around the point, and the fractions `fx, fy ∈ [0, 1)` towards
+/// `(i0 + 1, j0 + 1)`; `None` for a bad spacing or a non-finite or absurd point.
+pub fn bilinear_cell(x: f64, y: f64, s: f64) -> Option<(i64, i64, f64, f64)> {
     if !(s.is_finite() && s > 0.0) {
         return None;
     }
@@ -94,14 +122,7 @@ where
         return None; // also catches NaN
     }
     let (u0, v0) = (u.floor(), v.floor());
-    let (ix, iy) = (u0 as i64, v0 as i64);
-    let m = [
-        cell_probability(ix, iy),
-        cell_probability(ix + 1, iy),
-        cell_probability(ix, iy + 1),
-        cell_probability(ix + 1, iy + 1),
-    ];
-    Some(bilinear(u - u0, v - v0, m, s))
+    Some((u0 as i64, v0 as i64, u - u0, v - v0))
 }
 
 /// The spec's formulas: fractions `fx, fy ∈ [0, 1)` and cell values `[M00, M10, M01, M11]`

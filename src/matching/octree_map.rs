@@ -25,7 +25,8 @@
 //! time ([`super::brick_cache`]).
 
 use super::brick_cache::{pack, BrickCache, PackedMap};
-use super::map_access::{bilinear_sample, sample_lattice, CellLattice, InterpolatedMap, MapSample};
+use super::map_access::{bilinear, bilinear_cell, bilinear_sample, sample_lattice};
+use super::map_access::{CellLattice, InterpolatedMap, MapSample};
 use crate::math::Vec3;
 use crate::octree::{OcTree, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
 use crate::{Error, Result};
@@ -45,6 +46,18 @@ pub struct OctreeMap<'a> {
     vertical_search: u16,
     interpolate_z: bool,
     cache: RefCell<Cache>,
+    endpoints: RefCell<Vec<Option<EndpointCells>>>,
+}
+
+/// The four blended cells of one endpoint's last sample, and where they were read: a sample
+/// on the same level, lower-left cell and height reuses them (the values are the same).
+#[derive(Debug, Clone, Copy)]
+struct EndpointCells {
+    level: usize,
+    ix: i64,
+    iy: i64,
+    z: f64,
+    cells: [f64; 4],
 }
 
 /// Cell probabilities by level and key (read a brick at a time) and deepest existing depths by
@@ -73,6 +86,7 @@ impl<'a> OctreeMap<'a> {
             vertical_search: 0,
             interpolate_z: false,
             cache: RefCell::default(),
+            endpoints: RefCell::default(),
         })
     }
 
@@ -213,6 +227,43 @@ impl OctreeMap<'_> {
     }
 }
 
+impl OctreeMap<'_> {
+    /// The four blended cells around `(ix, iy)` (bilinear order) at `level` and height `z`,
+    /// from endpoint `index`'s last sample when it was read at the same place.
+    fn endpoint_cells(&self, index: usize, ix: i64, iy: i64, level: usize, z: f64) -> [f64; 4] {
+        let mut memo = self.endpoints.borrow_mut();
+        if memo.len() <= index {
+            memo.resize(index + 1, None);
+        }
+        if let Some(e) = memo[index] {
+            if (e.level, e.ix, e.iy) == (level, ix, iy) && e.z.to_bits() == z.to_bits() {
+                return e.cells;
+            }
+        }
+        let slices = ZSlices::around(z, self.cell_spacing(level), level);
+        let mut cache = self.cache.borrow_mut();
+        let mut cell = |ix, iy| {
+            blend_column(ix, iy, level, slices.as_ref(), |key| {
+                cache.cells.probability(self.tree, key, level)
+            })
+        };
+        let cells = [
+            cell(ix, iy),
+            cell(ix + 1, iy),
+            cell(ix, iy + 1),
+            cell(ix + 1, iy + 1),
+        ];
+        memo[index] = Some(EndpointCells {
+            level,
+            ix,
+            iy,
+            z,
+            cells,
+        });
+        cells
+    }
+}
+
 /// Cell `(ix, iy)` at `level` blended in z between `slices`, each slice's node read by `read`
 /// (`None` = unknown); 0.5 beyond the tree or without slices.
 fn blend_column(
@@ -321,6 +372,31 @@ impl InterpolatedMap for OctreeMap<'_> {
             return self.sample_z_interpolated(point_in_map, used);
         }
         sample_lattice(self, point_in_map, used)
+    }
+
+    /// [`OctreeMap::sample`]; on the default path (z interpolation, no vertical search) the
+    /// four cells are kept per endpoint and reused while the endpoint stays between the same
+    /// cell centres: same values, without the cell reads.
+    fn sample_endpoint(
+        &self,
+        index: usize,
+        point_in_map: &Vec3,
+        level: usize,
+    ) -> Option<MapSample> {
+        if level >= self.levels {
+            return None;
+        }
+        let used = self.sampling_level(point_in_map, level)?;
+        if !(self.interpolate_z && self.vertical_search == 0) {
+            return sample_lattice(self, point_in_map, used);
+        }
+        if used >= self.lattice_levels() {
+            return None;
+        }
+        let s = self.cell_spacing(used);
+        let (ix, iy, fx, fy) = bilinear_cell(point_in_map.x, point_in_map.y, s)?;
+        let cells = self.endpoint_cells(index, ix, iy, used, point_in_map.z);
+        Some(bilinear(fx, fy, cells, s))
     }
 }
 

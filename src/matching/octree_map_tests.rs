@@ -84,6 +84,43 @@ mod sampling {
         assert!((above.value - probability(3.0)).abs() < 1e-12);
     }
 
+    /// `sample_endpoint` returns `sample`'s value bit for bit while endpoints wander as in a
+    /// match (small steps, occasional jumps, other levels, other heights), with and without
+    /// the widening.
+    #[test]
+    fn endpoint_samples_equal_samples() {
+        use rand::{Rng, SeedableRng};
+        let mut r = rand::rngs::StdRng::seed_from_u64(11);
+        let leaves: Vec<(Point3f, f32)> = (0..3000)
+            .map(|_| {
+                let p = std::array::from_fn(|_| r.random_range(-1.5f32..1.5));
+                (p, r.random_range(-2.0f32..3.5))
+            })
+            .collect();
+        let tree = tree_with(&leaves);
+        for widen in [false, true] {
+            let mut map = OctreeMap::new(&tree, 3).unwrap().with_z_interpolation(true);
+            if widen {
+                map = map.with_widening(MAX_LATTICE_LEVEL);
+            }
+            let mut points: Vec<Vec3> = (0..40)
+                .map(|_| Vec3::from_fn(|_, _| r.random_range(-1.6..1.6)))
+                .collect();
+            for step in 0..400 {
+                let level = (step / 20) % 3;
+                for (i, p) in points.iter_mut().enumerate() {
+                    if r.random_bool(0.05) {
+                        p.z = r.random_range(-1.6..1.6);
+                    }
+                    p.x += r.random_range(-0.03..0.03);
+                    p.y += r.random_range(-0.03..0.03);
+                    let (a, b) = (map.sample_endpoint(i, p, level), map.sample(p, level));
+                    assert_eq!(a, b, "endpoint {i} at {p:?}, level {level}");
+                }
+            }
+        }
+    }
+
     #[test]
     fn rejects_what_it_cannot_sample() {
         let tree = tree_with(&[([0.0, 0.0, 0.0], 1.0)]);
