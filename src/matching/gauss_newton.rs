@@ -49,13 +49,21 @@ pub fn normal_equations<M: InterpolatedMap + ?Sized>(
         points_total: scan.points_in_stabilized.len(),
         ..Default::default()
     };
+    // T ⊗ dᵢ and ∂(T ⊗ dᵢ)/∂T (PlanarPose::transform / jacobian) with sin ψ, cos ψ taken once.
+    let (s, c) = pose.yaw.sin_cos();
     for (i, d) in scan.points_in_stabilized.iter().enumerate() {
-        let Some(m) = map.sample_endpoint(i, &pose.transform(d, scan.z), level) else {
+        let p = Vec3::new(
+            pose.x + c * d.x - s * d.y,
+            pose.y + s * d.x + c * d.y,
+            scan.z + d.z,
+        );
+        let Some(m) = map.sample_endpoint(i, &p, level) else {
             continue;
         };
         let e = 1.0 - m.value;
-        // Jᵢ = ∇Mᵀ · ∂(T ⊗ dᵢ)/∂T  (1×3)
-        let j = (m.gradient.transpose() * pose.jacobian(d)).transpose();
+        // Jᵢ = ∇Mᵀ · ∂(T ⊗ dᵢ)/∂T  (1×3): ∂/∂ψ = ∇M · (−s·dx − c·dy, c·dx − s·dy).
+        let (gx, gy) = (m.gradient.x, m.gradient.y);
+        let j = Vec3::new(gx, gy, gx * (-s * d.x - c * d.y) + gy * (c * d.x - s * d.y));
         eq.hessian += j * j.transpose();
         eq.gradient += j * e;
         eq.sum_squared_residual += e * e;
