@@ -28,6 +28,28 @@ fn flight(world: &str, noisy: bool, seconds: f64) -> Flight {
 /// `offset` moves the map frame against the world (x and y, m): ½ cell puts walls that sit on
 /// cell boundaries onto cell centres.
 fn errors_from_truth(flight: &Flight, config: SlamConfig, offset: f64) -> [f64; 4] {
+    errors_from_start(flight, config, offset, 0.0)
+}
+
+/// The start of scan `k`'s match: `pose` moved by `distance` (m) in a direction that turns
+/// from scan to scan, and turned by up to 0.3·`distance` rad (a prediction that is off).
+fn perturbed(pose: &PlanarPose, k: usize, distance: f64) -> PlanarPose {
+    let a = k as f64 * 1.3;
+    PlanarPose::new(
+        pose.x + distance * a.cos(),
+        pose.y + distance * a.sin(),
+        pose.yaw + 0.3 * distance * (k as f64 * 0.7).sin(),
+    )
+}
+
+/// [`errors_from_truth`] with every match started `start_offset` (m) away from the truth
+/// ([`perturbed`]).
+fn errors_from_start(
+    flight: &Flight,
+    config: SlamConfig,
+    offset: f64,
+    start_offset: f64,
+) -> [f64; 4] {
     let mut slam = Slam::new(config).expect("config");
     let (mut sum, mut max, mut ex, mut ey, mut n) = (0.0, 0.0f64, 0.0, 0.0, 0.0);
     for (scan, (_, truth)) in flight.scans.iter().zip(&flight.ground_truth) {
@@ -49,7 +71,10 @@ fn errors_from_truth(flight: &Flight, config: SlamConfig, offset: f64) -> [f64; 
         let t = truth.translation;
         let pose = PlanarPose::new(t.x + offset, t.y + offset, yaw);
         if slam.track.scans_mapped > 0 {
-            let m = slam.maps.register(&prepared.matched(), &pose, &slam.config);
+            let start = perturbed(&pose, slam.track.scans_mapped, start_offset);
+            let m = slam
+                .maps
+                .register(&prepared.matched(), &start, &slam.config);
             let m = m.expect("registration");
             let (dx, dy) = (m.pose.x - pose.x, m.pose.y - pose.y);
             sum += dx.hypot(dy);
@@ -97,6 +122,31 @@ fn bias_table() {
                     );
                 }
             }
+        }
+    }
+}
+
+/// The matcher on its own, without the feedback of mapping with its own poses: every scan of
+/// 30 s noisy flights matched against the octree built from the true poses, starting 0–0.2 m
+/// (and up to 3.4°) off the truth. Prints the table in README ("Where the error comes from")
+/// and checks that every start converges to within 3 cm on average (`cargo test --release
+/// --lib convergence_table -- --ignored --nocapture`).
+#[test]
+#[ignore = "diagnostic: prints per-scan errors, takes a minute"]
+fn convergence_table() {
+    for world in ["corridor", "tilted_wall", "office"] {
+        let f = flight(world, true, 30.0);
+        for start in [0.0, 0.05, 0.1, 0.2] {
+            let [mean, max, _, _] = errors_from_start(&f, SlamConfig::default(), 0.0, start);
+            println!(
+                "{world:12} start {start:.2} m off: mean {:5.1} mm, max {:6.1} mm",
+                mean * 1e3,
+                max * 1e3
+            );
+            assert!(
+                mean < 0.03,
+                "{world}: start {start} m off, mean error {mean} m"
+            );
         }
     }
 }
