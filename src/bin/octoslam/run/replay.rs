@@ -111,19 +111,26 @@ fn inputs_at(streams: &Streams<'_>, t: f64) -> Result<(Attitude, Altitude), Stri
     Ok((attitude, altitude))
 }
 
-/// The prior of scan `k` at `t`, given the stamp of the last used scan.
+/// The prior of a scan at `t`, given the stamp of the last used scan (per-scan priors are
+/// taken in [`replay`], which carries those of skipped scans).
 fn prior_for(
     priors: &Priors,
-    k: usize,
     t: f64,
     last: Option<f64>,
     attitude: &Attitude,
 ) -> Option<MotionPrior> {
     match priors {
-        Priors::None => None,
-        Priors::PerScan(v) => v.get(k).copied().flatten(),
+        Priors::None | Priors::PerScan(_) => None,
         Priors::Odometry(odom) => last.and_then(|t0| odometry_increment(odom, t0, t)),
         Priors::ImuYawRate => attitude.yaw_rate.map(MotionPrior::YawRate),
+    }
+}
+
+/// A scan's own per-scan prior preceded by the motion `carried` over from skipped scans.
+fn with_carried(carried: Option<MotionPrior>, own: Option<MotionPrior>) -> Option<MotionPrior> {
+    match (carried, own) {
+        (Some(c), Some(own)) => Some(c.then(own)),
+        (c, own) => own.or(c),
     }
 }
 
@@ -159,16 +166,28 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
     let mut trajectory = Vec::with_capacity(streams.scans.len());
     let mut estimates = Vec::with_capacity(streams.scans.len());
     let mut last_used: Option<f64> = None;
+    // The motion of per-scan priors whose scans were skipped, carried to the next used scan
+    // (otherwise a skipped CARMEN keyframe's odometry, up to 1 m and 30°, would be lost).
+    let mut carried: Option<MotionPrior> = None;
     for (k, scan) in streams.scans.iter().enumerate() {
         on_scan();
+        let own = match &streams.priors {
+            Priors::PerScan(v) => v.get(k).copied().flatten(),
+            _ => None,
+        };
+        let pending = with_carried(carried.take(), own);
         let (attitude, altitude) = match inputs_at(streams, scan.stamp) {
             Ok(v) => v,
             Err(reason) => {
                 skip(&mut stats, reason);
+                carried = pending;
                 continue;
             }
         };
-        let prior = prior_for(&streams.priors, k, scan.stamp, last_used, &attitude);
+        let prior = match &streams.priors {
+            Priors::PerScan(_) => pending,
+            priors => prior_for(priors, scan.stamp, last_used, &attitude),
+        };
         let t0 = Instant::now();
         match slam.process(scan, &attitude, &altitude, prior) {
             Ok(estimate) => {
@@ -182,9 +201,13 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
                 estimates.push(estimate);
             }
             Err(e @ Error::Rejected(_)) | Err(e @ Error::NonFinite(_)) => {
-                skip(&mut stats, e.to_string())
+                skip(&mut stats, e.to_string());
+                carried = pending;
             }
-            Err(e) => skip(&mut stats, format!("pipeline error: {e}")),
+            Err(e) => {
+                skip(&mut stats, format!("pipeline error: {e}"));
+                carried = pending;
+            }
         }
     }
     if let (Some(a), Some(b)) = (streams.scans.first(), streams.scans.last()) {
@@ -213,6 +236,23 @@ fn add_skips(total: &mut SkipCounts, s: &SkipCounts) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn skipped_motion_is_carried_to_the_next_scan() {
+        let step = |dx| MotionPrior::OdometryIncrement {
+            dx,
+            dy: 0.0,
+            dyaw: 0.0,
+        };
+        assert_eq!(with_carried(None, Some(step(0.5))), Some(step(0.5)));
+        assert_eq!(with_carried(Some(step(0.5)), None), Some(step(0.5)));
+        assert_eq!(with_carried(None, None), None);
+        // Two straight steps of a skipped and a used scan add up.
+        assert_eq!(
+            with_carried(Some(step(0.5)), Some(step(0.25))),
+            Some(step(0.75))
+        );
+    }
 
     #[test]
     fn reasons_drop_numbers() {
