@@ -93,11 +93,15 @@ impl SlamConfig {
     /// The preset `octoslam run --carmen` uses without `--config`: a ground robot's planar logs
     /// (CARMEN) in mode "2d" with the odometry prior, four matching levels (40 cm coarsest cells
     /// for the larger motion between keyframes), 12 fine / 8 coarse Gauss–Newton steps and a
-    /// stronger pull towards the odometry prediction (200 instead of 40). Measured (keyframe
-    /// relative error against the corrected poses, mean, from [`SlamConfig::default`] in mode
-    /// "2d"): Intel 0.0479 m / 1.167° → 0.0351 m / 0.819°, ACES 0.0460 / 0.606 → 0.0424 /
-    /// 0.377, FR079 0.0249 / 0.500 → 0.0249 / 0.493. Tried and worse overall: 5 levels, 20 / 12
-    /// steps, prior weights 500, a rotation weight of 1000, 4 levels alone.
+    /// stronger pull towards the odometry prediction (200 instead of 40), and a local grid of
+    /// the last 20 mapped scans (`grid.window_scans`). Measured (keyframe relative error
+    /// against the corrected poses, mean, from [`SlamConfig::default`] in mode "2d"): Intel
+    /// 0.0479 m / 1.167° → 0.0351 m / 0.819° (levels, steps, weights) → 0.0286 / 0.471 (with
+    /// skipped keyframes' odometry carried and the window), ACES 0.0460 / 0.606 → 0.0424 /
+    /// 0.377 → 0.0436 / 0.335, FR079 0.0249 / 0.500 → 0.0249 / 0.493 → 0.0248 / 0.495. Window
+    /// sizes 5 / 10 / 40 scans read about the same (Intel 0.0285 / 0.0284 / 0.0284 m); tried and
+    /// worse overall: 5 levels, 20 / 12 steps, prior weights 500 or 2000, a rotation weight of
+    /// 1000, 4 levels alone, 2.5–3 cm cells.
     pub fn for_planar_logs() -> Self {
         let mut config = Self::default();
         config.map.mode = MapMode::TwoD;
@@ -107,6 +111,7 @@ impl SlamConfig {
         config.matcher.coarse_iterations = 8;
         config.matcher.prior_weight_translation = 200.0;
         config.matcher.prior_weight_rotation = 200.0;
+        config.grid.window_scans = 20;
         config
     }
 

@@ -12,10 +12,12 @@
 mod bresenham;
 mod log_odds_grid;
 mod pyramid;
+mod window;
 
 pub use bresenham::for_each_cell_before;
 pub use log_odds_grid::{probability_from_log_odds, CellWindow, LogOddsGrid};
 pub use pyramid::{GridPyramid, InsertStats};
+pub use window::ScanWindow;
 
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -43,6 +45,9 @@ pub struct GridConfig {
     pub update_factor_free: f64,
     /// Probability of an occupied observation (log-odds ≈ +2.197). hector: 0.9.
     pub update_factor_occupied: f64,
+    /// Hold only the last N mapped scans (a local map, rebuilt at every mapped scan; see
+    /// [`ScanWindow`]); 0 = every scan, as hector. `SlamConfig::for_planar_logs` uses 20.
+    pub window_scans: usize,
 }
 
 impl Default for GridConfig {
@@ -57,6 +62,7 @@ impl Default for GridConfig {
             map_max_size: 8192,
             update_factor_free: 0.4,
             update_factor_occupied: 0.9,
+            window_scans: 0,
         }
     }
 }

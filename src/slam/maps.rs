@@ -12,7 +12,7 @@
 
 use super::projection::StabilizedBeams;
 use crate::config::{MapConfig, MapMode, SlamConfig};
-use crate::grid2d::GridPyramid;
+use crate::grid2d::{GridPyramid, ScanWindow};
 use crate::matching::octree_map::OctreeMap;
 use crate::matching::{match_scan, MatchResult, StabilizedScan};
 use crate::math::{Vec2, Vec3};
@@ -49,6 +49,8 @@ impl MapHandle {
 pub(crate) struct Maps {
     octree: MapHandle,
     grid: Option<GridPyramid>,
+    /// The scans the grid holds when it is a local map (`grid.window_scans` > 0).
+    window: Option<ScanWindow>,
     config: MapConfig,
 }
 
@@ -68,6 +70,12 @@ fn apply_sensor_model(tree: &mut OcTree, config: &MapConfig) -> Result<()> {
     params.set_occupancy_thres(config.occupancy_thres)
 }
 
+/// The scan window of a local 2D map, if configured (mode "2d", `grid.window_scans` > 0).
+fn local_window(config: &SlamConfig) -> Option<ScanWindow> {
+    let n = config.grid.window_scans;
+    (config.map.mode == MapMode::TwoD && n > 0).then(|| ScanWindow::new(n))
+}
+
 fn to_f32(p: Vec3) -> Point3f {
     [p.x as f32, p.y as f32, p.z as f32]
 }
@@ -82,6 +90,7 @@ impl Maps {
         Ok(Self {
             octree: MapHandle(Arc::new(RwLock::new(empty_octree(&config.map)?))),
             grid,
+            window: local_window(config),
             config: config.map.clone(),
         })
     }
@@ -136,7 +145,19 @@ impl Maps {
                 .no_return_clear_distance
                 .map_or_else(Vec::new, |d| beams.flat_clear_points(d, &config.filter));
             let origin = pose.transform(&beams.laser_origin(), 0.0).xy();
-            grid.insert_scan(&origin, &flat(&beams.flat_points), &flat(&clear))?;
+            match &mut self.window {
+                Some(window) => {
+                    *grid = window.insert(
+                        &config.grid,
+                        origin,
+                        flat(&beams.flat_points),
+                        flat(&clear),
+                    )?;
+                }
+                None => {
+                    grid.insert_scan(&origin, &flat(&beams.flat_points), &flat(&clear))?;
+                }
+            }
             if !self.config.octree_in_2d_mode {
                 return Ok(());
             }
@@ -151,6 +172,7 @@ impl Maps {
         if self.grid.is_some() {
             self.grid = Some(GridPyramid::new(&config.grid)?);
         }
+        self.window = local_window(config);
         Ok(())
     }
 
