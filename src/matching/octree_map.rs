@@ -50,13 +50,18 @@ pub struct OctreeMap<'a> {
 }
 
 /// The four blended cells of one endpoint's last sample, and where they were read: a sample
-/// on the same level, lower-left cell and height reuses them (the values are the same).
+/// on the same level, lower-left cell and height reuses them (the values are the same). The
+/// slice reads before blending (`columns`: below, above per cell, NaN = unknown or beyond the
+/// tree) let the next endpoint in the scan reuse them when it falls between the same cells and
+/// slices, blending them with its own height.
 #[derive(Debug, Clone, Copy)]
 struct EndpointCells {
     level: usize,
     ix: i64,
     iy: i64,
     z: f64,
+    slice_keys: Option<(Option<u16>, Option<u16>)>,
+    columns: [[f64; 2]; 4],
     cells: [f64; 4],
 }
 
@@ -241,23 +246,40 @@ impl OctreeMap<'_> {
             }
         }
         let slices = ZSlices::around(z, self.cell_spacing(level), level);
-        let mut cache = self.cache.borrow_mut();
-        let mut cell = |ix, iy| {
-            blend_column(ix, iy, level, slices.as_ref(), |key| {
-                cache.cells.probability(self.tree, key, level)
-            })
+        let slice_keys = slices.as_ref().map(|s| (s.below, s.above));
+        let neighbour = index
+            .checked_sub(1)
+            .and_then(|j| memo[j])
+            .filter(|e| (e.level, e.ix, e.iy) == (level, ix, iy) && e.slice_keys == slice_keys);
+        let columns = match neighbour {
+            Some(e) => e.columns,
+            None => {
+                let mut cache = self.cache.borrow_mut();
+                let mut column = |ix, iy| {
+                    read_column(ix, iy, level, slices.as_ref(), |key| {
+                        cache.cells.probability(self.tree, key, level)
+                    })
+                };
+                [
+                    column(ix, iy),
+                    column(ix + 1, iy),
+                    column(ix, iy + 1),
+                    column(ix + 1, iy + 1),
+                ]
+            }
         };
-        let cells = [
-            cell(ix, iy),
-            cell(ix + 1, iy),
-            cell(ix, iy + 1),
-            cell(ix + 1, iy + 1),
-        ];
+        let blend = |[below, above]: [f64; 2]| match &slices {
+            Some(s) => s.blend(known(below), known(above)),
+            None => 0.5,
+        };
+        let cells = columns.map(blend);
         memo[index] = Some(EndpointCells {
             level,
             ix,
             iy,
             z,
+            slice_keys,
+            columns,
             cells,
         });
         cells
@@ -280,6 +302,32 @@ fn blend_column(
     let mut slice = |kz: Option<u16>| read(OcTreeKey([kx, ky, kz?]));
     let below = slice(slices.below);
     slices.blend(below, slice(slices.above))
+}
+
+/// The reads of [`blend_column`] before blending: the column's slice below and above (NaN =
+/// unknown, or the column beyond the tree or without slices, which blends to 0.5 alike).
+fn read_column(
+    ix: i64,
+    iy: i64,
+    level: usize,
+    slices: Option<&ZSlices>,
+    mut read: impl FnMut(OcTreeKey) -> Option<f64>,
+) -> [f64; 2] {
+    let (Some(kx), Some(ky), Some(slices)) = (cell_key(ix, level), cell_key(iy, level), slices)
+    else {
+        return [f64::NAN; 2];
+    };
+    let mut slice = |kz: Option<u16>| {
+        kz.and_then(|kz| read(OcTreeKey([kx, ky, kz])))
+            .unwrap_or(f64::NAN)
+    };
+    let below = slice(slices.below);
+    [below, slice(slices.above)]
+}
+
+/// A slice value read by [`read_column`]: `None` for unknown.
+fn known(p: f64) -> Option<f64> {
+    (!p.is_nan()).then_some(p)
 }
 
 /// The two slices of cells at one level whose centres enclose a height: their z keys (`None`

@@ -121,6 +121,47 @@ mod sampling {
         }
     }
 
+    /// Consecutive endpoints a centimetre apart along a tilted scan line (the reads the next
+    /// endpoint takes over from the previous one, blended at its own height) sample exactly as
+    /// [`OctreeMap::sample`] does.
+    #[test]
+    fn neighbouring_endpoints_sample_as_samples() {
+        use rand::{Rng, SeedableRng};
+        let mut r = rand::rngs::StdRng::seed_from_u64(12);
+        let leaves: Vec<(Point3f, f32)> = (0..4000)
+            .map(|_| {
+                let p = std::array::from_fn(|_| r.random_range(-1.0f32..1.0));
+                (p, r.random_range(-2.0f32..3.5))
+            })
+            .collect();
+        let tree = tree_with(&leaves);
+        let map = OctreeMap::new(&tree, 3).unwrap().with_z_interpolation(true);
+        let line: Vec<Vec3> = (0..150)
+            .map(|k| {
+                let t = f64::from(k) * 0.01;
+                Vec3::new(-0.8 + t, 0.3 - 0.4 * t, 0.2 + 0.02 * t)
+            })
+            .collect();
+        let mut shared = 0;
+        for step in 0..60 {
+            let level = (step / 20) % 3;
+            let shift = Vec3::new(
+                r.random_range(-0.04..0.04),
+                r.random_range(-0.04..0.04),
+                0.0,
+            );
+            for (i, d) in line.iter().enumerate() {
+                let p = d + shift;
+                let (a, b) = (map.sample_endpoint(i, &p, level), map.sample(&p, level));
+                assert_eq!(a, b, "endpoint {i} at {p:?}, level {level}");
+                let s = map.cell_spacing(level);
+                let cell = |p: &Vec3| ((p.x / s - 0.5).floor(), (p.y / s - 0.5).floor());
+                shared += usize::from(i > 0 && cell(&p) == cell(&(line[i - 1] + shift)));
+            }
+        }
+        assert!(shared > 3000, "the line must revisit cells: {shared}");
+    }
+
     #[test]
     fn rejects_what_it_cannot_sample() {
         let tree = tree_with(&[([0.0, 0.0, 0.0], 1.0)]);
