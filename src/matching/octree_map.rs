@@ -293,15 +293,10 @@ fn blend_column(
     iy: i64,
     level: usize,
     slices: Option<&ZSlices>,
-    mut read: impl FnMut(OcTreeKey) -> Option<f64>,
+    read: impl FnMut(OcTreeKey) -> Option<f64>,
 ) -> f64 {
-    let (Some(kx), Some(ky), Some(slices)) = (cell_key(ix, level), cell_key(iy, level), slices)
-    else {
-        return 0.5;
-    };
-    let mut slice = |kz: Option<u16>| read(OcTreeKey([kx, ky, kz?]));
-    let below = slice(slices.below);
-    slices.blend(below, slice(slices.above))
+    let [below, above] = read_column(ix, iy, level, slices, read);
+    slices.map_or(0.5, |s| s.blend(known(below), known(above)))
 }
 
 /// The reads of [`blend_column`] before blending: the column's slice below and above (NaN =

@@ -84,6 +84,17 @@ mod sampling {
         assert!((above.value - probability(3.0)).abs() < 1e-12);
     }
 
+    /// `n` leaves at random places within ±`half_span` (m), random log-odds.
+    fn random_tree(r: &mut impl rand::Rng, n: usize, half_span: f32) -> OcTree {
+        let leaves: Vec<(Point3f, f32)> = (0..n)
+            .map(|_| {
+                let p = std::array::from_fn(|_| r.random_range(-half_span..half_span));
+                (p, r.random_range(-2.0f32..3.5))
+            })
+            .collect();
+        tree_with(&leaves)
+    }
+
     /// `sample_endpoint` returns `sample`'s value bit for bit while endpoints wander as in a
     /// match (small steps, occasional jumps, other levels, other heights), with and without
     /// the widening.
@@ -91,13 +102,7 @@ mod sampling {
     fn endpoint_samples_equal_samples() {
         use rand::{Rng, SeedableRng};
         let mut r = rand::rngs::StdRng::seed_from_u64(11);
-        let leaves: Vec<(Point3f, f32)> = (0..3000)
-            .map(|_| {
-                let p = std::array::from_fn(|_| r.random_range(-1.5f32..1.5));
-                (p, r.random_range(-2.0f32..3.5))
-            })
-            .collect();
-        let tree = tree_with(&leaves);
+        let tree = random_tree(&mut r, 3000, 1.5);
         for widen in [false, true] {
             let mut map = OctreeMap::new(&tree, 3).unwrap().with_z_interpolation(true);
             if widen {
@@ -128,13 +133,7 @@ mod sampling {
     fn neighbouring_endpoints_sample_as_samples() {
         use rand::{Rng, SeedableRng};
         let mut r = rand::rngs::StdRng::seed_from_u64(12);
-        let leaves: Vec<(Point3f, f32)> = (0..4000)
-            .map(|_| {
-                let p = std::array::from_fn(|_| r.random_range(-1.0f32..1.0));
-                (p, r.random_range(-2.0f32..3.5))
-            })
-            .collect();
-        let tree = tree_with(&leaves);
+        let tree = random_tree(&mut r, 4000, 1.0);
         let map = OctreeMap::new(&tree, 3).unwrap().with_z_interpolation(true);
         let line: Vec<Vec3> = (0..150)
             .map(|k| {
