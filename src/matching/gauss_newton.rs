@@ -49,21 +49,17 @@ pub fn normal_equations<M: InterpolatedMap + ?Sized>(
         points_total: scan.points_in_stabilized.len(),
         ..Default::default()
     };
-    // T ⊗ dᵢ and ∂(T ⊗ dᵢ)/∂T (PlanarPose::transform / jacobian) with sin ψ, cos ψ taken once.
-    let (s, c) = pose.yaw.sin_cos();
+    // T ⊗ dᵢ and ∂(T ⊗ dᵢ)/∂T with sin ψ, cos ψ taken once for the scan.
+    let t = pose.with_trig();
     for (i, d) in scan.points_in_stabilized.iter().enumerate() {
-        let p = Vec3::new(
-            pose.x + c * d.x - s * d.y,
-            pose.y + s * d.x + c * d.y,
-            scan.z + d.z,
-        );
-        let Some(m) = map.sample_endpoint(i, &p, level) else {
+        let Some(m) = map.sample_endpoint(i, &t.apply(d, scan.z), level) else {
             continue;
         };
         let e = 1.0 - m.value;
-        // Jᵢ = ∇Mᵀ · ∂(T ⊗ dᵢ)/∂T  (1×3): ∂/∂ψ = ∇M · (−s·dx − c·dy, c·dx − s·dy).
+        // Jᵢ = ∇Mᵀ · ∂(T ⊗ dᵢ)/∂T  (1×3): (∂M/∂x, ∂M/∂y, ∇M · ∂(T ⊗ dᵢ)/∂ψ).
         let (gx, gy) = (m.gradient.x, m.gradient.y);
-        let j = Vec3::new(gx, gy, gx * (-s * d.x - c * d.y) + gy * (c * d.x - s * d.y));
+        let (dx_dyaw, dy_dyaw) = t.yaw_partials(d);
+        let j = Vec3::new(gx, gy, gx * dx_dyaw + gy * dy_dyaw);
         eq.hessian += j * j.transpose();
         eq.gradient += j * e;
         eq.sum_squared_residual += e * e;

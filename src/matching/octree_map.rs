@@ -268,11 +268,7 @@ impl OctreeMap<'_> {
                 ]
             }
         };
-        let blend = |[below, above]: [f64; 2]| match &slices {
-            Some(s) => s.blend(known(below), known(above)),
-            None => 0.5,
-        };
-        let cells = columns.map(blend);
+        let cells = columns.map(|column| blend_read(slices.as_ref(), column));
         memo[index] = Some(EndpointCells {
             level,
             ix,
@@ -295,7 +291,11 @@ fn blend_column(
     slices: Option<&ZSlices>,
     read: impl FnMut(OcTreeKey) -> Option<f64>,
 ) -> f64 {
-    let [below, above] = read_column(ix, iy, level, slices, read);
+    blend_read(slices, read_column(ix, iy, level, slices, read))
+}
+
+/// A column read by [`read_column`] blended in z; 0.5 without slices.
+fn blend_read(slices: Option<&ZSlices>, [below, above]: [f64; 2]) -> f64 {
     slices.map_or(0.5, |s| s.blend(known(below), known(above)))
 }
 

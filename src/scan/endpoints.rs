@@ -35,8 +35,46 @@ impl PlanarPose {
 
     /// `T ⊗ d` for a point in the stabilized frame, with the base at height `z` (m, map frame).
     pub fn transform(&self, point_in_stabilized: &Vec3, z: f64) -> Vec3 {
-        let (s, c) = self.yaw.sin_cos();
-        let d = point_in_stabilized;
+        self.with_trig().apply(point_in_stabilized, z)
+    }
+
+    /// `∂(T ⊗ d)/∂T`: the x and y rows of the derivative w.r.t. (x, y, ψ) (z does not depend on T).
+    pub fn jacobian(&self, point_in_stabilized: &Vec3) -> Matrix2x3<f64> {
+        let (dx_dyaw, dy_dyaw) = self.with_trig().yaw_partials(point_in_stabilized);
+        Matrix2x3::new(1.0, 0.0, dx_dyaw, 0.0, 1.0, dy_dyaw)
+    }
+
+    /// T with sin ψ and cos ψ taken once, for transforming many points.
+    pub fn with_trig(&self) -> PlanarTransform {
+        let (sin, cos) = self.yaw.sin_cos();
+        PlanarTransform {
+            x: self.x,
+            y: self.y,
+            sin,
+            cos,
+        }
+    }
+
+    /// The full `map_from_base` = Trans(x, y, z) · Rz(ψ) · Ry(θ) · Rx(φ).
+    pub fn map_from_base(&self, z: f64, attitude: &Attitude) -> Iso3 {
+        iso3_from_xyz_rpy(self.x, self.y, z, attitude.roll, attitude.pitch, self.yaw)
+    }
+}
+
+/// A [`PlanarPose`] with its yaw's sine and cosine ([`PlanarPose::with_trig`]): `T ⊗ d` and
+/// its ψ derivative without a `sin_cos` per point (the matcher's inner loop).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanarTransform {
+    x: f64,
+    y: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl PlanarTransform {
+    /// `T ⊗ d = (x + cos ψ·dx − sin ψ·dy, y + sin ψ·dx + cos ψ·dy, z + dz)`.
+    pub fn apply(&self, d: &Vec3, z: f64) -> Vec3 {
+        let (s, c) = (self.sin, self.cos);
         Vec3::new(
             self.x + c * d.x - s * d.y,
             self.y + s * d.x + c * d.y,
@@ -44,16 +82,10 @@ impl PlanarPose {
         )
     }
 
-    /// `∂(T ⊗ d)/∂T`: the x and y rows of the derivative w.r.t. (x, y, ψ) (z does not depend on T).
-    pub fn jacobian(&self, point_in_stabilized: &Vec3) -> Matrix2x3<f64> {
-        let (s, c) = self.yaw.sin_cos();
-        let (dx, dy) = (point_in_stabilized.x, point_in_stabilized.y);
-        Matrix2x3::new(1.0, 0.0, -s * dx - c * dy, 0.0, 1.0, c * dx - s * dy)
-    }
-
-    /// The full `map_from_base` = Trans(x, y, z) · Rz(ψ) · Ry(θ) · Rx(φ).
-    pub fn map_from_base(&self, z: f64, attitude: &Attitude) -> Iso3 {
-        iso3_from_xyz_rpy(self.x, self.y, z, attitude.roll, attitude.pitch, self.yaw)
+    /// `∂(T ⊗ d)/∂ψ`, x and y: `(−sin ψ·dx − cos ψ·dy, cos ψ·dx − sin ψ·dy)`.
+    pub fn yaw_partials(&self, d: &Vec3) -> (f64, f64) {
+        let (s, c) = (self.sin, self.cos);
+        (-s * d.x - c * d.y, c * d.x - s * d.y)
     }
 }
 

@@ -14,6 +14,7 @@ mod motion_prior;
 pub use attitude::{Altitude, AltitudeKind, Attitude};
 pub use endpoints::{
     down_project, points_in_stabilized, project_to_map, stabilized_from_laser, PlanarPose,
+    PlanarTransform,
 };
 pub use filter::{filter_scan, FilterConfig, FilteredScan, SkipCounts};
 pub use laser_scan::LaserScan;

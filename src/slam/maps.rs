@@ -145,17 +145,11 @@ impl Maps {
                 .no_return_clear_distance
                 .map_or_else(Vec::new, |d| beams.flat_clear_points(d, &config.filter));
             let origin = pose.transform(&beams.laser_origin(), 0.0).xy();
+            let (hits, clear) = (flat(&beams.flat_points), flat(&clear));
             match &mut self.window {
-                Some(window) => {
-                    *grid = window.insert(
-                        &config.grid,
-                        origin,
-                        flat(&beams.flat_points),
-                        flat(&clear),
-                    )?;
-                }
+                Some(window) => *grid = window.insert(&config.grid, origin, hits, clear)?,
                 None => {
-                    grid.insert_scan(&origin, &flat(&beams.flat_points), &flat(&clear))?;
+                    grid.insert_scan(&origin, &hits, &clear)?;
                 }
             }
             if !self.config.octree_in_2d_mode {

@@ -176,11 +176,12 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
             _ => None,
         };
         let pending = with_carried(carried.take(), own);
+        // Kept for the next scan unless this one is registered.
+        carried = pending;
         let (attitude, altitude) = match inputs_at(streams, scan.stamp) {
             Ok(v) => v,
             Err(reason) => {
                 skip(&mut stats, reason);
-                carried = pending;
                 continue;
             }
         };
@@ -191,6 +192,7 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
         let t0 = Instant::now();
         match slam.process(scan, &attitude, &altitude, prior) {
             Ok(estimate) => {
+                carried = None;
                 stats.scan_times.push(t0.elapsed());
                 stats.used += 1;
                 stats.mapped += usize::from(estimate.diagnostics.mapped);
@@ -201,13 +203,9 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
                 estimates.push(estimate);
             }
             Err(e @ Error::Rejected(_)) | Err(e @ Error::NonFinite(_)) => {
-                skip(&mut stats, e.to_string());
-                carried = pending;
+                skip(&mut stats, e.to_string())
             }
-            Err(e) => {
-                skip(&mut stats, format!("pipeline error: {e}"));
-                carried = pending;
-            }
+            Err(e) => skip(&mut stats, format!("pipeline error: {e}")),
         }
     }
     if let (Some(a), Some(b)) = (streams.scans.first(), streams.scans.last()) {
