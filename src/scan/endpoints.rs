@@ -45,6 +45,7 @@ impl PlanarPose {
     }
 
     /// T with sin ψ and cos ψ taken once, for transforming many points.
+    #[inline]
     pub fn with_trig(&self) -> PlanarTransform {
         let (sin, cos) = self.yaw.sin_cos();
         PlanarTransform {
@@ -73,6 +74,7 @@ pub struct PlanarTransform {
 
 impl PlanarTransform {
     /// `T ⊗ d = (x + cos ψ·dx − sin ψ·dy, y + sin ψ·dx + cos ψ·dy, z + dz)`.
+    #[inline]
     pub fn apply(&self, d: &Vec3, z: f64) -> Vec3 {
         let (s, c) = (self.sin, self.cos);
         Vec3::new(
@@ -83,6 +85,7 @@ impl PlanarTransform {
     }
 
     /// `∂(T ⊗ d)/∂ψ`, x and y: `(−sin ψ·dx − cos ψ·dy, cos ψ·dx − sin ψ·dy)`.
+    #[inline]
     pub fn yaw_partials(&self, d: &Vec3) -> (f64, f64) {
         let (s, c) = (self.sin, self.cos);
         (-s * d.x - c * d.y, c * d.x - s * d.y)
