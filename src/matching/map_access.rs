@@ -20,6 +20,7 @@
 //! derivatives of the bilinear interpolant; hector_slam's code swaps them (its #16/#36/#69).
 
 use crate::math::{Vec2, Vec3};
+use crate::octree::key_bits::floor_i64;
 
 /// M and ∇M at one point, and the spacing they were computed with.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -112,6 +113,7 @@ where
 /// Where `(x, y)` sits on the lattice of spacing `s`: the cell `(i0, j0)` whose centre is the
 /// lower-left of the four around the point, and the fractions `fx, fy ∈ [0, 1)` towards
 /// `(i0 + 1, j0 + 1)`; `None` for a bad spacing or a non-finite or absurd point.
+#[inline]
 pub fn bilinear_cell(x: f64, y: f64, s: f64) -> Option<(i64, i64, f64, f64)> {
     if !(s.is_finite() && s > 0.0) {
         return None;
@@ -121,12 +123,14 @@ pub fn bilinear_cell(x: f64, y: f64, s: f64) -> Option<(i64, i64, f64, f64)> {
     if !(u.abs() < MAX_INDEX && v.abs() < MAX_INDEX) {
         return None; // also catches NaN
     }
-    let (u0, v0) = (u.floor(), v.floor());
-    Some((u0 as i64, v0 as i64, u - u0, v - v0))
+    // |u|, |v| < 2⁵² here, so the integer floor converts back exactly.
+    let (i0, j0) = (floor_i64(u), floor_i64(v));
+    Some((i0, j0, u - i0 as f64, v - j0 as f64))
 }
 
 /// The spec's formulas: fractions `fx, fy ∈ [0, 1)` and cell values `[M00, M10, M01, M11]`
 /// (`Mab` = cell `(i0 + a, j0 + b)`), spacing `s` (m).
+#[inline]
 pub fn bilinear(fx: f64, fy: f64, m: [f64; 4], s: f64) -> MapSample {
     let [m00, m10, m01, m11] = m;
     let value = (1.0 - fy) * ((1.0 - fx) * m00 + fx * m10) + fy * ((1.0 - fx) * m01 + fx * m11);

@@ -28,6 +28,7 @@ use super::brick_cache::{pack, BrickCache, PackedMap};
 use super::map_access::{bilinear, bilinear_cell, bilinear_sample, sample_lattice};
 use super::map_access::{CellLattice, InterpolatedMap, MapSample};
 use crate::math::Vec3;
+use crate::octree::key_bits::floor_i64;
 use crate::octree::{OcTree, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
 use crate::{Error, Result};
 use std::cell::RefCell;
@@ -150,16 +151,18 @@ impl<'a> OctreeMap<'a> {
 
     /// The lattice level an endpoint is sampled on: `level`, or with widening the level of the
     /// deepest existing node containing the endpoint when that is coarser (up to the cap).
+    /// `None` for a point outside the tree's extent (or non-finite).
     fn sampling_level(&self, point_in_map: &Vec3, level: usize) -> Option<usize> {
         let keys = self.tree.key_space();
+        let Some(cap) = self.widen_to else {
+            let inside = point_in_map.iter().all(|&c| keys.contains_coord(c));
+            return inside.then_some(level);
+        };
         let key = OcTreeKey([
             keys.coord_to_key_checked(point_in_map.x).ok()?,
             keys.coord_to_key_checked(point_in_map.y).ok()?,
             keys.coord_to_key_checked(point_in_map.z).ok()?,
         ]);
-        let Some(cap) = self.widen_to else {
-            return Some(level);
-        };
         let cached = self.cache.borrow().deepest.get(&pack(0, key)).copied();
         let deepest = cached.unwrap_or_else(|| {
             let depth = self.deepest_existing_depth(key);
@@ -337,14 +340,17 @@ impl ZSlices {
     /// The slices around height `z` (m) at spacing `s`; `None` for a non-finite or absurd `z`.
     fn around(z: f64, s: f64, level: usize) -> Option<Self> {
         let w = z / s - 0.5;
-        let w0 = w.floor();
-        if !w0.is_finite() || w0.abs() > f64::from(TREE_MAX_VAL) {
+        if !w.is_finite() {
+            return None;
+        }
+        let w0 = floor_i64(w);
+        if w0.unsigned_abs() > u64::from(TREE_MAX_VAL) {
             return None;
         }
         Some(Self {
-            below: cell_key(w0 as i64, level),
-            above: cell_key((w0 + 1.0) as i64, level),
-            above_weight: w - w0,
+            below: cell_key(w0, level),
+            above: cell_key(w0 + 1, level),
+            above_weight: w - w0 as f64,
         })
     }
 

@@ -98,7 +98,7 @@ impl KeySpace {
         if !c.is_finite() {
             return Err(Error::NonFinite(format!("coordinate {c}")));
         }
-        let s = self.cell_index(c) + TREE_MAX_VAL as i64;
+        let s = self.cell_index(c).saturating_add(TREE_MAX_VAL as i64);
         if (0..65536).contains(&s) {
             Ok(s as u16)
         } else {
@@ -107,6 +107,15 @@ impl KeySpace {
                 self.resolution
             )))
         }
+    }
+
+    /// Whether `coord_to_key_checked(c)` succeeds, without making the key or the error:
+    /// `floor(c / res) ∈ [−32768, 32767]` exactly when `c / res ∈ [−32768, 32768)` (NaN and
+    /// infinities fail the range test).
+    #[inline]
+    pub fn contains_coord(&self, c: f64) -> bool {
+        let limit = f64::from(TREE_MAX_VAL);
+        (-limit..limit).contains(&(self.resolution_factor * c))
     }
 
     /// `coordToKeyChecked(point3d)`: checks x, y, z in that order.
@@ -247,6 +256,33 @@ pub fn compute_child_key(pos: usize, center_offset: u16, parent: OcTreeKey) -> O
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `contains_coord` agrees with `coord_to_key_checked` at the edges of the key range, on
+    /// huge, non-finite and random coordinates.
+    #[test]
+    fn contains_coord_equals_checked_conversion() {
+        use rand::{Rng, SeedableRng};
+        let mut r = rand::rngs::StdRng::seed_from_u64(9);
+        for res in [0.05, 0.1, 0.3, 1.0 / 3.0] {
+            let ks = KeySpace::new(res).unwrap();
+            let edge = 32768.0 * res;
+            let mut coords = vec![0.0, -0.0, edge, -edge, 1e300, -1e300, f64::NAN];
+            coords.extend([f64::INFINITY, f64::NEG_INFINITY]);
+            for e in [edge, -edge] {
+                // The neighbouring f64s on both sides of the edge.
+                let bits = e.to_bits();
+                coords.extend((1..4).flat_map(|k| [bits + k, bits - k].map(f64::from_bits)));
+            }
+            coords.extend((0..20_000).map(|_| r.random_range(-1.2 * edge..1.2 * edge)));
+            for c in coords {
+                assert_eq!(
+                    ks.contains_coord(c),
+                    ks.coord_to_key_checked(c).is_ok(),
+                    "{c:e} at {res}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn spec_examples_at_0_1() {

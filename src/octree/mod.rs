@@ -17,7 +17,7 @@ pub mod insert;
 pub mod io;
 pub mod iter;
 pub mod key;
-mod key_bits;
+pub(crate) mod key_bits;
 mod keyset;
 pub mod params;
 pub mod pose;
