@@ -113,10 +113,8 @@ pub fn points_in_stabilized(
 
 /// `T ⊗ d'ᵢ` for every point: stabilized frame → map frame, base at height `z` (m).
 pub fn project_to_map(points_in_stabilized: &[Vec3], pose: &PlanarPose, z: f64) -> Vec<Vec3> {
-    points_in_stabilized
-        .iter()
-        .map(|d| pose.transform(d, z))
-        .collect()
+    let t = pose.with_trig();
+    points_in_stabilized.iter().map(|d| t.apply(d, z)).collect()
 }
 
 /// The 2D baseline's down-projection (spec §5): keeps the stabilized points whose height relative

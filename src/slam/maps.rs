@@ -137,14 +137,15 @@ impl Maps {
         config: &SlamConfig,
     ) -> Result<()> {
         if let Some(grid) = &mut self.grid {
+            let t = pose.with_trig();
             let flat = |points: &[Vec3]| -> Vec<Vec2> {
-                points.iter().map(|d| pose.transform(d, 0.0).xy()).collect()
+                points.iter().map(|d| t.apply(d, 0.0).xy()).collect()
             };
             let clear = self
                 .config
                 .no_return_clear_distance
                 .map_or_else(Vec::new, |d| beams.flat_clear_points(d, &config.filter));
-            let origin = pose.transform(&beams.laser_origin(), 0.0).xy();
+            let origin = t.apply(&beams.laser_origin(), 0.0).xy();
             let (hits, clear) = (flat(&beams.flat_points), flat(&clear));
             match &mut self.window {
                 Some(window) => *grid = window.insert(&config.grid, origin, hits, clear)?,
@@ -246,13 +247,11 @@ fn insert_octree(
     z: f64,
     config: &MapConfig,
 ) {
+    let t = pose.with_trig();
     let to_map = |points: &[Vec3]| -> Vec<Point3f> {
-        points
-            .iter()
-            .map(|d| to_f32(pose.transform(d, z)))
-            .collect()
+        points.iter().map(|d| to_f32(t.apply(d, z))).collect()
     };
-    let origin = to_f32(pose.transform(&beams.laser_origin(), z));
+    let origin = to_f32(t.apply(&beams.laser_origin(), z));
     let hits = to_map(&beams.points);
     let opts = InsertOptions {
         max_range: config.max_range.unwrap_or(-1.0),
