@@ -111,16 +111,18 @@ fn inputs_at(streams: &Streams<'_>, t: f64) -> Result<(Attitude, Altitude), Stri
     Ok((attitude, altitude))
 }
 
-/// The prior of a scan at `t`, given the stamp of the last used scan (per-scan priors are
-/// taken in [`replay`], which carries those of skipped scans).
+/// The prior of a scan at `t`, given the stamp of the last used scan; for per-scan priors
+/// `per_scan`, the scan's own with what skipped scans carried over (see [`replay`]).
 fn prior_for(
     priors: &Priors,
+    per_scan: Option<MotionPrior>,
     t: f64,
     last: Option<f64>,
     attitude: &Attitude,
 ) -> Option<MotionPrior> {
     match priors {
-        Priors::None | Priors::PerScan(_) => None,
+        Priors::None => None,
+        Priors::PerScan(_) => per_scan,
         Priors::Odometry(odom) => last.and_then(|t0| odometry_increment(odom, t0, t)),
         Priors::ImuYawRate => attitude.yaw_rate.map(MotionPrior::YawRate),
     }
@@ -185,10 +187,7 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
                 continue;
             }
         };
-        let prior = match &streams.priors {
-            Priors::PerScan(_) => pending,
-            priors => prior_for(priors, scan.stamp, last_used, &attitude),
-        };
+        let prior = prior_for(&streams.priors, pending, scan.stamp, last_used, &attitude);
         let t0 = Instant::now();
         match slam.process(scan, &attitude, &altitude, prior) {
             Ok(estimate) => {
