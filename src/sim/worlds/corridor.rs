@@ -3,6 +3,11 @@
 //! doors (openings up to 2.1 m) into rooms, windows at 1.0–1.9 m and 1.3–2.0 m, a low hatch at
 //! 0.15–0.7 m, a three-board shelf, a ceiling duct, a heating pipe, vertical downpipes, a low
 //! cabinet, a high cupboard, a radiator, and a window in the far end wall that opens to nothing.
+//! Above the door tops (2.1–2.6 m, where the flights go up to 2.5 m) transom windows over the
+//! left doors, a wall-mounted air conditioner, a projecting sign, an alarm box, an emergency
+//! light and the duct's two runs keep the band from being a featureless tube: without them a
+//! scan at that height sees two smooth walls and nothing along the axis within 5.6 m, and any
+//! scan matcher loses the along-axis position there.
 
 use super::parts::{block, floor_and_ceiling, hole, shelf, side_room, wall};
 use crate::math::Vec2;
@@ -14,6 +19,8 @@ const LENGTH: f64 = 24.0;
 const HALF_WIDTH: f64 = 1.3;
 const HEIGHT: f64 = 3.0;
 const DOOR_TOP: f64 = 2.1;
+/// Heights of the transom windows above the left doors (m).
+const TRANSOM: (f64, f64) = (2.25, 2.6);
 
 /// Builds the corridor world.
 ///
@@ -37,6 +44,8 @@ fn left_wall() -> Vec<Primitive> {
         hole((8.0, 10.5), (1.0, 1.9)),
         hole((18.0, 19.2), (0.15, 0.7)),
         hole((20.5, 21.5), (0.0, DOOR_TOP)),
+        hole((3.0, 4.0), (TRANSOM.0, TRANSOM.1)),
+        hole((20.5, 21.5), (TRANSOM.0, TRANSOM.1)),
     ];
     let mut p = wall(
         Vec2::new(0.0, y),
@@ -55,6 +64,8 @@ fn left_wall() -> Vec<Primitive> {
     p.push(block((14.5, 15.4), (y - 0.25, y), (1.23, 1.5)));
     p.push(block((13.5, 14.2), (y - 0.3, y), (1.83, 1.95)));
     p.push(Cylinder::new(Vec2::new(6.5, y - 0.12), 0.09, 0.1, 0.7).into()); // extinguisher
+    p.push(block((11.2, 12.2), (y - 0.22, y), (2.15, 2.55))); // air conditioner
+    p.push(block((16.8, 16.86), (y - 0.35, y), (2.2, 2.6))); // projecting sign, hung from the ceiling
     p
 }
 
@@ -84,7 +95,11 @@ fn right_wall() -> Vec<Primitive> {
     p.extend(side_room((8.5, 10.5), (-2.5, y), y, HEIGHT));
     p.extend(side_room((15.5, 19.0), (-4.0, y), y, HEIGHT));
     p.push(block((16.5, 17.2), (-3.9, -3.2), (0.0, 2.2))); // locker behind the window
-    p.push(block((1.0, 23.0), (y, y + 0.25), (2.3, 2.55))); // ceiling duct
+                                                           // The ceiling duct in two runs, the gap where it turns into the room behind the door.
+    p.push(block((1.0, 8.2), (y, y + 0.25), (2.3, 2.55)));
+    p.push(block((10.8, 23.0), (y, y + 0.25), (2.3, 2.55)));
+    p.push(block((4.0, 4.35), (y, y + 0.1), (2.05, 2.28))); // alarm box
+    p.push(block((17.4, 18.0), (y, y + 0.14), (2.05, 2.27))); // emergency light
     p.push(block((1.0, 8.5), (y, y + 0.1), (0.25, 0.35))); // heating pipe
     for x in [6.0, 14.0] {
         p.push(Cylinder::new(Vec2::new(x, y + 0.1), 0.06, 0.0, HEIGHT).into()); // downpipes
@@ -134,5 +149,18 @@ mod tests {
         assert!(range(&w, [2.0, 0.0, 1.7], [1.0, 0.0, 0.0]).is_none());
         assert!((range(&w, [2.0, 0.0, 0.5], [1.0, 0.0, 0.0]).unwrap() - 22.0).abs() < 1e-9);
         assert!(w.bounds().size().x >= 20.0);
+    }
+
+    #[test]
+    fn the_band_above_the_doors_has_features_along_the_axis() {
+        let w = corridor().unwrap();
+        let left = |x: f64| range(&w, [x, 0.0, 2.4], [0.0, 1.0, 0.0]).unwrap();
+        let right = |x: f64| range(&w, [x, 0.0, 2.4], [0.0, -1.0, 0.0]).unwrap();
+        // Through the transom into the first room; the bare wall beside it; the air conditioner.
+        assert!((left(3.5) - 4.3).abs() < 1e-9 && (left(6.0) - 1.3).abs() < 1e-9);
+        assert!((left(11.7) - 1.08).abs() < 1e-9);
+        // The duct, the gap between its runs, the duct again.
+        assert!((right(6.0) - 1.05).abs() < 1e-9 && (right(9.5) - 1.3).abs() < 1e-9);
+        assert!((right(12.0) - 1.05).abs() < 1e-9);
     }
 }
