@@ -36,6 +36,9 @@ struct Args {
     /// The UTM-30LX (30 m, 1081 beams) instead of the URG-04LX (5.6 m, 683 beams).
     #[arg(long)]
     utm: bool,
+    /// Scan rate of the laser (Hz) instead of the model's (a driver that skips scans).
+    #[arg(long)]
+    rate_hz: Option<f64>,
     /// Laser without range noise and dropouts.
     #[arg(long)]
     noiseless_laser: bool,
@@ -64,6 +67,9 @@ fn flight(args: &Args, seed: u64) -> octoslam::Result<Flight> {
     };
     if args.noiseless_laser {
         laser = laser.without_noise();
+    }
+    if let Some(hz) = args.rate_hz {
+        laser.rate_hz = hz;
     }
     let mut config = SimConfig {
         world: args.world.clone(),

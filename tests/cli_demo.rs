@@ -303,3 +303,43 @@ fn carmen_replay_scored_by_keyframe_error() {
     assert!(!bad.status.success(), "eval needs a reference");
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn scan_rate_keeps_every_nth_scan_and_refuses_more_than_the_laser_gives() {
+    let dir = scratch("scan_rate");
+    let bag = dir.join("f.bag");
+    let stdout = ok(&[
+        "sim",
+        "--world",
+        "corridor",
+        "--sensor",
+        "utm30lx",
+        "--scan-rate",
+        "20",
+        "--duration",
+        "2",
+        "--out",
+        s(&bag),
+    ]);
+    assert!(stdout.contains(" 40 scans,"), "{stdout}");
+    for (sensor, rate) in [("urg04lx", "40"), ("utm30lx", "0"), ("utm30lx", "NaN")] {
+        let out = octoslam(&[
+            "demo",
+            "--sensor",
+            sensor,
+            "--scan-rate",
+            rate,
+            "--trials",
+            "1",
+            "--duration",
+            "1",
+            "--out",
+            s(&dir.join("report")),
+        ]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{sensor} at {rate} Hz accepted");
+        assert!(stderr.contains("--scan-rate"), "{stderr}");
+    }
+    assert!(!dir.join("report").exists());
+    std::fs::remove_dir_all(dir).unwrap();
+}

@@ -40,9 +40,15 @@ pub struct Args {
     /// Worlds, comma separated (corridor, tilted_wall, office, atrium, warehouse).
     #[arg(long, value_delimiter = ',', default_value = "corridor,tilted_wall")]
     worlds: Vec<String>,
-    /// Laser model.
-    #[arg(long, value_enum, default_value_t = Sensor::Urg04lx)]
+    /// Laser model. Default: the UTM-30LX of hector_quadrotor, the simulated quadrotor of the
+    /// Hector stack the paper builds on.
+    #[arg(long, value_enum, default_value_t = Sensor::Utm30lx)]
     sensor: Sensor,
+    /// Scans kept per second (Hz), at most the laser's own rate: 10 keeps every 4th scan of
+    /// the UTM-30LX (urg_node's `skip` = 3; the 3D-map RMSE is the same at 40, 20 and 10 Hz,
+    /// README) and every scan of the URG-04LX.
+    #[arg(long, default_value_t = 10.0)]
+    scan_rate: f64,
 }
 
 /// One row of the table: a world and a method over all trials.
@@ -80,7 +86,7 @@ fn check(a: &Args) -> Result<()> {
             World::NAMES.join(", ")
         )));
     }
-    Ok(())
+    a.sensor.model_at(Some(a.scan_rate)).map(|_| ())
 }
 
 /// Simulates every (world, trial) flight in parallel.
@@ -91,13 +97,14 @@ fn simulate_all(a: &Args) -> Result<Vec<(usize, u64, Flight)>> {
         .flat_map(|w| (0..a.trials).map(move |k| (w.clone(), k, a.seed + k as u64)))
         .collect();
     let progress = bar(plan.len(), "flights simulated");
+    let sensor = a.sensor.model_at(Some(a.scan_rate))?;
     let flights = plan
         .par_iter()
         .map(|(world, k, seed)| {
             let config = SimConfig {
                 world: world.clone(),
                 seed: *seed,
-                sensor: a.sensor.model(),
+                sensor: sensor.clone(),
                 duration_s: a.duration,
                 ..Default::default()
             };
@@ -199,11 +206,12 @@ pub fn run(a: &Args) -> Result<()> {
     check(a)?;
     let started = Instant::now();
     println!(
-        "octoslam demo: {} × 4 methods × {} trials of {} s ({:?}), seeds {}..{}, on {} threads",
+        "octoslam demo: {} × 4 methods × {} trials of {} s ({:?} at {} Hz), seeds {}..{}, on {} threads",
         a.worlds.join(" + "),
         a.trials,
         a.duration,
         a.sensor,
+        a.scan_rate,
         a.seed,
         a.seed + a.trials as u64 - 1,
         rayon::current_num_threads()

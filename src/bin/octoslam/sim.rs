@@ -1,5 +1,5 @@
-//! `octoslam sim --world NAME --seed N [--sensor urg04lx|utm30lx] [--duration S] [--start-time S]
-//! --out F.bag` — simulates a flight through a built-in world and records it as a ROS 1 bag,
+//! `octoslam sim --world NAME --seed N [--sensor urg04lx|utm30lx] [--scan-rate HZ] [--duration S]
+//! [--start-time S] --out F.bag` — simulates a flight through a built-in world and records it as a ROS 1 bag,
 //! stamped from `--start-time` (default 1 s): the scan on `/scan` (frame `laser`), the IMU on
 //! `/imu`, the ultrasonic altitude on `/altitude` (frame `base_link`), the true pose on
 //! `/ground_truth` (`geometry_msgs/PoseStamped` in `map`) and the laser mounting on `/tf_static`.
@@ -38,6 +38,27 @@ impl Sensor {
             Sensor::Utm30lx => SensorModel::Utm30lx,
         }
     }
+
+    /// The model read at `rate_hz` scans per second instead of its own rate, as a driver that
+    /// keeps every n-th scan does (urg_node's `skip`); `None` = the model's rate.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] unless `0 < rate_hz ≤` the model's own rate.
+    pub fn model_at(self, rate_hz: Option<f64>) -> Result<SensorModel> {
+        let Some(rate) = rate_hz else {
+            return Ok(self.model());
+        };
+        let mut laser = self.model().model();
+        if !(rate > 0.0 && rate <= laser.rate_hz) {
+            return Err(Error::invalid(format!(
+                "--scan-rate {rate} Hz: the {} scans at most {} Hz",
+                self.cli_name(),
+                laser.rate_hz
+            )));
+        }
+        laser.rate_hz = rate;
+        Ok(SensorModel::Custom(laser))
+    }
 }
 
 /// Arguments of `octoslam sim`.
@@ -52,6 +73,10 @@ pub struct Args {
     /// Laser model.
     #[arg(long, value_enum, default_value_t = Sensor::Urg04lx)]
     sensor: Sensor,
+    /// Scans kept per second (Hz), at most the laser's own rate (the driver skips the rest);
+    /// default: every scan.
+    #[arg(long)]
+    scan_rate: Option<f64>,
     /// Length of the flight (s).
     #[arg(long, default_value_t = 60.0)]
     duration: f64,
@@ -135,7 +160,7 @@ pub fn run(a: &Args) -> Result<()> {
     let config = SimConfig {
         world: a.world.clone(),
         seed: a.seed,
-        sensor: a.sensor.model(),
+        sensor: a.sensor.model_at(a.scan_rate)?,
         duration_s: a.duration,
         ..Default::default()
     };

@@ -247,11 +247,11 @@ fn summary(c: &Context<'_>, plots: &[String]) -> Markdown {
     let a = c.args;
     let mut md = Markdown::new("OctoSLAM demo: the paper's simulated experiment (Fig. 2)");
     md.paragraph(&format!(
-        "Command: `octoslam demo --trials {} --seed {} --duration {} --worlds {} --sensor {}`. \
-         {} worlds × 4 methods × {} trials of {} s flights ({:?} laser, IMU, ultrasonic altimeter), \
+        "Command: `octoslam demo --trials {} --seed {} --duration {} --worlds {} --sensor {} --scan-rate {}`. \
+         {} worlds × 4 methods × {} trials of {} s flights ({:?} laser read at {} Hz, IMU, ultrasonic altimeter), \
          seeds {}..{}; every flight is fed to all four methods. Table ready after {:.1} s on {} threads.",
-        a.trials, a.seed, a.duration, a.worlds.join(","), a.sensor.cli_name(), a.worlds.len(), a.trials, a.duration,
-        a.sensor, a.seed, a.seed + a.trials as u64 - 1, c.elapsed.as_secs_f64(), rayon::current_num_threads()
+        a.trials, a.seed, a.duration, a.worlds.join(","), a.sensor.cli_name(), a.scan_rate, a.worlds.len(), a.trials, a.duration,
+        a.sensor, a.scan_rate, a.seed, a.seed + a.trials as u64 - 1, c.elapsed.as_secs_f64(), rayon::current_num_threads()
     ));
     md.paragraph(
         "Measure (paper): per trial, the RMSE over all scans of the Euclidean distance between the true and the \

@@ -70,11 +70,18 @@ pub struct TrialResult {
 }
 
 /// The configuration of a method, starting at the flight's first true pose (x, y, ψ) with the
-/// flight's laser mounting.
-pub fn config_for(flight: &Flight, mode: MapMode, mapping: MappingPolicy) -> SlamConfig {
+/// flight's laser mounting. A 2D-map run records its octree (the paper's Fig. 3 map) only when
+/// `keep_map`: the 2D poses do not depend on it, and it is a third of such a run's time.
+pub fn config_for(
+    flight: &Flight,
+    mode: MapMode,
+    mapping: MappingPolicy,
+    keep_map: bool,
+) -> SlamConfig {
     let mut config = SlamConfig::default();
     config.map.mode = mode;
     config.map.mapping = mapping;
+    config.map.octree_in_2d_mode = keep_map;
     config.frames.base_from_laser = mount_pose(&flight.base_from_laser);
     if let Some((_, start)) = flight.ground_truth.first() {
         config.initial_pose = planar(start);
@@ -95,7 +102,7 @@ pub fn run_trial(
     on_scan: &dyn Fn(),
 ) -> Result<TrialResult> {
     let (mode, mapping) = method;
-    let mut slam = Slam::new(config_for(flight, mode, mapping))?;
+    let mut slam = Slam::new(config_for(flight, mode, mapping, keep_map))?;
     let streams = Streams {
         scans: &flight.scans,
         attitudes: &flight.attitudes,
