@@ -17,6 +17,7 @@
 //! [matcher]                   # Gauss–Newton (crate::matching::MatcherConfig)
 //! [grid]                      # the 2D map of mode "2d" (crate::grid2d::GridConfig)
 //! [frames]                    # base_from_laser = { z = 0.1 }, altitude_offset
+//! [altitude]                  # floor_step_threshold, max_climb_rate (AltitudeConfig)
 //! [initial_pose]              # x, y, yaw
 //! ```
 //!
@@ -24,9 +25,11 @@
 //! resolution and level count in both modes. `[grid]` may repeat them but must agree; when a
 //! TOML file leaves them out of `[grid]` they are copied from `[map]`.
 
+pub mod altitude;
 pub mod frames;
 pub mod map;
 
+pub use altitude::AltitudeConfig;
 pub use frames::{FramesConfig, MountPose};
 pub use map::{MapConfig, MapMode, MappingPolicy};
 
@@ -53,6 +56,8 @@ pub struct SlamConfig {
     pub grid: GridConfig,
     /// Fixed frames.
     pub frames: FramesConfig,
+    /// Height from a downward range sensor: floor steps.
+    pub altitude: AltitudeConfig,
     /// Pose T = (x, y, ψ) of the first scan (m, m, rad).
     pub initial_pose: PlanarPose,
 }
@@ -72,6 +77,7 @@ impl Default for SlamConfig {
             matcher: MatcherConfig::robust(),
             grid: GridConfig::default(),
             frames: FramesConfig::default(),
+            altitude: AltitudeConfig::default(),
             initial_pose: PlanarPose::default(),
         }
     }
@@ -124,6 +130,7 @@ impl SlamConfig {
         self.filter.validate()?;
         self.matcher.validate()?;
         self.grid.validate()?;
+        self.altitude.validate()?;
         if self.grid.map_resolution != self.map.map_resolution
             || self.grid.map_multi_res_levels != self.map.map_multi_res_levels
         {
@@ -313,6 +320,8 @@ mod tests {
         assert!(with(|c| c.matcher.fine_iterations = 0).is_err());
         assert!(with(|c| c.grid.map_resolution = 0.1).is_err()); // disagrees with [map]
         assert!(with(|c| c.frames.altitude_offset = f64::INFINITY).is_err());
+        assert!(with(|c| c.altitude.floor_step_threshold = -0.1).is_err());
+        assert!(with(|c| c.altitude.max_climb_rate = f64::NAN).is_err());
         assert!(with(|c| c.initial_pose.yaw = f64::NAN).is_err());
         for text in [
             "[map]\nmode = \"4d\"",

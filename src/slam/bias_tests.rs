@@ -65,7 +65,7 @@ fn errors_from_start(
             value: truth.translation.z,
             kind: AltitudeKind::Z,
         };
-        let Ok(prepared) = slam.prepare(scan, &attitude, &altitude) else {
+        let Ok((prepared, _)) = slam.prepare(scan, &attitude, &altitude) else {
             continue;
         };
         let t = truth.translation;

@@ -28,6 +28,7 @@
 //! ```
 
 mod estimate;
+mod floor;
 mod maps;
 mod projection;
 mod sensors;
@@ -40,9 +41,12 @@ use crate::config::{MapConfig, MapMode, MappingPolicy, SlamConfig};
 use crate::grid2d::GridPyramid;
 use crate::matching::MatchResult;
 use crate::math::{wrap_angle, Iso3};
-use crate::scan::{filter_scan, Altitude, Attitude, LaserScan, MotionPrior, PlanarPose};
+use crate::scan::{
+    filter_scan, Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, PlanarPose,
+};
 use crate::{Error, Result};
 use estimate::Stopwatch;
+use floor::FloorTrack;
 use maps::Maps;
 use std::path::Path;
 
@@ -55,6 +59,8 @@ struct Track {
     scans_mapped: usize,
     /// Estimated (ẋ, ẏ) in the map frame (m/s), from the last two registered poses.
     velocity: Option<(f64, f64)>,
+    /// Floor steps under the downward range sensor.
+    floor: FloorTrack,
 }
 
 /// Where the last inserted scan was taken: planar pose, height (m), roll and pitch (rad).
@@ -117,7 +123,7 @@ impl Slam {
         // Endpoints dᵢ = (rᵢ cos αᵢ, rᵢ sin αᵢ, 0), turned by roll φ and pitch θ from the IMU,
         // d'ᵢ = Ry(θ)·Rx(φ)·dᵢ, at height z from the altitude sensor, so that T ⊗ dᵢ =
         // (x + cos ψ·dxᵢ − sin ψ·dyᵢ, y + sin ψ·dxᵢ + cos ψ·dyᵢ, z + dzᵢ) (spec §2).
-        let prepared = self.prepare(scan, attitude, altitude)?;
+        let (prepared, floor) = self.prepare(scan, attitude, altitude)?;
         let filter = clock.lap();
         // Start from T_{t−1}, moved by the prior: the match estimates ΔT = T_t − T_{t−1}.
         let dt = last_stamp.map_or(0.0, |last| scan.stamp - last);
@@ -154,7 +160,7 @@ impl Slam {
             matching,
             mapping: clock.lap(),
         };
-        self.commit(scan.stamp, &matched, mapped.then_some(here));
+        self.commit(scan.stamp, &matched, mapped.then_some(here), floor);
         Ok(Estimate {
             stamp: scan.stamp,
             map_from_base: matched.pose.map_from_base(prepared.z, attitude),
@@ -164,7 +170,8 @@ impl Slam {
         })
     }
 
-    /// Filters the beams and projects them with roll, pitch and z.
+    /// Filters the beams and projects them with roll, pitch and z (a downward range through
+    /// the floor-step track, which is returned for [`Slam::commit`]).
     ///
     /// # Errors
     /// [`Error::Rejected`] for a bad scan header or altitude, or no endpoint to match.
@@ -173,9 +180,17 @@ impl Slam {
         scan: &LaserScan,
         attitude: &Attitude,
         altitude: &Altitude,
-    ) -> Result<PreparedScan> {
+    ) -> Result<(PreparedScan, FloorTrack)> {
         let beams = filter_scan(scan, &self.config.filter)?;
-        let z = sensors::base_height(altitude, attitude, self.config.frames.altitude_offset)?;
+        let h = sensors::base_height(altitude, attitude, self.config.frames.altitude_offset)?;
+        let (z, floor) = match altitude.kind {
+            AltitudeKind::DownwardRange => {
+                self.track
+                    .floor
+                    .height(scan.stamp, h, &self.config.altitude)
+            }
+            AltitudeKind::Z => (h, self.track.floor),
+        };
         let filter = &self.config.filter;
         let prepared = PreparedScan {
             beams: StabilizedBeams::new(&beams, attitude, &self.base_from_laser, filter),
@@ -189,7 +204,7 @@ impl Slam {
                 scan.stamp
             )));
         }
-        Ok(prepared)
+        Ok((prepared, floor))
     }
 
     /// Constant: always. Threshold: on the first scan, then after moving more than
@@ -211,7 +226,14 @@ impl Slam {
         }
     }
 
-    fn commit(&mut self, stamp: f64, matched: &MatchResult, mapped: Option<MappedAt>) {
+    fn commit(
+        &mut self,
+        stamp: f64,
+        matched: &MatchResult,
+        mapped: Option<MappedAt>,
+        floor: FloorTrack,
+    ) {
+        self.track.floor = floor;
         let dt = self.track.stamp.map_or(0.0, |last| stamp - last);
         if dt > 0.0 && self.track.stamp.is_some() {
             let last = self.track.pose;

@@ -138,6 +138,31 @@ fn the_prior_moves_the_start_and_z_comes_from_the_altitude() {
 }
 
 #[test]
+fn a_step_under_the_range_sensor_holds_z_and_a_rejected_scan_keeps_the_floor() {
+    let mut s = slam(MapMode::ThreeD);
+    let level = Attitude::default();
+    let z_at = |s: &mut Slam, t: f64, range: f64| {
+        let e = s.process(&scan(t), &level, &altitude(range), None).unwrap();
+        e.map_from_base.translation.vector.z
+    };
+    assert_eq!(z_at(&mut s, 0.0, 1.5), 1.5);
+    // A 0.8 m crate under the sensor: z stays; a scan without beams is rejected in between.
+    assert_eq!(z_at(&mut s, 0.1, 0.7), 1.5);
+    let mut empty = scan(0.15);
+    empty.ranges = vec![f64::NAN as f32; 400];
+    assert!(s.process(&empty, &level, &altitude(3.0), None).is_err());
+    assert!((z_at(&mut s, 0.2, 0.75) - 1.55).abs() < 1e-12);
+    // Off the crate again, and a z reading is taken as is.
+    assert!((z_at(&mut s, 0.3, 1.55) - 1.55).abs() < 1e-12);
+    let z = Altitude {
+        kind: AltitudeKind::Z,
+        ..altitude(0.9)
+    };
+    let e = s.process(&scan(0.4), &level, &z, None).unwrap();
+    assert_eq!(e.map_from_base.translation.vector.z, 0.9);
+}
+
+#[test]
 fn threshold_mapping_waits_for_motion() {
     let mut counts = Vec::new();
     for policy in [MappingPolicy::Constant, MappingPolicy::Threshold] {
