@@ -48,6 +48,12 @@ struct Args {
     /// True z instead of the altimeter's range.
     #[arg(long)]
     perfect_altitude: bool,
+    /// White noise of the IMU's roll and pitch (deg) instead of the model's 0.5°.
+    #[arg(long)]
+    imu_sigma_deg: Option<f64>,
+    /// Largest drifting bias of the IMU's roll and pitch (deg) instead of the model's 1°.
+    #[arg(long)]
+    imu_bias_deg: Option<f64>,
     /// Largest roll / pitch the pilot flies with (deg).
     #[arg(long)]
     max_tilt_deg: Option<f64>,
@@ -77,6 +83,12 @@ fn flight(args: &Args, seed: u64) -> octoslam::Result<Flight> {
         sensor: SensorModel::Custom(laser),
         ..Default::default()
     };
+    if let Some(deg) = args.imu_sigma_deg {
+        config.imu.roll_pitch_sigma = deg.to_radians();
+    }
+    if let Some(deg) = args.imu_bias_deg {
+        config.imu.bias_max = deg.to_radians();
+    }
     if let Some(deg) = args.max_tilt_deg {
         config.trajectory.max_tilt = deg.to_radians();
     }

@@ -6,12 +6,14 @@
 //!   `ODOM`; plain or gzip).
 //! - [`read_tum`] / [`write_tum`] (and `_file` variants): `t x y z qx qy qz qw` trajectories.
 //! - [`attitude_at`], [`altitude_at`], [`pose_at`]: values interpolated to a stamp;
-//!   [`odometry_increment`]: the odometry motion prior between two stamps.
+//!   [`odometry_increment`]: the odometry motion prior between two stamps;
+//!   [`attitude_fit_at`]: roll and pitch from a line fitted through the IMU samples around a stamp.
 //! - [`read_sensor_log`] → [`SensorLog`]: the typed sensor streams of one or more ROS 1 bags.
 //! - [`BagWriter`] and [`write_sensor_log`]: ROS bag format 2.0 output.
 //! - [`ros_msg`]: the ROS message structs with hand-written, bounds-checked (de)serialization;
 //!   [`msg_defs`]: their type names, md5sums and definitions.
 
+mod attitude_fit;
 mod bag_header;
 mod bag_read;
 mod bag_write;
@@ -27,6 +29,7 @@ mod stamped_pose;
 mod tf_lookup;
 mod tum;
 
+pub use attitude_fit::attitude_fit_at;
 pub use bag_read::{read_bag_messages, read_sensor_log, BagMessage};
 pub use bag_write::BagWriter;
 pub use carmen::{

@@ -64,6 +64,11 @@ pub struct Args {
     /// `sensor_msgs/Range` topic ("" = none: z = 0).
     #[arg(long, default_value = "/altitude")]
     altitude_topic: String,
+    /// Half-width (s) of the window of IMU samples whose least-squares line gives roll and
+    /// pitch at each scan stamp (averages the IMU's white noise; 0 = interpolate between the
+    /// two nearest samples).
+    #[arg(long, default_value_t = replay::DEFAULT_ATTITUDE_WINDOW_S, value_parser = window)]
+    attitude_window: f64,
     /// `nav_msgs/Odometry` topic for the motion prior (default: the IMU's yaw rate).
     #[arg(long)]
     odom_topic: Option<String>,
@@ -267,6 +272,14 @@ fn progress_bar(len: usize) -> ProgressBar {
     bar
 }
 
+/// `--attitude-window`: a finite half-width ≥ 0 (s).
+fn window(text: &str) -> std::result::Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(w) if w.is_finite() && w >= 0.0 => Ok(w),
+        _ => Err(format!("{text:?} is not a half-width ≥ 0 (s)")),
+    }
+}
+
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     let mut input = match &a.carmen {
@@ -280,6 +293,7 @@ pub fn run(a: &Args) -> Result<()> {
         attitudes: &input.log.attitudes,
         altitudes: &input.log.altitudes,
         priors: input.priors.clone(),
+        attitude_window: a.attitude_window,
     };
     let bar = progress_bar(streams.scans.len());
     let ReplayOutput {

@@ -10,7 +10,7 @@ use octoslam::sim::Flight;
 use octoslam::slam::Slam;
 use octoslam::Result;
 
-use crate::run::replay::{replay, Priors, Streams};
+use crate::run::replay::{replay, Priors, Streams, DEFAULT_ATTITUDE_WINDOW_S};
 use crate::run::{mount_pose, planar};
 
 /// The four methods of the paper's Fig. 2, in table order.
@@ -108,6 +108,7 @@ pub fn run_trial(
         attitudes: &flight.attitudes,
         altitudes: &flight.altitudes,
         priors: Priors::PerScan(flight.motion_priors.iter().copied().map(Some).collect()),
+        attitude_window: DEFAULT_ATTITUDE_WINDOW_S,
     };
     let out = replay(&mut slam, &streams, on_scan);
     let truth = crate::sim::ground_truth(flight);

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
-use octoslam::io::{altitude_at, attitude_at, odometry_increment, StampedPose};
+use octoslam::io::{altitude_at, attitude_fit_at, odometry_increment, StampedPose};
 use octoslam::scan::{Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, SkipCounts};
 use octoslam::slam::{Estimate, Slam};
 use octoslam::Error;
@@ -38,7 +38,14 @@ pub struct Streams<'a> {
     pub altitudes: &'a [Altitude],
     /// Motion priors.
     pub priors: Priors,
+    /// Half-width (s) of the window of IMU samples whose fitted line gives roll and pitch at a
+    /// scan stamp ([`attitude_fit_at`]); 0 = linear interpolation between two samples.
+    pub attitude_window: f64,
 }
+
+/// The default of `--attitude-window` (s): ±100 ms, eleven samples of a 50 Hz IMU (the demo's;
+/// demo 3D-map RMSE over the four cells, seeds 11–20: 0.122 m at 0, 0.106 at 0.1, 0.121 at 0.2).
+pub const DEFAULT_ATTITUDE_WINDOW_S: f64 = 0.1;
 
 /// What happened during a replay.
 #[derive(Debug, Clone, Default)]
@@ -93,7 +100,7 @@ fn inputs_at(streams: &Streams<'_>, t: f64) -> Result<(Attitude, Altitude), Stri
             ..Default::default()
         }
     } else {
-        attitude_at(streams.attitudes, t)
+        attitude_fit_at(streams.attitudes, t, streams.attitude_window)
             .or_else(|| nearest(streams.attitudes, |a| a.stamp, t))
             .ok_or_else(|| format!("no IMU reading within {NEAREST_TOLERANCE_S} s"))?
     };
