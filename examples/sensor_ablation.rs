@@ -14,6 +14,7 @@
 
 use clap::Parser;
 use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
+use octoslam::io::attitude_fit_at;
 use octoslam::math::Iso3;
 use octoslam::scan::{Altitude, AltitudeKind, Attitude, PlanarPose};
 use octoslam::sim::{simulate, Flight, LaserModel, SensorModel, SimConfig};
@@ -54,6 +55,10 @@ struct Args {
     /// Largest drifting bias of the IMU's roll and pitch (deg) instead of the model's 1°.
     #[arg(long)]
     imu_bias_deg: Option<f64>,
+    /// Half-width (s) of the IMU window whose fitted line gives roll and pitch (as `octoslam
+    /// run --attitude-window`); 0 = the last reading at or before the scan.
+    #[arg(long, default_value_t = 0.1)]
+    attitude_window: f64,
     /// Largest roll / pitch the pilot flies with (deg).
     #[arg(long)]
     max_tilt_deg: Option<f64>,
@@ -134,6 +139,9 @@ fn run(args: &Args, f: &Flight) -> octoslam::Result<(f64, f64)> {
                 pitch,
                 ..Default::default()
             }
+        } else if args.attitude_window > 0.0 {
+            attitude_fit_at(&f.attitudes, scan.stamp, args.attitude_window)
+                .unwrap_or_else(|| latest(&f.attitudes, scan.stamp, |a| a.stamp))
         } else {
             latest(&f.attitudes, scan.stamp, |a| a.stamp)
         };
