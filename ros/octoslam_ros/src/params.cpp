@@ -1,6 +1,7 @@
 // loadParams: ROS parameters → Params (names and defaults in README.md).
 #include "params.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -106,14 +107,16 @@ void readTiming(const ros::NodeHandle& pnh, Params* p) {
   overrideWith(pnh, "use_imu_yaw_rate", &p->use_imu_yaw_rate);
   overrideWith(pnh, "sensor_timeout", &p->sync.wait_s);
   overrideWith(pnh, "nearest_tolerance", &p->sync.nearest_tolerance_s);
+  overrideWith(pnh, "attitude_window", &p->sync.attitude_window_s);
   overrideSize(pnh, "sensor_buffer_size", &p->sync.capacity);
   overrideWith(pnh, "pose_z_variance", &p->variances.z);
   overrideWith(pnh, "pose_roll_pitch_variance", &p->variances.roll_pitch);
   p->sync.use_imu = !p->imu_topic.empty();
   p->sync.use_altitude = !p->altitude_topic.empty();
   p->sync.use_odometry = !p->odom_topic.empty();
-  if (!(p->slice_thickness > 0) || !(p->max_stamp_gap > 0) || !(p->sync.wait_s >= 0)) {
-    throw std::runtime_error("slice_thickness, max_stamp_gap must be > 0, sensor_timeout ≥ 0");
+  if (!(p->slice_thickness > 0) || !(p->max_stamp_gap > 0) || !(p->sync.wait_s >= 0) ||
+      !(p->sync.attitude_window_s >= 0 && std::isfinite(p->sync.attitude_window_s))) {
+    throw std::runtime_error("slice_thickness, max_stamp_gap must be > 0, sensor_timeout and attitude_window ≥ 0");
   }
 }
 

@@ -2,6 +2,8 @@
 #include "sensor_sync.hpp"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace octoslam_ros {
 
@@ -38,6 +40,23 @@ double lerpAngle(double a, double b, double f) { return wrapAngle(a + wrapAngle(
 bool streamSettled(bool enabled, double newest, double t, double newest_scan, double wait_s) {
   return !enabled || newest >= t || newest_scan >= t + wait_s;
 }
+
+// The value at τ = 0 of the least-squares line through (τ, v); false when all τ are equal.
+// Centred sums, as octoslam::io::attitude_fit_at.
+bool lineAtZero(const std::vector<std::pair<double, double>>& points, double* value) {
+  const double n = static_cast<double>(points.size());
+  double st = 0, sv = 0;
+  for (const auto& p : points) st += p.first, sv += p.second;
+  const double mt = st / n, mv = sv / n;
+  double stt = 0, stv = 0;
+  for (const auto& p : points) {
+    stt += (p.first - mt) * (p.first - mt);
+    stv += (p.first - mt) * (p.second - mv);
+  }
+  if (!(stt > 0)) return false;
+  *value = mv - (stv / stt) * mt;
+  return true;
+}
 }  // namespace
 
 SensorSync::SensorSync(const SyncConfig& config)
@@ -62,7 +81,8 @@ PushResult SensorSync::addOdometry(double stamp, const Eigen::Isometry3d& odom_f
 
 bool SensorSync::settled(double t, double newest_scan) const {
   const double w = config_.wait_s;
-  return streamSettled(config_.use_imu, imu_.newest(), t, newest_scan, w) &&
+  const double window = config_.attitude_window_s;
+  return streamSettled(config_.use_imu, imu_.newest(), t + window, newest_scan, w) &&
          streamSettled(config_.use_altitude, altitude_.newest(), t, newest_scan, w) &&
          streamSettled(config_.use_odometry, odometry_.newest(), t, newest_scan, w);
 }
@@ -86,12 +106,32 @@ bool SensorSync::attitudeAt(double t, AttitudeSample* out, std::string* why) con
     const Eigen::Vector3d rpy = rollPitchYaw(slerpShorter(ra.orientation, rb.orientation, f));
     out->roll = rpy.x();
     out->pitch = rpy.y();
+    fitRollPitch(t, out);
     return true;
   }
   const Eigen::Vector3d pa = rollPitchYaw(ra.orientation), pb = rollPitchYaw(rb.orientation);
   out->roll = lerpAngle(pa.x(), pb.x(), f);
   out->pitch = lerpAngle(pa.y(), pb.y(), f);
+  fitRollPitch(t, out);
   return true;
+}
+
+void SensorSync::fitRollPitch(double t, AttitudeSample* out) const {
+  const double w = config_.attitude_window_s;
+  if (!(std::isfinite(w) && w > 0)) return;
+  std::vector<std::pair<double, double>> roll, pitch;
+  bool before = false, after = false;
+  imu_.forEachIn(t - w, t + w, [&](const StampBuffer<ImuReading>::Entry& e) {
+    const Eigen::Vector3d rpy = rollPitchYaw(e.value.orientation);
+    roll.emplace_back(e.stamp - t, wrapAngle(rpy.x() - out->roll));
+    pitch.emplace_back(e.stamp - t, wrapAngle(rpy.y() - out->pitch));
+    before = before || e.stamp < t;
+    after = after || e.stamp > t;
+  });
+  if (roll.size() < 3 || !before || !after) return;
+  double dr = 0, dp = 0;
+  if (lineAtZero(roll, &dr)) out->roll = wrapAngle(out->roll + dr);
+  if (lineAtZero(pitch, &dp)) out->pitch = wrapAngle(out->pitch + dp);
 }
 
 bool SensorSync::altitudeAt(double t, double* value, bool* is_z, std::string* why) const {

@@ -1,12 +1,15 @@
 // Matches IMU, altitude and odometry readings to scan stamps (spec slam.md §9), with the rules
 // of `octoslam run` so that the node and the offline replay compute the same inputs:
 // - attitude: orientations slerped when both neighbours carry a yaw, roll/pitch interpolated
-//   along the shorter arc otherwise; the yaw rate linearly (when both have one);
+//   along the shorter arc otherwise; the yaw rate linearly (when both have one); then roll and
+//   pitch from the least-squares line through the readings within ±attitude_window_s (0.1 s)
+//   when there are ≥ 3 with some on each side (`run --attitude-window`);
 // - altitude: linear;
 // - when the scan lies just outside the buffered span, the nearest reading within
 //   `nearest_tolerance_s` (0.1 s) is used; with none, the scan cannot be used.
 // Online the readings after a scan may still be on their way, so a scan waits until every
-// enabled stream has a reading at or after its stamp, or until a scan `wait_s` newer arrived.
+// enabled stream has a reading at or after its stamp (the IMU: its stamp + attitude_window_s),
+// or until a scan `wait_s` (+ attitude_window_s for the IMU) newer arrived.
 //
 // Entry points: SensorSync (addImu, addAltitude, addOdometry, settled, attitudeAt, altitudeAt,
 // odometryAt), ImuReading. ROS-free (test/test_sensor_sync.cpp).
@@ -36,6 +39,10 @@ struct AttitudeSample {
 /// Limits of the matching.
 struct SyncConfig {
   double nearest_tolerance_s = 0.1;  ///< as `octoslam run`
+  /// Half-width (s) of the IMU readings whose least-squares line gives roll and pitch at a scan
+  /// (`octoslam run --attitude-window`, same default); 0 = interpolate the two around it. A
+  /// scan waits for IMU readings up to its stamp + this.
+  double attitude_window_s = 0.1;
   double wait_s = 0.1;               ///< how long (in scan stamps) a scan waits for late readings
   double jump_back_s = 1.0;          ///< an older stamp by more than this clears a buffer
   std::size_t capacity = 2000;       ///< readings per stream (≈ 10 s of a 200 Hz IMU)
@@ -67,6 +74,10 @@ class SensorSync {
   void clear();
 
  private:
+  /// Roll and pitch of `out` (interpolated at t) replaced by the value at t of the line through
+  /// the IMU readings within ±attitude_window_s, when there are ≥ 3 with some on each side.
+  void fitRollPitch(double t, AttitudeSample* out) const;
+
   SyncConfig config_;
   StampBuffer<ImuReading> imu_;
   StampBuffer<double> altitude_;

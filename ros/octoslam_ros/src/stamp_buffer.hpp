@@ -2,7 +2,7 @@
 // matching of the ROS wrapper (the same rules as `octoslam run`: interpolate between the two
 // readings around a scan stamp, else take the nearest one within a tolerance).
 //
-// Entry points: StampBuffer<T> (push, bracket, nearest, newest, clear), PushResult.
+// Entry points: StampBuffer<T> (push, bracket, nearest, forEachIn, newest, clear), PushResult.
 // ROS-free, so it is unit-tested without a master (test/test_sensor_sync.cpp).
 #pragma once
 
@@ -70,6 +70,14 @@ class StampBuffer {
     const double dt = (*b)->stamp - lo.stamp;
     *f = dt > 0.0 ? std::min(1.0, std::max(0.0, (t - lo.stamp) / dt)) : 0.0;
     return true;
+  }
+
+  /// Calls `f(entry)` for every reading with a stamp in [lo, hi], oldest first.
+  template <typename F>
+  void forEachIn(double lo, double hi, F f) const {
+    for (const Entry& e : entries_) {
+      if (e.stamp >= lo && e.stamp <= hi) f(e);
+    }
   }
 
   /// The reading nearest to t if it is at most `tolerance_s` away.

@@ -71,6 +71,37 @@ static void attitudeInterpolation() {
   CHECK(std::isnan(out.yaw_rate));
 }
 
+static void attitudeFit() {
+  // 50 Hz readings of a linear roll/pitch with ±1° alternating noise on roll.
+  SensorSync s;  // attitude_window_s = 0.1 by default
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 1.0 + 0.02 * k;
+    const double noise = (k % 2 == 0 ? 1 : -1) * 0.0175;
+    s.addImu(t, tilted(0.1 + 0.3 * (t - 1.0) + noise, -0.05 - 0.2 * (t - 1.0), 0.5, 0.0));
+  }
+  std::string why;
+  AttitudeSample out;
+  CHECK(s.attitudeAt(2.0, &out, &why));
+  // 11 readings, 6 of one sign: the line is off by 0.0175/11 at most; one reading is off by 0.0175.
+  CHECK(near(out.roll, 0.1 + 0.3, 0.0175 / 5) && near(out.pitch, -0.05 - 0.2, 1e-9));
+  CHECK(s.attitudeAt(1.0, &out, &why) && near(out.roll, 0.1 + 0.0175, 1e-9));  // edge: as read
+  SyncConfig off;
+  off.attitude_window_s = 0;
+  SensorSync plain(off);
+  plain.addImu(1.0, tilted(0.1, 0, 0, 0));
+  plain.addImu(1.02, tilted(0.3, 0, 0, 0));
+  plain.addImu(1.04, tilted(0.1, 0, 0, 0));
+  CHECK(plain.attitudeAt(1.02, &out, &why) && near(out.roll, 0.3, 1e-9));
+  // The IMU is settled only once it reaches the scan stamp + the window (or given up waiting
+  // for sensor_timeout + the window of scan stamps).
+  SyncConfig imu_only;
+  imu_only.use_altitude = false;
+  SensorSync w(imu_only);
+  w.addImu(3.0, tilted(0, 0, 0, 0));
+  CHECK(!w.settled(2.95, 2.95) && w.settled(2.9, 2.95));
+  CHECK(!w.settled(3.5, 3.65) && w.settled(3.5, 3.75));
+}
+
 static void settledAndAltitude() {
   SyncConfig c;
   c.use_imu = false;
@@ -97,6 +128,7 @@ static void rollPitchYaw() {
 int main() {
   bufferRules();
   attitudeInterpolation();
+  attitudeFit();
   settledAndAltitude();
   rollPitchYaw();
   std::printf("test_sensor_sync: %s\n", failures == 0 ? "ok" : "FAILED");
