@@ -1,6 +1,7 @@
-//! `octoslam demo [--trials N] [--out DIR] [--seed S]` — the paper's simulated experiment (Fig. 2)
-//! on built-in data, no files needed: the corridor and tilted-wall worlds × {2D map, 3D map} ×
-//! {threshold, constant mapping} × N seeded trials, run in parallel. Every trial's flight is
+//! `octoslam demo [--trials N] [--out DIR] [--seed S] [--sensor M] [--scan-rate HZ]` — the
+//! paper's simulated experiment (Fig. 2) on built-in data, no files needed: the corridor and
+//! tilted-wall worlds × {2D map, 3D map} × {threshold, constant mapping} × N seeded trials of a
+//! UTM-30LX read at 10 Hz (by default), run in parallel. Every trial's flight is
 //! simulated once and fed to all four methods (as the paper records each trial's readings). Prints
 //! the table (mean RMSE, 95 % CI, std, per-trial RMSEs) and writes the report folder: PNG plots,
 //! the 3D maps as `.bt`, the trajectories as TUM, `summary.md`.
