@@ -2,7 +2,7 @@
 //! IMU's attitude output carries white noise (MinIMU-9 class: σ ≈ 0.5° per sample, spec §7)
 //! that the two samples a linear interpolation uses pass on in full, while a line fitted
 //! through the n samples within ±w of the stamp keeps a linear trend exactly and divides the
-//! noise by about √n (50 Hz, w = 50 ms: 5 samples, σ 0.5° → 0.23°).
+//! noise by about √n (50 Hz, w = 100 ms as `octoslam run` uses: 11 samples, σ 0.5° → 0.15°).
 //!
 //! Entry points: [`attitude_fit_at`].
 

@@ -16,7 +16,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use octoslam::config::{MapMode, MappingPolicy};
 use octoslam::eval::TrialSummary;
 use octoslam::report::{text_table, trial_row, TRIAL_COLUMNS};
-use octoslam::sim::{simulate, Flight, SimConfig, World};
+use octoslam::sim::{simulate, Flight, SensorModel, SimConfig, World};
 use octoslam::{Error, Result};
 use rayon::prelude::*;
 
@@ -73,7 +73,8 @@ fn bar(len: usize, what: &str) -> ProgressBar {
     bar
 }
 
-fn check(a: &Args) -> Result<()> {
+/// Checks the arguments; the laser model at the requested scan rate.
+fn check(a: &Args) -> Result<SensorModel> {
     if a.trials == 0 {
         return Err(Error::invalid("--trials must be at least 1"));
     }
@@ -87,18 +88,17 @@ fn check(a: &Args) -> Result<()> {
             World::NAMES.join(", ")
         )));
     }
-    a.sensor.model_at(Some(a.scan_rate)).map(|_| ())
+    a.sensor.model_at(Some(a.scan_rate))
 }
 
 /// Simulates every (world, trial) flight in parallel.
-fn simulate_all(a: &Args) -> Result<Vec<(usize, u64, Flight)>> {
+fn simulate_all(a: &Args, sensor: &SensorModel) -> Result<Vec<(usize, u64, Flight)>> {
     let plan: Vec<(String, usize, u64)> = a
         .worlds
         .iter()
         .flat_map(|w| (0..a.trials).map(move |k| (w.clone(), k, a.seed + k as u64)))
         .collect();
     let progress = bar(plan.len(), "flights simulated");
-    let sensor = a.sensor.model_at(Some(a.scan_rate))?;
     let flights = plan
         .par_iter()
         .map(|(world, k, seed)| {
@@ -204,7 +204,7 @@ pub fn verdicts(rows: &[Row]) -> Vec<String> {
 
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
-    check(a)?;
+    let sensor = check(a)?;
     let started = Instant::now();
     println!(
         "octoslam demo: {} × 4 methods × {} trials of {} s ({:?} at {} Hz), seeds {}..{}, on {} threads",
@@ -217,7 +217,7 @@ pub fn run(a: &Args) -> Result<()> {
         a.seed + a.trials as u64 - 1,
         rayon::current_num_threads()
     );
-    let flights = simulate_all(a)?;
+    let flights = simulate_all(a, &sensor)?;
     let results = run_all(&flights)?;
     let rows = rows(&a.worlds, &results)?;
     let (header, cells) = table_cells(&rows);
