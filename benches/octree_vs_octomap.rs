@@ -18,12 +18,12 @@ use std::io::Read;
 use std::time::Instant;
 
 use octoslam::octree::{InsertOptions, OcTree, Point3f};
-use octoslam::sim::{simulate, SensorModel, SimConfig};
+use octoslam_tools::sim::{simulate, SensorModel, SimConfig};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
 #[cfg(feature = "octomap-reference")]
-use octoslam::reference::RefOcTree;
+use octomap_ref::RefOcTree;
 
 /// One printed row.
 struct Row {

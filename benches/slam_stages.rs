@@ -11,15 +11,15 @@
 use std::time::{Duration, Instant};
 
 use octoslam::config::{MapMode, MappingPolicy, MountPose, SlamConfig};
-use octoslam::io::{altitude_at, attitude_at};
+use octoslam_tools::io::{altitude_at, attitude_at};
 use octoslam::math::Iso3;
 use octoslam::octree::{InsertOptions, OcTree, Point3f};
 use octoslam::scan::PlanarPose;
-use octoslam::sim::{simulate, Flight, SensorModel, SimConfig};
+use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig};
 use octoslam::slam::Slam;
 
 #[cfg(feature = "octomap-reference")]
-use octoslam::reference::RefOcTree;
+use octomap_ref::RefOcTree;
 
 /// Per-scan times of the pipeline's stages.
 #[derive(Default)]

@@ -54,7 +54,7 @@ function(_octoslam_cargo_command out)
     endif()
     set(${out}
         "${CMAKE_COMMAND}" -E env "CARGO_TARGET_DIR=${OCTOSLAM_CARGO_TARGET_DIR}"
-        "${OCTOSLAM_CARGO}" rustc --lib --locked ${profile} ${features}
+        "${OCTOSLAM_CARGO}" rustc -p octoslam --lib --locked ${profile} ${features}
         --manifest-path "${PROJECT_SOURCE_DIR}/Cargo.toml" ${OCTOSLAM_CARGO_FLAGS}
         -- -C symbol-mangling-version=v0
         -C "link-arg=-Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/octoslam.map"

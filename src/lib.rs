@@ -10,15 +10,14 @@
 //! - [`scan`]: sensor inputs (laser scans, attitude, altitude, motion priors).
 //! - [`matching`]: Gauss–Newton scan-to-map registration on any interpolated map.
 //! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
-//! - [`sim`]: the simulator: worlds, a quadrotor trajectory, laser/IMU/altimeter models.
-//! - [`io`]: CARMEN logs, TUM trajectories, ROS 1 bags (read and write), stamp interpolation.
 //! - [`config`]: the one configuration tree ([`config::SlamConfig`]), TOML load/save.
 //! - [`slam`]: the pipeline: one scan in, one 6-DoF pose out ([`slam::Slam`]).
-//! - [`eval`]: trajectory metrics (the paper's RMSE, ATE, RPE, keyframe error) and trial statistics.
-//! - [`report`]: PNG plots (Fig. 2 box plots, trajectories, map slices, errors) and the Markdown summary.
 //! - [`error`]: the crate's error type.
 //! - [`ffi`]: the C ABI behind `include/octoslam.h` (handles, status codes, panic boundary).
 //! - `bridge` (feature `cxx`): the cxx bridge behind the C++ facade `include/octoslam.hpp`.
+//!
+//! The simulator, bag / CARMEN / TUM io, evaluation, plots and the `octoslam` command-line
+//! program are the workspace member `octoslam-tools` (`tools/`); the library needs none of them.
 #![deny(missing_docs)]
 
 /// The cxx bridge behind the C++ facade `include/octoslam.hpp` (feature `cxx`).
@@ -26,19 +25,12 @@
 pub mod bridge;
 pub mod config;
 pub mod error;
-pub mod eval;
 pub mod ffi;
 pub mod grid2d;
-pub mod io;
 pub mod matching;
 pub mod math;
 pub mod octree;
-/// The real C++ OctoMap 1.9.7 (liboctomap) beside our octree, for differential tests and benchmarks.
-#[cfg(feature = "octomap-reference")]
-pub mod reference;
-pub mod report;
 pub mod scan;
-pub mod sim;
 pub mod slam;
 
 pub use error::{Error, Result};

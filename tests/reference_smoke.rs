@@ -2,7 +2,7 @@
 //! golden files in tests/data (see tests/data/README.md).
 #![cfg(feature = "octomap-reference")]
 
-use octoslam::reference::{
+use octomap_ref::{
     graph_read, graph_write, pose_inv, pose_transform, RefGraph, RefOcTree, RefScanNode,
 };
 

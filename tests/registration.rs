@@ -5,7 +5,7 @@
 //! (for the octree: mapped without grazing rays, which texture its walls);
 //! 2D and 3D agree on vertical walls with roll = pitch = 0.
 //!
-//! The worlds are rectangles in 3D, ray-cast here by hand (no dependence on `octoslam::sim`);
+//! The worlds are rectangles in 3D, ray-cast here by hand (no dependence on `octoslam_tools::sim`);
 //! the maps are built from perfect scans, the matched scan is a perfect scan from the truth.
 
 use nalgebra::Rotation3;

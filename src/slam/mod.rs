@@ -29,6 +29,7 @@
 
 mod estimate;
 mod floor;
+mod known_pose;
 mod maps;
 mod projection;
 mod sensors;
@@ -350,7 +351,5 @@ fn moved_in_3d(here: &MappedAt, last: &MappedAt, map: &MapConfig) -> bool {
         )
 }
 
-#[cfg(test)]
-mod bias_tests;
 #[cfg(test)]
 mod tests;

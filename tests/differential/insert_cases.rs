@@ -2,7 +2,7 @@
 //! and insertRay on random clouds.
 
 use octoslam::octree::{InsertOptions, OcTree, Point3f};
-use octoslam::reference::RefOcTree;
+use octomap_ref::RefOcTree;
 use rand::rngs::StdRng;
 use rand::Rng;
 

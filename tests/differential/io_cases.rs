@@ -1,7 +1,7 @@
 //! Files across the language border: our `.bt`/`.ot` read by liboctomap and theirs read by us.
 
 use octoslam::octree::{InsertOptions, OcTree};
-use octoslam::reference::RefOcTree;
+use octomap_ref::RefOcTree;
 use rand::Rng;
 
 use crate::compare::assert_same;

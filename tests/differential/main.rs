@@ -17,7 +17,7 @@ mod ray_cases;
 pub fn quiet() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
-        octoslam::reference::silence_octomap_stderr();
+        octomap_ref::silence_octomap_stderr();
     });
 }
 

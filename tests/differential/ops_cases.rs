@@ -2,7 +2,7 @@
 //! toMaxLikelihood / updateInnerOccupancy with change detection on.
 
 use octoslam::octree::{OcTree, OcTreeKey};
-use octoslam::reference::RefOcTree;
+use octomap_ref::RefOcTree;
 use rand::rngs::StdRng;
 use rand::Rng;
 

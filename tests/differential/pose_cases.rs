@@ -3,7 +3,7 @@
 use octoslam::octree::io::graph::ScanGraph;
 use octoslam::octree::pose::{Pose6D, Quaternion, Vector3};
 use octoslam::octree::Point3f;
-use octoslam::reference::{self as refm, RefGraph, RefPose, RefScanNode};
+use octomap_ref::{self as refm, RefGraph, RefPose, RefScanNode};
 use rand::rngs::StdRng;
 use rand::Rng;
 

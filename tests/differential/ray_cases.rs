@@ -1,7 +1,7 @@
 //! computeRayKeys, castRay and the three iterators (with depth limits and key boxes).
 
 use octoslam::octree::{InsertOptions, OcTree, OcTreeKey};
-use octoslam::reference::RefOcTree;
+use octomap_ref::RefOcTree;
 use rand::Rng;
 
 use crate::gen;

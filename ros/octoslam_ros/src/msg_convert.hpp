@@ -1,5 +1,5 @@
 // Conversions between ROS messages and octoslam's facade types, with the conventions of
-// octoslam's bag reader (src/io/ros_convert.rs): an Imu whose orientation_covariance[0] is −1
+// octoslam's bag reader (tools/src/io/ros_convert.rs): an Imu whose orientation_covariance[0] is −1
 // has no orientation; a negative yaw variance (element 8) means "no yaw"; the body rates give
 // the yaw rate about the map z axis, ψ̇ = (ωy·sin φ + ωz·cos φ) / cos θ; a Range outside
 // [min_range, max_range] or not finite is no reading (REP 117).

@@ -1,0 +1,248 @@
+//! `octoslam demo [--trials N] [--out DIR] [--seed S] [--sensor M] [--scan-rate HZ]` — the
+//! paper's simulated experiment (Fig. 2) on built-in data, no files needed: the corridor and
+//! tilted-wall worlds × {2D map, 3D map} × {threshold, constant mapping} × N seeded trials of a
+//! UTM-30LX read at 10 Hz (by default), run in parallel. Every trial's flight is
+//! simulated once and fed to all four methods (as the paper records each trial's readings). Prints
+//! the table (mean RMSE, 95 % CI, std, per-trial RMSEs) and writes the report folder: PNG plots,
+//! the 3D maps as `.bt`, the trajectories as TUM, `summary.md`.
+
+mod files;
+mod trial;
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use octoslam::config::{MapMode, MappingPolicy};
+use octoslam_tools::eval::TrialSummary;
+use octoslam_tools::report::{text_table, trial_row, TRIAL_COLUMNS};
+use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig, World};
+use octoslam::{Error, Result};
+use rayon::prelude::*;
+
+use crate::sim::Sensor;
+use trial::{mapping_name, mode_name, run_trial, TrialResult, METHODS};
+
+/// Arguments of `octoslam demo`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Seeded trials per world.
+    #[arg(long, default_value_t = 10)]
+    trials: usize,
+    /// Report folder (created).
+    #[arg(long, default_value = "octoslam-demo")]
+    out: PathBuf,
+    /// Seed of the first trial; trial k uses seed + k.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Length of each flight (s).
+    #[arg(long, default_value_t = 60.0)]
+    duration: f64,
+    /// Worlds, comma separated (corridor, tilted_wall, office, atrium, warehouse).
+    #[arg(long, value_delimiter = ',', default_value = "corridor,tilted_wall")]
+    worlds: Vec<String>,
+    /// Laser model. Default: the UTM-30LX of hector_quadrotor, the simulated quadrotor of the
+    /// Hector stack the paper builds on.
+    #[arg(long, value_enum, default_value_t = Sensor::Utm30lx)]
+    sensor: Sensor,
+    /// Scans kept per second (Hz), at most the laser's own rate: 10 keeps every 4th scan of
+    /// the UTM-30LX (urg_node's `skip` = 3; the 3D-map RMSE is the same at 40, 20 and 10 Hz,
+    /// README) and every scan of the URG-04LX.
+    #[arg(long, default_value_t = 10.0)]
+    scan_rate: f64,
+}
+
+/// One row of the table: a world and a method over all trials.
+pub struct Row {
+    /// World name.
+    pub world: String,
+    /// Registration map.
+    pub mode: MapMode,
+    /// Mapping policy.
+    pub mapping: MappingPolicy,
+    /// RMSE statistics over the trials.
+    pub summary: TrialSummary,
+}
+
+fn bar(len: usize, what: &str) -> ProgressBar {
+    let bar = ProgressBar::new(len as u64);
+    let template = format!("{{spinner}} [{{elapsed_precise}}] {{bar:40.cyan/blue}} {{pos}}/{{len}} {what} (eta {{eta}})");
+    if let Ok(style) = ProgressStyle::with_template(&template) {
+        bar.set_style(style);
+    }
+    bar
+}
+
+/// Checks the arguments; the laser model at the requested scan rate.
+fn check(a: &Args) -> Result<SensorModel> {
+    if a.trials == 0 {
+        return Err(Error::invalid("--trials must be at least 1"));
+    }
+    if let Some(w) = a
+        .worlds
+        .iter()
+        .find(|w| !World::NAMES.contains(&w.as_str()))
+    {
+        return Err(Error::invalid(format!(
+            "unknown world {w:?}; choose from {}",
+            World::NAMES.join(", ")
+        )));
+    }
+    a.sensor.model_at(Some(a.scan_rate))
+}
+
+/// Simulates every (world, trial) flight in parallel.
+fn simulate_all(a: &Args, sensor: &SensorModel) -> Result<Vec<(usize, u64, Flight)>> {
+    let plan: Vec<(String, usize, u64)> = a
+        .worlds
+        .iter()
+        .flat_map(|w| (0..a.trials).map(move |k| (w.clone(), k, a.seed + k as u64)))
+        .collect();
+    let progress = bar(plan.len(), "flights simulated");
+    let flights = plan
+        .par_iter()
+        .map(|(world, k, seed)| {
+            let config = SimConfig {
+                world: world.clone(),
+                seed: *seed,
+                sensor: sensor.clone(),
+                duration_s: a.duration,
+                ..Default::default()
+            };
+            let flight = simulate(&config);
+            progress.inc(1);
+            flight.map(|f| (*k, *seed, f))
+        })
+        .collect();
+    progress.finish_and_clear();
+    flights
+}
+
+/// Runs all four methods on every flight in parallel.
+fn run_all(flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult>> {
+    let jobs: Vec<(usize, usize)> = (0..flights.len())
+        .flat_map(|f| (0..METHODS.len()).map(move |m| (f, m)))
+        .collect();
+    let scans: usize = flights
+        .iter()
+        .map(|(_, _, f)| f.scans.len() * METHODS.len())
+        .sum();
+    let progress = bar(scans, "scans (all trials, all methods)");
+    let results = jobs
+        .par_iter()
+        .map(|&(f, m)| {
+            let (trial, seed, flight) = &flights[f];
+            run_trial(flight, *trial, *seed, METHODS[m], *trial == 0, &|| {
+                progress.inc(1)
+            })
+        })
+        .collect();
+    progress.finish_and_clear();
+    results
+}
+
+/// Groups the trial RMSEs into table rows (world order, then [`METHODS`] order).
+fn rows(worlds: &[String], results: &[TrialResult]) -> Result<Vec<Row>> {
+    let mut rows = Vec::new();
+    for world in worlds {
+        for &(mode, mapping) in &METHODS {
+            let mut trials: Vec<&TrialResult> = results
+                .iter()
+                .filter(|r| &r.world == world && r.mode == mode && r.mapping == mapping)
+                .collect();
+            trials.sort_by_key(|r| r.trial);
+            let values: Vec<f64> = trials.iter().map(|r| r.rmse).collect();
+            rows.push(Row {
+                world: world.clone(),
+                mode,
+                mapping,
+                summary: TrialSummary::new(&values)?,
+            });
+        }
+    }
+    Ok(rows)
+}
+
+/// The table as text (the same cells as in `summary.md`).
+pub fn table_cells(rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut header: Vec<String> = ["world", "map", "mapping"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    header.extend(TRIAL_COLUMNS.iter().map(|s| s.to_string()));
+    let cells = rows
+        .iter()
+        .map(|r| {
+            trial_row(
+                &[&r.world, mode_name(r.mode), mapping_name(r.mapping)],
+                &r.summary,
+            )
+        })
+        .collect();
+    (header, cells)
+}
+
+/// Per world and mapping policy: the 3D/2D ratio of the mean RMSE and whether the CIs are apart.
+pub fn verdicts(rows: &[Row]) -> Vec<String> {
+    let mut out = Vec::new();
+    for pair in rows.chunks(2) {
+        if let [two, three] = pair {
+            let ratio = three.summary.mean / two.summary.mean;
+            out.push(format!(
+                "{} world, {} mapping: 3D-map RMSE {:.4} m vs 2D-map {:.4} m (3D/2D = {:.2}); 95 % CIs {}",
+                three.world,
+                mapping_name(three.mapping),
+                three.summary.mean,
+                two.summary.mean,
+                ratio,
+                if three.summary.ci95_apart(&two.summary) { "apart" } else { "overlap" }
+            ));
+        }
+    }
+    out
+}
+
+/// Runs the subcommand.
+pub fn run(a: &Args) -> Result<()> {
+    let sensor = check(a)?;
+    let started = Instant::now();
+    println!(
+        "octoslam demo: {} × 4 methods × {} trials of {} s ({:?} at {} Hz), seeds {}..{}, on {} threads",
+        a.worlds.join(" + "),
+        a.trials,
+        a.duration,
+        a.sensor,
+        a.scan_rate,
+        a.seed,
+        a.seed + a.trials as u64 - 1,
+        rayon::current_num_threads()
+    );
+    let flights = simulate_all(a, &sensor)?;
+    let results = run_all(&flights)?;
+    let rows = rows(&a.worlds, &results)?;
+    let (header, cells) = table_cells(&rows);
+    println!("\nposition RMSE per trial (m), the paper's Fig. 2 measure:\n");
+    print!("{}", text_table(&header, &cells));
+    println!();
+    let verdicts = verdicts(&rows);
+    for v in &verdicts {
+        println!("{v}");
+    }
+    let elapsed = started.elapsed();
+    let context = files::Context {
+        args: a,
+        flights: &flights,
+        results: &results,
+        rows: &rows,
+        verdicts: &verdicts,
+        elapsed,
+    };
+    let written = files::write_report(&context)?;
+    println!(
+        "\nreport: {} ({} files) in {:.1} s",
+        a.out.display(),
+        written,
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
