@@ -11,12 +11,12 @@
 use std::time::{Duration, Instant};
 
 use octoslam::config::{MapMode, MappingPolicy, MountPose, SlamConfig};
-use octoslam_tools::io::{altitude_at, attitude_at};
 use octoslam::math::Iso3;
 use octoslam::octree::{InsertOptions, OcTree, Point3f};
 use octoslam::scan::PlanarPose;
-use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig};
 use octoslam::slam::Slam;
+use octoslam_tools::io::{altitude_at, attitude_at};
+use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig};
 
 #[cfg(feature = "octomap-reference")]
 use octomap_ref::RefOcTree;

@@ -9,10 +9,7 @@ const SOURCES: [&str; 5] = [
     "cpp/octomap_ref_math.cpp",
     "cpp/octomap_ref_graph.cpp",
 ];
-const HEADERS: [&str; 2] = [
-    "cpp/octomap_ref.h",
-    "cpp/octomap_ref_internal.hpp",
-];
+const HEADERS: [&str; 2] = ["cpp/octomap_ref.h", "cpp/octomap_ref_internal.hpp"];
 
 /// Probes liboctomap, compiles the shim and prints the link lines (shim first, then the
 /// libraries it needs, so `--as-needed` linkers keep them).

@@ -1,7 +1,7 @@
 //! Exact comparison of our tree with the reference tree.
 
-use octoslam::octree::OcTree;
 use octomap_ref::RefOcTree;
+use octoslam::octree::OcTree;
 
 /// Asserts node-by-node equality (pre-order: key, depth, f32 bits), sizes, leaf counts, metric
 /// bounds, memory figures and `.bt`/`.ot` bytes.

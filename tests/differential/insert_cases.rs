@@ -1,8 +1,8 @@
 //! insertPointCloud (maxrange, discretize, lazy, BBX, change detection), insertPointCloudRays
 //! and insertRay on random clouds.
 
-use octoslam::octree::{InsertOptions, OcTree, Point3f};
 use octomap_ref::RefOcTree;
+use octoslam::octree::{InsertOptions, OcTree, Point3f};
 use rand::rngs::StdRng;
 use rand::Rng;
 

@@ -1,7 +1,7 @@
 //! Files across the language border: our `.bt`/`.ot` read by liboctomap and theirs read by us.
 
-use octoslam::octree::{InsertOptions, OcTree};
 use octomap_ref::RefOcTree;
+use octoslam::octree::{InsertOptions, OcTree};
 use rand::Rng;
 
 use crate::compare::assert_same;

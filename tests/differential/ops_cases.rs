@@ -1,8 +1,8 @@
 //! Random sequences of updateNode / setNodeValue / deleteNode / prune / expand /
 //! toMaxLikelihood / updateInnerOccupancy with change detection on.
 
-use octoslam::octree::{OcTree, OcTreeKey};
 use octomap_ref::RefOcTree;
+use octoslam::octree::{OcTree, OcTreeKey};
 use rand::rngs::StdRng;
 use rand::Rng;
 

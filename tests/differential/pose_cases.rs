@@ -1,9 +1,9 @@
 //! octomath's f32 pose arithmetic and the ScanGraph format against liboctomap.
 
+use octomap_ref::{self as refm, RefGraph, RefPose, RefScanNode};
 use octoslam::octree::io::graph::ScanGraph;
 use octoslam::octree::pose::{Pose6D, Quaternion, Vector3};
 use octoslam::octree::Point3f;
-use octomap_ref::{self as refm, RefGraph, RefPose, RefScanNode};
 use rand::rngs::StdRng;
 use rand::Rng;
 

@@ -1,7 +1,7 @@
 //! computeRayKeys, castRay and the three iterators (with depth limits and key boxes).
 
-use octoslam::octree::{InsertOptions, OcTree, OcTreeKey};
 use octomap_ref::RefOcTree;
+use octoslam::octree::{InsertOptions, OcTree, OcTreeKey};
 use rand::Rng;
 
 use crate::gen;

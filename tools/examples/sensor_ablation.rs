@@ -14,11 +14,11 @@
 
 use clap::Parser;
 use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
-use octoslam_tools::io::attitude_fit_at;
 use octoslam::math::Iso3;
 use octoslam::scan::{Altitude, AltitudeKind, Attitude, PlanarPose};
-use octoslam_tools::sim::{simulate, Flight, LaserModel, SensorModel, SimConfig};
 use octoslam::slam::Slam;
+use octoslam_tools::io::attitude_fit_at;
+use octoslam_tools::sim::{simulate, Flight, LaserModel, SensorModel, SimConfig};
 
 #[derive(Parser)]
 struct Args {

@@ -6,8 +6,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use octoslam_tools::io::read_tum_file;
 use octoslam::octree::OcTree;
+use octoslam_tools::io::read_tum_file;
 use octoslam_tools::report::check_png;
 
 fn octoslam(args: &[&str]) -> Output {

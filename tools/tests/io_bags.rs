@@ -12,10 +12,10 @@
 mod bag_lines;
 
 use bag_lines::{rust_lines, source_lines, AnyMsg, Lines};
-use octoslam_tools::io::ros_msg::*;
-use octoslam_tools::io::*;
 use octoslam::math::iso3_from_xyz_rpy;
 use octoslam::scan::Attitude;
+use octoslam_tools::io::ros_msg::*;
+use octoslam_tools::io::*;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

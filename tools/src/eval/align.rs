@@ -5,9 +5,9 @@
 //! Entry points: [`align_se3`], [`apply_alignment`].
 
 use super::Matched;
+use nalgebra::{Rotation3, Translation3};
 use octoslam::math::{Iso3, Mat3, UnitQuat, Vec3};
 use octoslam::{Error, Result};
-use nalgebra::{Rotation3, Translation3};
 
 /// The rigid transform `reference_from_estimate` that best maps the estimated positions onto the
 /// reference positions of `matched` (no scale).

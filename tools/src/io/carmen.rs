@@ -24,10 +24,10 @@
 
 use super::carmen_line::{parse_line, LaserLine, Line};
 use super::StampedPose;
+use nalgebra::{Translation3, UnitQuaternion, Vector2};
 use octoslam::math::{wrap_angle, Iso2, Iso3};
 use octoslam::scan::{LaserScan, MotionPrior};
 use octoslam::{Error, Result};
-use nalgebra::{Translation3, UnitQuaternion, Vector2};
 use std::io::{BufRead, BufReader, Read};
 use std::path::Path;
 

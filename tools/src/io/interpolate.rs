@@ -10,9 +10,9 @@
 //! translation, slerp rotation), [`odometry_increment`] (the motion prior between two stamps).
 
 use super::StampedPose;
+use nalgebra::Translation3;
 use octoslam::math::{wrap_angle, Iso3, UnitQuat};
 use octoslam::scan::{Altitude, Attitude, MotionPrior};
-use nalgebra::Translation3;
 
 /// The two samples around `t` and the fraction `f ∈ [0, 1]` of the way from the first to the
 /// second; both indices are equal when `t` hits a sample stamp exactly.

@@ -14,10 +14,10 @@ use super::ros_msg::{
     Header, ImuMsg, LaserScanMsg, OdometryMsg, Pose, PoseStampedMsg, RangeMsg, TransformStampedMsg,
 };
 use super::StampedPose;
+use nalgebra::{Quaternion, Translation3};
 use octoslam::math::{Iso3, UnitQuat};
 use octoslam::scan::{Altitude, AltitudeKind, Attitude, LaserScan};
 use octoslam::{Error, Result};
-use nalgebra::{Quaternion, Translation3};
 
 /// The rigid transform a ROS pose (or transform) describes.
 ///

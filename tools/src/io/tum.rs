@@ -6,9 +6,9 @@
 //! Entry points: [`read_tum`], [`write_tum`], [`read_tum_file`], [`write_tum_file`].
 
 use super::StampedPose;
+use nalgebra::{Quaternion, Translation3};
 use octoslam::math::{Iso3, UnitQuat};
 use octoslam::{Error, Result};
-use nalgebra::{Quaternion, Translation3};
 use std::io::{BufRead, BufReader, BufWriter, Write};
 use std::path::Path;
 

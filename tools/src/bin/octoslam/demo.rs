@@ -14,10 +14,10 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use octoslam::config::{MapMode, MappingPolicy};
+use octoslam::{Error, Result};
 use octoslam_tools::eval::TrialSummary;
 use octoslam_tools::report::{text_table, trial_row, TRIAL_COLUMNS};
 use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig, World};
-use octoslam::{Error, Result};
 use rayon::prelude::*;
 
 use crate::sim::Sensor;

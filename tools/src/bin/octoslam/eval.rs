@@ -5,13 +5,13 @@
 
 use std::path::{Path, PathBuf};
 
+use octoslam::math::{Iso2, Iso3, UnitQuat};
+use octoslam::{Error, Result};
 use octoslam_tools::eval::{
     associate_poses, ate, keyframe_error, position_rmse, rpe, AteOptions, ErrorStats,
     KeyframeError, Matched, RpeOptions, DEFAULT_MAX_DIFF_S,
 };
 use octoslam_tools::io::{read_carmen_file, read_tum_file, CarmenLog, CarmenOptions, StampedPose};
-use octoslam::math::{Iso2, Iso3, UnitQuat};
-use octoslam::{Error, Result};
 
 /// Arguments of `octoslam eval`.
 #[derive(clap::Args)]

@@ -13,14 +13,14 @@ use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
 use octoslam::config::{MapMode, MappingPolicy, MountPose, SlamConfig};
-use octoslam_tools::io::write_tum_file;
-use octoslam_tools::io::{
-    pose_at, read_carmen_file, read_sensor_log, BagTopics, CarmenOptions, StampedPose,
-};
 use octoslam::math::Iso3;
 use octoslam::scan::PlanarPose;
 use octoslam::slam::Slam;
 use octoslam::{Error, Result};
+use octoslam_tools::io::write_tum_file;
+use octoslam_tools::io::{
+    pose_at, read_carmen_file, read_sensor_log, BagTopics, CarmenOptions, StampedPose,
+};
 
 use crate::eval::{carmen_reference, with_path};
 use replay::{replay, Priors, ReplayOutput, Streams};

@@ -7,9 +7,9 @@
 use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
+use octoslam::{Error, Result};
 use octoslam_tools::io::{write_sensor_log, write_tum_file, BagTopics, SensorLog, StampedPose};
 use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig, World};
-use octoslam::{Error, Result};
 
 use crate::eval::with_path;
 

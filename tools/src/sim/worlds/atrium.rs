@@ -5,9 +5,9 @@
 //! the gallery, one at 2.3 m the gallery's edge and parapet.
 
 use super::parts::{block, floor_and_ceiling, hole, side_room, wall};
-use octoslam::math::Vec2;
 use crate::sim::geometry::{Aabb, Cylinder, Primitive};
 use crate::sim::World;
+use octoslam::math::Vec2;
 use octoslam::Result;
 
 const SIZE: f64 = 16.0;
@@ -96,8 +96,8 @@ fn gallery(z0: f64) -> Vec<Primitive> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use octoslam::math::Vec3;
     use crate::sim::geometry::Ray;
+    use octoslam::math::Vec3;
 
     #[test]
     fn gallery_edge_seen_only_from_above_its_underside() {

@@ -10,9 +10,9 @@
 //! scan matcher loses the along-axis position there.
 
 use super::parts::{block, floor_and_ceiling, hole, shelf, side_room, wall};
-use octoslam::math::Vec2;
 use crate::sim::geometry::{Aabb, Cylinder, Primitive};
 use crate::sim::World;
+use octoslam::math::Vec2;
 use octoslam::Result;
 
 const LENGTH: f64 = 24.0;
@@ -125,8 +125,8 @@ fn end_walls() -> Vec<Primitive> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use octoslam::math::Vec3;
     use crate::sim::geometry::Ray;
+    use octoslam::math::Vec3;
 
     fn range(w: &World, o: [f64; 3], d: [f64; 3]) -> Option<f64> {
         w.cast(&Ray::new(Vec3::from(o), Vec3::from(d)).unwrap(), 40.0)

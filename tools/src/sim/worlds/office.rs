@@ -3,9 +3,9 @@
 //! (door and interior window) and windows in the outer wall that open to nothing.
 
 use super::parts::{block, floor_and_ceiling, hole, wall};
-use octoslam::math::Vec2;
 use crate::sim::geometry::{Aabb, Cylinder, Primitive};
 use crate::sim::World;
+use octoslam::math::Vec2;
 use octoslam::Result;
 
 const SIZE_X: f64 = 16.0;
@@ -114,8 +114,8 @@ fn desk_cluster(x: f64, y: f64) -> Vec<Primitive> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use octoslam::math::Vec3;
     use crate::sim::geometry::Ray;
+    use octoslam::math::Vec3;
 
     #[test]
     fn partition_is_low_enough_to_see_over() {

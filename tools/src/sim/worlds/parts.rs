@@ -1,7 +1,7 @@
 //! Building blocks shared by the world builders: walls with openings, rooms, boxes.
 
-use octoslam::math::Vec2;
 use crate::sim::geometry::{Aabb, Primitive, Rect};
+use octoslam::math::Vec2;
 
 /// A rectangular opening in a wall: `s` along the wall from its start (m), `z` heights (m).
 #[derive(Debug, Clone, Copy)]
@@ -117,8 +117,8 @@ pub(crate) fn shelf(x: (f64, f64), y: (f64, f64), levels: &[f64], top: f64) -> V
 #[cfg(test)]
 mod tests {
     use super::*;
-    use octoslam::math::Vec3;
     use crate::sim::geometry::Ray;
+    use octoslam::math::Vec3;
 
     fn hits(prims: &[Primitive], o: Vec3) -> bool {
         let ray = Ray::new(o, Vec3::y()).unwrap();

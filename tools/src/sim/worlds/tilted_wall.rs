@@ -4,9 +4,9 @@
 //! free-standing leaning panel break the symmetry.
 
 use super::parts::{block, floor_and_ceiling};
-use octoslam::math::Vec2;
 use crate::sim::geometry::{Aabb, Cylinder, InclinedWall, Primitive};
 use crate::sim::World;
+use octoslam::math::Vec2;
 use octoslam::Result;
 
 const SIZE_X: f64 = 10.0;
@@ -61,8 +61,8 @@ fn walls() -> Vec<Primitive> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use octoslam::math::Vec3;
     use crate::sim::geometry::Ray;
+    use octoslam::math::Vec3;
 
     #[test]
     fn east_wall_distance_depends_on_height() {

@@ -4,9 +4,9 @@
 //! stacks, a forklift and a dock door open to the outside.
 
 use super::parts::{block, floor_and_ceiling, hole, wall};
-use octoslam::math::Vec2;
 use crate::sim::geometry::{Aabb, Cylinder, Primitive};
 use crate::sim::World;
+use octoslam::math::Vec2;
 use octoslam::Result;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -105,8 +105,8 @@ fn carton(x0: f64, bay: f64, y: (f64, f64), z0: f64, room: f64, rng: &mut ChaCha
 #[cfg(test)]
 mod tests {
     use super::*;
-    use octoslam::math::Vec3;
     use crate::sim::geometry::Ray;
+    use octoslam::math::Vec3;
 
     #[test]
     fn racks_block_some_heights_and_not_others() {

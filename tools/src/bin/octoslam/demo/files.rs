@@ -7,14 +7,14 @@ use std::path::Path;
 use std::time::Duration;
 
 use octoslam::config::{MapMode, MappingPolicy};
-use octoslam_tools::io::write_tum_file;
 use octoslam::octree::OcTree;
+use octoslam::Result;
+use octoslam_tools::io::write_tum_file;
 use octoslam_tools::report::{
     write_box_plot, write_line_plot, write_map_slice, BoxEntry, BoxGroup, BoxPlot, LinePlot,
     MapSlice, Markdown, Series,
 };
 use octoslam_tools::sim::Flight;
-use octoslam::Result;
 
 use super::trial::{mapping_name, method_tag, mode_name, TrialResult, METHODS};
 use super::{table_cells, Args, Row};

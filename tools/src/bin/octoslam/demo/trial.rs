@@ -4,11 +4,11 @@
 use std::time::Duration;
 
 use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
+use octoslam::slam::Slam;
+use octoslam::Result;
 use octoslam_tools::eval::{associate_poses, position_errors, position_rmse, DEFAULT_MAX_DIFF_S};
 use octoslam_tools::io::StampedPose;
 use octoslam_tools::sim::Flight;
-use octoslam::slam::Slam;
-use octoslam::Result;
 
 use crate::run::replay::{replay, Priors, Streams, DEFAULT_ATTITUDE_WINDOW_S};
 use crate::run::{mount_pose, planar};

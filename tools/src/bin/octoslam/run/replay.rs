@@ -5,10 +5,10 @@
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
-use octoslam_tools::io::{altitude_at, attitude_fit_at, odometry_increment, StampedPose};
 use octoslam::scan::{Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, SkipCounts};
 use octoslam::slam::{Estimate, Slam};
 use octoslam::Error;
+use octoslam_tools::io::{altitude_at, attitude_fit_at, odometry_increment, StampedPose};
 
 /// A reading this far (s) from a scan stamp is used when no interpolation is possible (the scan
 /// lies just before the first or after the last reading).

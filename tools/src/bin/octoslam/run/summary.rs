@@ -3,9 +3,9 @@
 use std::time::Duration;
 
 use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
+use octoslam::scan::SkipCounts;
 use octoslam_tools::eval::{associate_poses, keyframe_error, position_rmse, DEFAULT_MAX_DIFF_S};
 use octoslam_tools::io::StampedPose;
-use octoslam::scan::SkipCounts;
 
 use super::replay::ReplayStats;
 use crate::eval::keyframe_line;
