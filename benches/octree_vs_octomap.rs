@@ -125,7 +125,8 @@ fn scan_stream(n: usize) -> Vec<(Point3f, Vec<Point3f>)> {
 fn reference_bytes(t: &RefOcTree) -> (f64, f64) {
     let n = t.size();
     let inner = n - t.num_leaf_nodes();
-    // glibc's real heap for OctoMap's layout: 32 B per node, 80 B per child array (spec §8.3)
+    // glibc's real heap for OctoMap's layout: 32 B per node, 80 B per child array
+    // (docs/octomap-compat.md §9.3)
     (
         t.memory_usage() as f64 / n as f64,
         (32 * n + 80 * inner) as f64 / n as f64,

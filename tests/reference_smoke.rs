@@ -1,5 +1,5 @@
-//! Smoke test of the liboctomap reference binding against the spec's verified examples and the
-//! golden files in tests/data (see tests/data/README.md).
+//! Smoke test of the liboctomap reference binding against verified examples of the semantics in
+//! docs/octomap-compat.md §2–§7 and the golden files in tests/data (see tests/data/README.md).
 #![cfg(feature = "octomap-reference")]
 
 use octomap_ref::{
@@ -10,7 +10,8 @@ const TINY_BT: &[u8] = include_bytes!("data/tiny.bt");
 const TINY_OT: &[u8] = include_bytes!("data/tiny.ot");
 const C: u16 = 32768;
 
-/// Spec §11.4 `tiny`: res 0.1, one hit at (0.05, 0.05, 0.05), one miss at (-0.05, 0.05, 0.05).
+/// `tiny` (docs/octomap-compat.md §13.1): res 0.1, one hit at (0.05, 0.05, 0.05), one miss at
+/// (-0.05, 0.05, 0.05).
 fn tiny() -> RefOcTree {
     let mut t = RefOcTree::new(0.1);
     assert!(t
@@ -22,7 +23,7 @@ fn tiny() -> RefOcTree {
     t
 }
 
-/// Keys given relative to the center key 32768, as in the spec's tables.
+/// Keys given relative to the center key 32768, as docs/octomap-compat.md §6.1 writes them.
 fn keys(rel: &[[i32; 3]]) -> Vec<[u16; 3]> {
     rel.iter()
         .map(|k| k.map(|c| (i32::from(C) + c) as u16))
@@ -204,7 +205,7 @@ fn point_cloud_insertion_variants_agree_where_octomap_says_so() {
         false,
     );
     assert!(posed.eq(&plain));
-    // Lazy + updateInnerOccupancy + prune gives the non-lazy tree (spec §4.3).
+    // Lazy + updateInnerOccupancy + prune gives the non-lazy tree (docs/octomap-compat.md §5.4).
     let mut lazy = RefOcTree::new(0.05);
     lazy.insert_point_cloud(&points, origin, -1.0, true, false);
     lazy.update_inner_occupancy();
@@ -274,7 +275,8 @@ fn spherical_scan_graph_reproduces_graph2tree() {
     assert_eq!(graph.nodes.len(), 1);
     assert_eq!(graph.nodes[0].points.len(), 10_201);
     assert_eq!(graph_write(&graph), file);
-    // graph2tree's per-node arithmetic (spec §10.3), then its two outputs before the ML step.
+    // graph2tree's per-node arithmetic (docs/octomap-compat.md §11.3), then its two outputs
+    // before the ML step.
     let mut t = RefOcTree::new(0.1);
     for node in &graph.nodes {
         let (trans, rot) = node.pose;

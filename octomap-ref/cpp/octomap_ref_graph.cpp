@@ -18,7 +18,8 @@ using octoslam_ref::non_null;
 
 namespace {
 
-/// Sizes of the .graph records (spec §10.1): pose = 28 + 36 bytes, point = 28, edge = 80.
+/// Sizes of the .graph records (docs/octomap-compat.md §11.1): pose = 28 + 36 bytes, point = 28,
+/// edge = 80.
 constexpr uint64_t kPoseBytes = 64, kPointBytes = 28, kEdgeBytes = 80;
 
 /// Walks the record lengths of a .graph buffer. A short point list would trip the

@@ -4,7 +4,7 @@ use octoslam::octree::{OcTreeKey, Point3f};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
-/// Resolutions the suite cycles through (spec: 0.1, 0.05, 0.03333, 0.08, 0.2).
+/// Resolutions the suite cycles through (0.1, 0.05, 0.03333, 0.08, 0.2 and 0.025).
 pub const RESOLUTIONS: [f64; 6] = [0.1, 0.05, 0.03333, 0.08, 0.2, 0.025];
 
 /// A seeded generator for case `i` of a topic.

@@ -91,7 +91,8 @@ fn scan_dat_bz2_matches_the_spec_summary() {
             hi[i] = hi[i].max(p[i]);
         }
     }
-    // Spec §11.3: x -0.08..27.16, y -15.10..16.46, z -1.04..10.11 (printed to 2 decimals).
+    // docs/octomap-compat.md §13.1: x -0.08..27.16, y -15.10..16.46, z -1.04..10.11
+    // (printed to 2 decimals).
     let expect = [(-0.08, 27.16), (-15.10, 16.46), (-1.04, 10.11)];
     for (i, (l, h)) in expect.into_iter().enumerate() {
         assert!(

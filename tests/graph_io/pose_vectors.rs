@@ -198,8 +198,8 @@ fn bulk_random_cases_match_octomath_bits() {
 #[test]
 fn spherical_scan_regenerates_with_source_rounding() {
     // OctoMap's test_scans cloud: (4.01, 0.01, 0.01) rotated by rotate_IP(0, DEG2RAD(i/2),
-    // DEG2RAD(j/2)) for i, j in -50..=50. Upstream stored it with source semantics; Debian's
-    // binary would give 2,768 points that differ by a few ULP (spec §7).
+    // DEG2RAD(j/2)) for i, j in -50..=50. Upstream stored it with source semantics; Debian's binary
+    // would give 2,768 points that differ by a few ULP (docs/octomap-compat.md §8).
     let bytes = super::fixture("spherical_scan.graph");
     let stored = &ScanGraph::from_bytes(&bytes).unwrap().nodes[0].points;
     let (mut same, mut debian_same) = (0, 0);
