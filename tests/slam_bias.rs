@@ -1,4 +1,4 @@
-//! Diagnostics of the registration bias with perfect inputs (spec `slam.md` §7–9): each scan
+//! Diagnostics of the registration bias with perfect inputs (docs/design.md §15–§17): each scan
 //! of a simulated flight is matched from its true pose against the octree built from the true
 //! poses of the scans before it, with true roll, pitch and z. What remains is the map's own
 //! bias: the cell lattice against the walls, and how insertion wears the walls.

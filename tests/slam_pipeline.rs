@@ -273,7 +273,8 @@ fn threshold_mapping_inserts_fewer_scans() {
 
 #[test]
 fn unknown_space_widening_measured() {
-    // The paper's heuristic as the spec reads it: the deepest existing node, however coarse.
+    // The paper's heuristic as docs/design.md §5.4, eq. (15) reads it: the deepest existing
+    // node, however coarse.
     // It widens the basin (src/matching/octree_map.rs) but costs tracking accuracy here,
     // which is why it is off by default.
     let mut c = config(MapMode::ThreeD, MappingPolicy::Constant);

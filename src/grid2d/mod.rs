@@ -1,4 +1,4 @@
-//! The Hector-style 2D baseline map (spec `slam.md` §5): a pyramid of log-odds occupancy grids
+//! The Hector-style 2D baseline map (docs/design.md §14): a pyramid of log-odds occupancy grids
 //! (cells r, 2r, 4r, …) updated by Bresenham rays and matched coarse to fine.
 //!
 //! Entry points: [`GridPyramid`] (build with [`GridPyramid::new`], update with

@@ -1,5 +1,5 @@
 //! Hector's multi-resolution map: L log-odds grids with cells r, 2r, 4r, …, each updated with
-//! every mapped scan by Bresenham rays (spec `slam.md` §5), and sampled for matching.
+//! every mapped scan by Bresenham rays (docs/design.md §14.2), and sampled for matching.
 //!
 //! Entry points: [`GridPyramid::new`], [`GridPyramid::insert_scan`], [`InsertStats`]; the
 //! pyramid implements [`CellLattice`] and [`InterpolatedMap`] (z ignored).

@@ -1,6 +1,6 @@
-//! The match's uncertainty: Σ = σ²·H⁻¹ in world units (m, rad) over (x, y, ψ) (spec `slam.md`
-//! §3; hector_slam publishes the raw H instead, its #35), and H's eigenvalues as a degeneracy
-//! measure.
+//! The match's uncertainty: Σ = σ²·H⁻¹ in world units (m, rad) over (x, y, ψ) (docs/design.md §9,
+//! eqs. (28)–(29); hector_slam publishes the raw H instead, its #35), and H's eigenvalues as a
+//! degeneracy measure.
 //!
 //! Entry points: [`covariance_from_hessian`], [`residual_variance`], [`hessian_eigenvalues`].
 

@@ -1,4 +1,5 @@
-//! Gauss–Newton on one level (spec `slam.md` §3, paper: ΔT = H⁻¹ Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [1 − M]).
+//! Gauss–Newton on one level (docs/design.md §6, eqs. (16)–(21):
+//! ΔT = H⁻¹ Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [1 − M]).
 //!
 //! Entry points: [`normal_equations`] (H, Σ Jᵀe at a pose), [`solve_step`] (ΔT with hector's
 //! singularity skip and clamps), [`refine_on_level`] (the iteration loop, optionally with

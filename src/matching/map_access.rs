@@ -1,5 +1,6 @@
 //! Interpolated map access: the occupancy M(p) and its gradient ∇M = (∂M/∂x, ∂M/∂y) at a 3D
-//! point, bilinearly interpolated in the horizontal plane through the point (spec `slam.md` §3).
+//! point, bilinearly interpolated in the horizontal plane through the point (docs/design.md §5.1,
+//! eqs. (9)–(12)).
 //!
 //! Entry points: [`InterpolatedMap`] (what the matcher needs from a map), [`MapSample`],
 //! [`CellLattice`] + [`sample_lattice`] (a map made of square cells implements the trait in
@@ -16,8 +17,9 @@
 //! at `used`, so [`MapSample::spacing`] reports the widened `s` (its `lattice_levels()` then
 //! covers all 17 depths while `levels()` stays the L levels matched).
 //!
-//! The gradient uses the spec's weights — `∂M/∂x` weighted by `fy`, `∂M/∂y` by `fx` — the exact
-//! derivatives of the bilinear interpolant; hector_slam's code swaps them (its #16/#36/#69).
+//! The gradient uses the weights of docs/design.md §5.1, eqs. (11)–(12) — `∂M/∂x` weighted by `fy`,
+//! `∂M/∂y` by `fx` — the exact derivatives of the bilinear interpolant; hector_slam's code swaps
+//! them (its #16/#36/#69).
 
 use crate::math::{Vec2, Vec3};
 use crate::octree::key_bits::floor_i64;
@@ -128,8 +130,8 @@ pub fn bilinear_cell(x: f64, y: f64, s: f64) -> Option<(i64, i64, f64, f64)> {
     Some((i0, j0, u - i0 as f64, v - j0 as f64))
 }
 
-/// The spec's formulas: fractions `fx, fy ∈ [0, 1)` and cell values `[M00, M10, M01, M11]`
-/// (`Mab` = cell `(i0 + a, j0 + b)`), spacing `s` (m).
+/// The formulas of docs/design.md §5.1, eqs. (9)–(12): fractions `fx, fy ∈ [0, 1)` and cell values
+/// `[M00, M10, M01, M11]` (`Mab` = cell `(i0 + a, j0 + b)`), spacing `s` (m).
 #[inline]
 pub fn bilinear(fx: f64, fy: f64, m: [f64; 4], s: f64) -> MapSample {
     let [m00, m10, m01, m11] = m;

@@ -1,5 +1,6 @@
 //! Scan-to-map registration: Gauss–Newton over T = (x, y, ψ) on an interpolated occupancy map,
-//! coarse to fine (spec `slam.md` §3; paper eqs. for ΔT, H and `∂(T ⊗ dᵢ)/∂T`).
+//! coarse to fine (docs/design.md §6–§7: eqs. (16)–(20) for ΔT and H, eq. (5) for
+//! `∂(T ⊗ dᵢ)/∂T`).
 //!
 //! Entry points: [`match_scan`] (the whole match), [`MatcherConfig`], [`MatchResult`],
 //! [`StabilizedScan`]; maps plug in through [`InterpolatedMap`] (see [`map_access`] for the

@@ -1,4 +1,5 @@
-//! The octree as an [`InterpolatedMap`]: OctoSLAM's registration target (spec `slam.md` §3).
+//! The octree as an [`InterpolatedMap`]: OctoSLAM's registration target (docs/design.md §5.2,
+//! eq. (13); z interpolation §5.3, eq. (14); widening §5.4, eq. (15)).
 //!
 //! Entry points: [`OctreeMap`] (borrow an [`OcTree`] for one match), [`OctreeMap::new`],
 //! [`OctreeMap::with_widening`], [`OctreeMap::with_z_interpolation`],
@@ -8,7 +9,8 @@
 //! children (OctoMap semantics), so the pyramid costs nothing. The cell value is
 //! `probability(log-odds)` of the node at that depth containing the cell, 0.5 for unknown space,
 //! interpolated bilinearly in x, y on the horizontal slice of nodes containing the endpoint's
-//! height, with the spec's formulas ([`super::bilinear_sample`] through [`sample_lattice`]).
+//! height, with the formulas of docs/design.md §5.1, eqs. (9)–(12) ([`super::bilinear_sample`]
+//! through [`sample_lattice`]).
 //!
 //! **Unknown space (the paper).** With [`OctreeMap::with_widening`], an endpoint is sampled at
 //! spacing `s = 2ⁿ·resolution`, the edge of the deepest existing node that contains it, whenever

@@ -1,5 +1,5 @@
-//! Tests of [`super::OctreeMap`]: levels, the spec formula, bad input, the unknown-space
-//! widening, and a measurement of the basin of attraction it buys.
+//! Tests of [`super::OctreeMap`]: levels, the formula (docs/design.md §5.2, with eqs. (9)–(12)),
+//! bad input, the unknown-space widening, and a measurement of the basin of attraction it buys.
 
 mod sampling {
     use super::super::*;

@@ -1,5 +1,5 @@
-//! Endpoints from the laser frame to the map: `T ⊗ dᵢ` (spec `slam.md` §2, paper eq. for
-//! `∂(T ⊗ dᵢ)/∂T`) and the down-projection of the 2D baseline (§5).
+//! Endpoints from the laser frame to the map: `T ⊗ dᵢ` (docs/design.md §3.2, eq. (4); eq. (5)
+//! for `∂(T ⊗ dᵢ)/∂T`) and the down-projection of the 2D baseline (§14.1, eq. (35)).
 //!
 //! Entry points: [`PlanarPose`] (T = (x, y, ψ), with [`PlanarPose::transform`] and
 //! [`PlanarPose::jacobian`]), [`stabilized_from_laser`], [`points_in_stabilized`],
@@ -117,9 +117,9 @@ pub fn project_to_map(points_in_stabilized: &[Vec3], pose: &PlanarPose, z: f64) 
     points_in_stabilized.iter().map(|d| t.apply(d, z)).collect()
 }
 
-/// The 2D baseline's down-projection (spec §5): keeps the stabilized points whose height relative
-/// to the laser origin lies in [`laser_z_min_value`, `laser_z_max_value`] and flattens them
-/// (z = 0), so they can be matched and mapped in 2D.
+/// The 2D baseline's down-projection (docs/design.md §14.1, eq. (35)): keeps the stabilized
+/// points whose height relative to the laser origin lies in [`laser_z_min_value`,
+/// `laser_z_max_value`] and flattens them (z = 0), so they can be matched and mapped in 2D.
 ///
 /// [`laser_z_min_value`]: FilterConfig::laser_z_min_value
 /// [`laser_z_max_value`]: FilterConfig::laser_z_max_value

@@ -4,7 +4,7 @@
 //!
 //! Entry points: [`filter_scan`], [`FilterConfig`], [`FilteredScan`], [`SkipCounts`].
 //!
-//! Classification of one beam (REP 117 and older drivers, spec `slam.md` §9), in this order:
+//! Classification of one beam (REP 117 and older drivers, docs/design.md §17.1), in this order:
 //! 1. not a multiple of `beam_decimation` → `decimated`;
 //! 2. NaN → `nan`; +∞ → `no_return` (a clearing direction); −∞ → `too_close_inf`;
 //!    finite and < 0 → `negative`;

@@ -1,5 +1,5 @@
 //! Sensor inputs: laser scans, attitude, altitude, motion priors, and their conversion to 3D
-//! endpoints (`T ⊗ d`, spec `slam.md` §2).
+//! endpoints (`T ⊗ d`, docs/design.md §3.2, eq. (4)).
 //!
 //! Entry points: [`LaserScan`], [`Attitude`], [`Altitude`], [`MotionPrior`], [`filter_scan`]
 //! (beams → laser-frame endpoints), [`PlanarPose`] and [`project_to_map`] (`T ⊗ d`),

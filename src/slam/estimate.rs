@@ -19,7 +19,7 @@ pub struct Estimate {
     pub map_from_base: Iso3,
     /// The registered part T = (x, y, ψ) (m, m, rad; ψ in (−π, π]).
     pub pose: PlanarPose,
-    /// Σ = σ²·H⁻¹ over (x, y, ψ) in m², m·rad, rad² (spec §3).
+    /// Σ = σ²·H⁻¹ over (x, y, ψ) in m², m·rad, rad² (docs/design.md §9, eq. (28)).
     pub covariance: Mat3,
     /// What happened on the way.
     pub diagnostics: Diagnostics,

@@ -2,7 +2,8 @@
 //! the range drops (or rises) by the object's height within one scan while the vehicle's
 //! height does not. A change between consecutive scans faster than the vehicle can climb is
 //! taken as such a step and added to the floor height under the vehicle, so that
-//! z = (r·cos φ·cos θ + offset) + floor stays continuous (spec §2 reads z over flat ground).
+//! z = (r·cos φ·cos θ + offset) + floor stays continuous (docs/design.md §3.3, eq. (6) reads z
+//! over flat ground; the steps: §12, eqs. (32)–(33)).
 //!
 //! Entry points: [`FloorTrack`], [`FloorTrack::height`].
 

@@ -1,4 +1,5 @@
-//! The pipeline: one scan in, one 6-DoF pose out (the OctoSLAM paper, spec `slam.md` §2–5).
+//! The pipeline: one scan in, one 6-DoF pose out (the OctoSLAM paper; docs/design.md §1–§14,
+//! the loop: §1).
 //!
 //! Entry points: [`Slam::new`], [`Slam::process`] → [`Estimate`] (with [`Diagnostics`]),
 //! [`Slam::map_handle`] ([`MapHandle`], for a publisher thread), [`Slam::save_map`] /
@@ -123,7 +124,8 @@ impl Slam {
         let mut clock = Stopwatch::start();
         // Endpoints dᵢ = (rᵢ cos αᵢ, rᵢ sin αᵢ, 0), turned by roll φ and pitch θ from the IMU,
         // d'ᵢ = Ry(θ)·Rx(φ)·dᵢ, at height z from the altitude sensor, so that T ⊗ dᵢ =
-        // (x + cos ψ·dxᵢ − sin ψ·dyᵢ, y + sin ψ·dxᵢ + cos ψ·dyᵢ, z + dzᵢ) (spec §2).
+        // (x + cos ψ·dxᵢ − sin ψ·dyᵢ, y + sin ψ·dxᵢ + cos ψ·dyᵢ, z + dzᵢ) (docs/design.md §3,
+        // eqs. (2)–(4)).
         let (prepared, floor) = self.prepare(scan, attitude, altitude)?;
         let filter = clock.lap();
         // Start from T_{t−1}, moved by the prior: the match estimates ΔT = T_t − T_{t−1}.
@@ -139,12 +141,14 @@ impl Slam {
             predicted.y += vy * dt;
         }
         // Gauss–Newton, coarse to fine: ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)],
-        // H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [∇M ∂(T⊗dᵢ)/∂T], ∇M interpolated bilinearly (spec §3).
+        // H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [∇M ∂(T⊗dᵢ)/∂T], ∇M interpolated bilinearly (docs/design.md
+        // §6.2, eq. (18); ∇M: §5.1, eqs. (11)–(12)).
         let matched = self
             .maps
             .register(&prepared.matched(), &predicted, &self.config)?;
         let matching = clock.lap();
-        // Constant mapping inserts every scan, threshold mapping only after enough motion (§4).
+        // Constant mapping inserts every scan, threshold mapping only after enough motion
+        // (docs/design.md §11, eq. (31)).
         let here = MappedAt {
             pose: matched.pose,
             z: prepared.z,

@@ -1,6 +1,6 @@
-//! One scan's beams in the stabilized frame (base_link without roll and pitch, spec §2):
-//! `d'ᵢ = Ry(θ)·Rx(φ)·base_from_laser·dᵢ`, the 2D baseline's down-projection (§5) and the
-//! clearing rays of beams without a return (§4).
+//! One scan's beams in the stabilized frame (base_link without roll and pitch, docs/design.md
+//! §3.1, eq. (3)): `d'ᵢ = Ry(θ)·Rx(φ)·base_from_laser·dᵢ`, the 2D baseline's down-projection
+//! (§14.1, eq. (35)) and the clearing rays of beams without a return (§4.3).
 //!
 //! Entry points: [`StabilizedBeams`], [`PreparedScan`] (the beams with z, ready to match).
 

@@ -1,5 +1,6 @@
 //! The non-laser inputs of one step: their checks (a rejected input changes nothing), z from the
-//! altitude reading (spec §2) and the prediction from the last pose and a motion prior.
+//! altitude reading (docs/design.md §3.3, eq. (6)) and the prediction from the last pose and a
+//! motion prior.
 //!
 //! Entry points: [`check_inputs`], [`base_height`], [`predict`].
 

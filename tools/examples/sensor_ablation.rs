@@ -1,6 +1,6 @@
 //! How much of the tracking error is the sensors' and how much the map's: simulated flights
 //! replayed through the SLAM with parts of the sensor noise switched off, scored by the paper's
-//! position RMSE (spec `slam.md` §7–8).
+//! position RMSE (docs/design.md §15–§16, eq. (36)).
 //!
 //! ```sh
 //! cargo run --release --example sensor_ablation -- --world tilted_wall --seeds 1,2,3,4 \

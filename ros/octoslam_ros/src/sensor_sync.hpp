@@ -1,5 +1,6 @@
-// Matches IMU, altitude and odometry readings to scan stamps (spec slam.md §9), with the rules
-// of `octoslam run` so that the node and the offline replay compute the same inputs:
+// Matches IMU, altitude and odometry readings to scan stamps (docs/design.md §17.2; the line fit:
+// §13, eq. (34)), with the rules of `octoslam run` so that the node and the offline replay compute
+// the same inputs:
 // - attitude: orientations slerped when both neighbours carry a yaw, roll/pitch interpolated
 //   along the shorter arc otherwise; the yaw rate linearly (when both have one); then roll and
 //   pitch from the least-squares line through the readings within ±attitude_window_s (0.1 s)

@@ -1,4 +1,5 @@
-//! Evaluation: how far an estimated trajectory is from a reference (spec `slam.md` §8).
+//! Evaluation: how far an estimated trajectory is from a reference (docs/design.md §16,
+//! eqs. (36)–(37)).
 //!
 //! Entry points:
 //! - [`associate`] / [`associate_poses`] → [`Matched`] pairs: TUM's `associate.py` matching by

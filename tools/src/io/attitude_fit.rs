@@ -1,5 +1,6 @@
 //! Roll and pitch at a stamp from a least-squares line through the IMU samples around it: an
-//! IMU's attitude output carries white noise (MinIMU-9 class: σ ≈ 0.5° per sample, spec §7)
+//! IMU's attitude output carries white noise (MinIMU-9 class: σ ≈ 0.5° per sample,
+//! docs/design.md §15.1; the fit: §13, eq. (34))
 //! that the two samples a linear interpolation uses pass on in full, while a line fitted
 //! through the n samples within ±w of the stamp keeps a linear trend exactly and divides the
 //! noise by about √n (50 Hz, w = 100 ms as `octoslam run` uses: 11 samples, σ 0.5° → 0.15°).

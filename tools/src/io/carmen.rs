@@ -1,5 +1,5 @@
-//! CARMEN logs (`../data/README.md`, spec `slam.md` §9): laser scans with the log's poses, raw
-//! odometry, and the odometry motion prior between consecutive scans.
+//! CARMEN logs (docs/design.md §17.4; the logs used: docs/results.md §7): laser scans with the
+//! log's poses, raw odometry, and the odometry motion prior between consecutive scans.
 //!
 //! Lines: `FLASER`, `ROBOTLASER1`, `RAWLASER1` (scans), `ODOM` (odometry), `PARAM
 //! robot_frontlaser_offset` (laser mounting); everything else (`NEFF`, `SYNC`, `RLASER`, comments)

@@ -1,4 +1,4 @@
-//! Sensor values interpolated to a stamp (spec `slam.md` §9: match messages by timestamp).
+//! Sensor values interpolated to a stamp (docs/design.md §17.2: match messages by timestamp).
 //!
 //! Every function takes samples sorted by stamp (as [`crate::io::SensorLog`] holds them) and
 //! returns `None` when `t` lies outside the covered span `[first.stamp, last.stamp]`, is not

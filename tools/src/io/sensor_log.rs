@@ -61,7 +61,7 @@ pub struct SensorLog {
     /// `map_from_base` (simulated or motion-capture ground truth).
     pub ground_truth: Vec<StampedPose>,
     /// The laser mounting from the bag's transforms; `None` when the bag has none (callers then
-    /// assume identity and should say so, spec §9).
+    /// assume identity and should say so, docs/design.md §17.3).
     pub base_from_laser: Option<Iso3>,
     /// The scans' `frame_id`.
     pub laser_frame: String,

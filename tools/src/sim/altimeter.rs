@@ -1,4 +1,4 @@
-//! Ultrasonic altitude sensor (PING class, spec `slam.md` §7): the range along the tilted body
+//! Ultrasonic altitude sensor (PING class, docs/design.md §15.1): the range along the tilted body
 //! −z axis from the sensor to the first surface below, 0.02–3 m, σ = 1 cm, 20 Hz. Over flat
 //! ground it reads z / (cos roll · cos pitch). No echo within range reads `+inf` (REP 117, as
 //! `sensor_msgs/Range` does); an echo closer than the minimum reads `−inf`.

@@ -1,4 +1,4 @@
-//! IMU model (MinIMU-9 class, spec `slam.md` §7): roll and pitch with white noise (σ = 0.5°)
+//! IMU model (MinIMU-9 class, docs/design.md §15.1): roll and pitch with white noise (σ = 0.5°)
 //! plus a slowly drifting bias (|bias| ≤ 1°, periods of minutes), and a yaw rate about the map z
 //! axis with white noise (σ = 0.5°/s). No absolute yaw (no magnetometer).
 //!

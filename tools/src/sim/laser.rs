@@ -1,4 +1,4 @@
-//! 2D laser scanner models (spec `slam.md` §7): Hokuyo URG-04LX and UTM-30LX, or a custom one.
+//! 2D laser scanner models (docs/design.md §15.1): Hokuyo URG-04LX and UTM-30LX, or a custom one.
 //! Each beam is an exact ray cast into the world; the range gets Gaussian noise of the model's
 //! σ(r); beams without a return within `range_max` read `+inf` (REP 117), returns closer than
 //! `range_min` read `−inf`; a few beams drop out (`+inf`), more at grazing incidence.

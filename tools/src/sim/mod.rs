@@ -1,4 +1,4 @@
-//! The simulator (spec `slam.md` §7): worlds made of exact primitives, a manually-flown-quadrotor
+//! The simulator (docs/design.md §15): worlds made of exact primitives, a manually-flown-quadrotor
 //! trajectory, and the sensors of the paper's UAV — a 2D laser (Hokuyo URG-04LX or UTM-30LX), an
 //! IMU (roll, pitch, yaw rate) and an ultrasonic altimeter — producing the crate's input types.
 //! Everything is seeded and deterministic (ChaCha8 streams).

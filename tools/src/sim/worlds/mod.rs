@@ -1,4 +1,4 @@
-//! The built-in simulated worlds (spec `slam.md` §7, paper Fig. 1), each a function returning a
+//! The built-in simulated worlds (docs/design.md §15.2, paper Fig. 1), each a function returning a
 //! [`World`](super::World): [`corridor`], [`tilted_wall`], [`office`], [`atrium`],
 //! [`warehouse`]. All have the floor at z = 0 and a flight region at 0.5–2.5 m (or lower
 //! where the ceiling is low), and are the same in every flight.
