@@ -73,7 +73,7 @@ fn geb079_round_trip_and_stats() {
 /// OctoMap's `unit_tests` sphere: 360 × 360 endpoints 2 m around (0.01, 0.01, 0.02), made with
 /// `rotate_IP` as Debian's build computes it.
 fn unit_test_sphere() -> Vec<[f32; 3]> {
-    use octoslam::octree::pose::Vector3;
+    use octoslam::octree::octomath::Vector3;
     let origin = [0.01f32, 0.01, 0.02];
     let mut on_surface = [2.01f32, 0.01, 0.01];
     let deg = 1.0 * 0.017_453_292_519_943_295_75;
@@ -113,7 +113,7 @@ fn unit_tests_insert_ray_golden() {
 
 /// `test_raycasting`'s 500 × 500-beam sphere around (0.01, 0.01, 0.02).
 fn raycasting_sphere(beams: usize) -> (Vec<[f32; 3]>, f64) {
-    use octoslam::octree::pose::Vector3;
+    use octoslam::octree::octomath::Vector3;
     let origin = [0.01f32, 0.01, 0.02];
     let mut on_surface = [2.01f32, 0.01, 0.01];
     let angle = 2.0 * std::f64::consts::PI / beams as f64;
@@ -130,7 +130,7 @@ fn raycasting_sphere(beams: usize) -> (Vec<[f32; 3]>, f64) {
 
 #[test]
 fn test_raycasting_sphere_golden_and_cast_rays() {
-    use octoslam::octree::pose::Vector3;
+    use octoslam::octree::octomath::Vector3;
     let origin = [0.01f32, 0.01, 0.02];
     let (cloud, angle) = raycasting_sphere(500);
     let mut t = OcTree::new(0.05).unwrap();
@@ -157,7 +157,7 @@ fn test_raycasting_sphere_golden_and_cast_rays() {
 
 #[test]
 fn test_scans_golden() {
-    use octoslam::octree::pose::Vector3;
+    use octoslam::octree::octomath::Vector3;
     // test_scans: rotate_IP of (4.01, 0.01, 0.01) by pitch i·0.5°, yaw j·0.5°, i, j in -50..=50,
     // inserted in global coordinates from (1, 0, -0.5) at 0.05 m, then writeBinary.
     let deg = 0.017_453_292_519_943_295_75;

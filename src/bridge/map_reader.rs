@@ -27,7 +27,7 @@ impl RsMapReader {
         guard(|| Ok(occupied_centers(&self.0.read())))
     }
 
-    /// The 2D slice over `[z_min, z_max]` (`crate::octree::slice`).
+    /// The 2D slice over `[z_min, z_max]` (`crate::octree::OcTree::grid_slice`).
     pub fn slice(&self, z_min: f64, z_max: f64) -> BridgeResult<SliceOut> {
         guard(|| {
             let s = self.0.read().grid_slice(z_min, z_max)?;

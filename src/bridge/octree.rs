@@ -8,7 +8,7 @@ use std::path::Path;
 
 use super::ffi::{OccupancyOut, ParamsIO, RayOut, Vec3f};
 use super::status::{guard, guard_mut, guard_ref, BridgeResult};
-use crate::octree::io::header::{BT_MAGIC, OT_MAGIC};
+use crate::octree::io::{BT_MAGIC, OT_MAGIC};
 use crate::octree::{probability, InsertOptions, OcTree, Point3f};
 use crate::{Error, Result};
 

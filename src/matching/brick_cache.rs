@@ -10,8 +10,7 @@
 //!
 //! Entry point: [`BrickCache`].
 
-use crate::octree::brick::{brick_index, BRICK_CELLS};
-use crate::octree::{probability, OcTree, OcTreeKey, TREE_DEPTH};
+use crate::octree::{brick_index, probability, OcTree, OcTreeKey, BRICK_CELLS, TREE_DEPTH};
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 

@@ -21,8 +21,7 @@
 //! `∂M/∂y` by `fx` — the exact derivatives of the bilinear interpolant; hector_slam's code swaps
 //! them (its #16/#36/#69).
 
-use crate::math::{Vec2, Vec3};
-use crate::octree::key_bits::floor_i64;
+use crate::math::{floor_i64, Vec2, Vec3};
 
 /// M and ∇M at one point, and the spacing they were computed with.
 #[derive(Debug, Clone, Copy, PartialEq)]

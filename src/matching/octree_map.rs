@@ -29,8 +29,7 @@
 use super::brick_cache::{pack, BrickCache, PackedMap};
 use super::map_access::{bilinear, bilinear_cell, bilinear_sample, sample_lattice};
 use super::map_access::{CellLattice, InterpolatedMap, MapSample};
-use crate::math::Vec3;
-use crate::octree::key_bits::floor_i64;
+use crate::math::{floor_i64, Vec3};
 use crate::octree::{OcTree, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
 use crate::{Error, Result};
 use std::cell::RefCell;

@@ -2,40 +2,36 @@
 //!
 //! Entry points: [`OcTree`] (updates, queries, ray casting, scan insertion, iterators, statistics),
 //! [`KeySpace`] (coordinate ↔ key arithmetic), [`OccupancyParams`] (the five log-odds parameters),
-//! and the file formats in [`io`] (`.bt`, `.ot`, `.graph`, ASCII point clouds).
+//! [`octomath`] (OctoMap's f32 point, vector, quaternion and pose arithmetic) and the file formats
+//! in [`io`] (`.bt`, `.ot`, `.graph`, ASCII point clouds).
 //!
 //! Semantics follow OctoMap's `OccupancyOcTreeBase` / `OcTreeBaseImpl` bit for bit (see the
-//! crate's differential tests against liboctomap); the storage is our own arena of 8-child blocks,
-//! so no pointer-per-node layout leaks into the API.
+//! crate's differential tests against liboctomap and docs/octomap-compat.md); the storage is our
+//! own arena of 8-child blocks, so no pointer-per-node layout leaks into the API.
+//!
+//! Layout, in the order of docs/octomap-compat.md: `key/` (keys, coordinate ↔ key, Morton codes;
+//! §2), `tree.rs` ([`OcTree`] and its accessors; §3), `params.rs` (§4), `update/` (single-cell
+//! and batched updates, pruning; §5), `ray/` (computeRayKeys, castRay; §6), `insert/` (scan
+//! insertion; §7), `octomath.rs` (§8, §11.3), `query/` (search, bricks, iterators, statistics,
+//! the 2D slice; §9), `io/` (§10–§11) and `storage/` (the node arena; §15). Only this file and
+//! the public modules [`octomath`] and [`io`] make up the API; everything else is internal.
 
-pub mod batch;
-mod blocks;
-pub mod brick;
-mod brick_walk;
-mod chunked;
-pub mod insert;
+mod insert;
 pub mod io;
-pub mod iter;
-pub mod key;
-pub(crate) mod key_bits;
-mod keyset;
-pub mod params;
-pub mod pose;
-mod prune;
-pub mod ray;
-mod scan_keys;
-pub mod search;
-pub mod slice;
-mod stats;
-pub(crate) mod storage;
+mod key;
+pub mod octomath;
+mod params;
+mod query;
+mod ray;
+mod storage;
 mod tree;
 mod update;
 
 pub use insert::{InsertOptions, InsertStats, KeyUpdate};
-pub use iter::{Iter, NodeInfo};
-pub use key::{KeySpace, OcTreeKey, Point3f, TREE_DEPTH, TREE_MAX_VAL};
+pub use key::{KeySpace, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
+pub use octomath::Point3f;
 pub use params::{logodds, probability, OccupancyParams};
+pub use query::{brick_index, Found, GridSlice, Iter, NodeInfo, BRICK_CELLS};
+pub use query::{OCTOMAP_NODE_SIZEOF, OCTOMAP_TREE_SIZEOF};
 pub use ray::{RayCast, RayStop};
-pub use search::Found;
-pub use stats::{OCTOMAP_NODE_SIZEOF, OCTOMAP_TREE_SIZEOF};
 pub use tree::{BoundingBox, OcTree};

@@ -1,5 +1,5 @@
 //! The five occupancy parameters and the log-odds conversions
-//! (`AbstractOccupancyOcTree`, `octomap_utils.h`; spec §3).
+//! (`AbstractOccupancyOcTree`, `octomap_utils.h`; docs/octomap-compat.md §4, eq. (4)).
 //!
 //! Entry points: [`OccupancyParams`], [`logodds`], [`probability`].
 

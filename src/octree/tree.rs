@@ -1,13 +1,18 @@
 //! [`OcTree`]: the occupancy octree (OctoMap's `OcTree`) and its small accessors.
 //!
-//! The operations live in sibling files by concept: `update` (updateNode, setNodeValue,
-//! updateInnerOccupancy), `prune` (prune, expand, toMaxLikelihood, deleteNode), `search`,
-//! `ray` (computeRayKeys, castRay), `insert` (point clouds, rays, bounding box), `iter`,
-//! `stats`, and `io` (file formats).
+//! The operations live in the sibling modules by concept: `update` (updateNode, setNodeValue,
+//! updateInnerOccupancy, the batched update; prune, expand, toMaxLikelihood, deleteNode), `ray`
+//! (computeRayKeys, castRay), `insert` (point clouds, rays, bounding box), `query` (search,
+//! bricks, iterators, statistics, the 2D slice) and `io` (file formats), on the arena of
+//! `storage`.
+//!
+//! Entry points: [`OcTree`] (`new`, `resolution`, `key_space`, `params`, `size`, `clear`,
+//! change detection, `set_bbx`), [`BoundingBox`].
 
 use std::collections::HashMap;
 
-use super::key::{KeySpace, OcTreeKey, Point3f};
+use super::key::{KeySpace, OcTreeKey};
+use super::octomath::Point3f;
 use super::params::OccupancyParams;
 use super::storage::Storage;
 use crate::Result;

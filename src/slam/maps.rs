@@ -16,7 +16,7 @@ use crate::grid2d::{GridPyramid, ScanWindow};
 use crate::matching::octree_map::OctreeMap;
 use crate::matching::{match_scan, MatchResult, StabilizedScan};
 use crate::math::{Vec2, Vec3};
-use crate::octree::io::header::{BT_MAGIC, OT_MAGIC};
+use crate::octree::io::{BT_MAGIC, OT_MAGIC};
 use crate::octree::{InsertOptions, OcTree, Point3f};
 use crate::scan::PlanarPose;
 use crate::{Error, Result};

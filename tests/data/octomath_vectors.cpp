@@ -1,6 +1,6 @@
 // Generator of tests/graph_io/octomath_vectors.rs and tests/data/octomath_bulk.bin: bit-exact
 // outputs of Debian's liboctomath 1.9.7 (x86-64, SSE2, glibc libm) for the pose arithmetic
-// emulated in src/octree/pose.rs.
+// emulated in src/octree/octomath.rs.
 //   g++ -O2 tests/data/octomath_vectors.cpp -loctomath -o /tmp/gen
 //   /tmp/gen tests/data/octomath_bulk.bin > tests/graph_io/octomath_vectors.rs
 //

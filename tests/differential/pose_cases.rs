@@ -1,8 +1,8 @@
 //! octomath's f32 pose arithmetic and the ScanGraph format against liboctomap.
 
 use octomap_ref::{self as refm, RefGraph, RefPose, RefScanNode};
-use octoslam::octree::io::graph::ScanGraph;
-use octoslam::octree::pose::{Pose6D, Quaternion, Vector3};
+use octoslam::octree::io::ScanGraph;
+use octoslam::octree::octomath::{Pose6D, Quaternion, Vector3};
 use octoslam::octree::Point3f;
 use rand::rngs::StdRng;
 use rand::Rng;

@@ -3,9 +3,8 @@
 
 use std::io::BufReader;
 
-use octoslam::octree::io::graph::ScanGraph;
-use octoslam::octree::io::pointcloud::{load_points, parse_points, read_points_bz2};
-use octoslam::octree::pose::{Pose6D, Quaternion};
+use octoslam::octree::io::{load_points, parse_points, read_points_bz2, ScanGraph};
+use octoslam::octree::octomath::{Pose6D, Quaternion};
 
 use super::fixture;
 use super::parse_vectors::PARSE_CASES;

@@ -2,8 +2,8 @@
 //! flips and byte overwrites, huge counts). Reading must return `Ok` or `Err`, never panic, and
 //! never make an allocation that the input's size does not justify.
 
-use octoslam::octree::io::graph::ScanGraph;
-use octoslam::octree::pose::Pose6D;
+use octoslam::octree::io::ScanGraph;
+use octoslam::octree::octomath::Pose6D;
 use octoslam::Error;
 use rand::{Rng, SeedableRng};
 
@@ -121,6 +121,6 @@ fn ascii_log_and_point_text_survive_garbage() {
             m[at] = rng.random();
         }
         let _ = ScanGraph::from_plain_ascii(&m);
-        let _ = octoslam::octree::io::pointcloud::parse_points(&m);
+        let _ = octoslam::octree::io::parse_points(&m);
     }
 }

@@ -1,8 +1,8 @@
 //! Property tests: `.graph` write → read → write is the identity, for any f32 bit patterns
 //! (NaN and infinities included), any weights, duplicate ids and any edges between known ids.
 
-use octoslam::octree::io::graph::{ScanEdge, ScanGraph, ScanNode};
-use octoslam::octree::pose::{Pose6D, Quaternion};
+use octoslam::octree::io::{ScanEdge, ScanGraph, ScanNode};
+use octoslam::octree::octomath::{Pose6D, Quaternion};
 use proptest::prelude::*;
 
 fn any_f32() -> impl Strategy<Value = f32> {

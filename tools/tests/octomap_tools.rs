@@ -5,8 +5,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use octoslam::octree::io::graph::ScanGraph;
-use octoslam::octree::pose::{Pose6D, Quaternion};
+use octoslam::octree::io::ScanGraph;
+use octoslam::octree::octomath::{Pose6D, Quaternion};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 

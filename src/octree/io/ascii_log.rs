@@ -1,5 +1,5 @@
 //! The plain-text scan log of OctoMap's `log2graph` (`ScanGraph::readPlainASCII`,
-//! `ScanGraph.cpp`; spec `octomap-1.9.7.md` §10.2).
+//! `ScanGraph.cpp`; docs/octomap-compat.md §11.2).
 //!
 //! Entry points: [`ScanGraph::from_plain_ascii`] (bytes in memory) and
 //! [`ScanGraph::read_plain_ascii`] (a buffered stream).
@@ -28,7 +28,7 @@ use std::io::BufRead;
 use super::graph::{ScanGraph, ScanNode};
 use super::pointcloud::{extract_f32, is_c_space};
 use crate::error::{Error, Result};
-use crate::octree::pose::Pose6D;
+use crate::octree::octomath::Pose6D;
 
 impl ScanGraph {
     /// Parses a `log2graph` text log held in memory.

@@ -1,6 +1,9 @@
 //! `.bt` "bonsai tree" files: OctoMap's `writeBinary` / `writeBinaryConst` / `readBinary`
-//! (spec §9.2). Two bits per child (0 unknown, 1 free leaf, 2 occupied leaf, 3 inner), two
-//! bytes per node that has children, pre-order.
+//! (docs/octomap-compat.md §10.2). Two bits per child (0 unknown, 1 free leaf, 2 occupied leaf,
+//! 3 inner), two bytes per node that has children, pre-order.
+//!
+//! Entry points: [`OcTree::write_bt`], [`OcTree::write_bt_const`], [`OcTree::from_bt`],
+//! [`OcTree::read_bt_into`].
 
 use super::header::{first_line, read_header, write_header, BT_MAGIC, OCTREE_ID};
 use crate::octree::storage::NONE;

@@ -1,5 +1,5 @@
 //! OctoMap's ScanGraph `.graph` binary format (`ScanGraph.cpp`, `Pointcloud.cpp`,
-//! `src/math/*.cpp`; spec `octomap-1.9.7.md` §10.1), byte-identical to liboctomap 1.9.7.
+//! `src/math/*.cpp`; docs/octomap-compat.md §11.1), byte-identical to liboctomap 1.9.7.
 //!
 //! Entry points: [`ScanGraph`] ([`ScanGraph::from_bytes`], [`ScanGraph::read_from`],
 //! [`ScanGraph::to_bytes`], [`ScanGraph::write_to`], [`ScanGraph::add_node`],
@@ -23,8 +23,7 @@ use std::collections::HashSet;
 use std::io::{ErrorKind, Read, Write};
 
 use crate::error::{Error, Result};
-use crate::octree::pose::{Pose6D, Quaternion};
-use crate::octree::Point3f;
+use crate::octree::octomath::{Point3f, Pose6D, Quaternion};
 
 /// Bytes of one point record (`Vector3::writeBinary`).
 const POINT_BYTES: usize = 4 + 3 * 8;

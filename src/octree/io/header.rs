@@ -1,5 +1,8 @@
-//! The text header shared by `.bt` and `.ot` files (spec §9.1) and C's `%g` number format that
-//! OctoMap's `operator<<` uses for the resolution.
+//! The text header shared by `.bt` and `.ot` files (docs/octomap-compat.md §10.1) and C's `%g`
+//! number format that OctoMap's `operator<<` uses for the resolution.
+//!
+//! Entry points: [`BT_MAGIC`], [`OT_MAGIC`], [`format_g`]; for the readers and writers
+//! `write_header`, `first_line`, `read_header` → `Header`.
 
 use crate::{Error, Result};
 
@@ -8,11 +11,11 @@ pub const BT_MAGIC: &str = "# Octomap OcTree binary file";
 /// First line of a `.ot` file (`AbstractOcTree::fileHeader`).
 pub const OT_MAGIC: &str = "# Octomap OcTree file";
 /// Tree type id written by an `OcTree`.
-pub const OCTREE_ID: &str = "OcTree";
+pub(super) const OCTREE_ID: &str = "OcTree";
 
 /// The parsed header fields.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Header {
+pub(super) struct Header {
     /// Tree type (`id`), with the deprecated `1` mapped to `OcTree`.
     pub id: String,
     /// Node count (`size`).
@@ -62,7 +65,7 @@ fn strip_zeros(s: &str) -> &str {
 }
 
 /// Writes the header lines, ending with `data\n`.
-pub fn write_header(out: &mut Vec<u8>, magic: &str, id: &str, size: usize, resolution: f64) {
+pub(super) fn write_header(out: &mut Vec<u8>, magic: &str, id: &str, size: usize, resolution: f64) {
     out.extend_from_slice(magic.as_bytes());
     out.extend_from_slice(
         b"\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n",
@@ -72,7 +75,7 @@ pub fn write_header(out: &mut Vec<u8>, magic: &str, id: &str, size: usize, resol
 }
 
 /// Splits off the first line; `None` if there is no newline (OctoMap's getline then sees EOF).
-pub fn first_line(data: &[u8]) -> (&[u8], &[u8]) {
+pub(super) fn first_line(data: &[u8]) -> (&[u8], &[u8]) {
     match data.iter().position(|&b| b == b'\n') {
         Some(i) => (&data[..i], &data[i + 1..]),
         None => (data, &[]),
@@ -84,7 +87,7 @@ pub fn first_line(data: &[u8]) -> (&[u8], &[u8]) {
 ///
 /// # Errors
 /// No `data` keyword, an empty id, a missing/unparsable size or a resolution that is not > 0.
-pub fn read_header(mut rest: &[u8]) -> Result<(Header, &[u8])> {
+pub(super) fn read_header(mut rest: &[u8]) -> Result<(Header, &[u8])> {
     let (mut id, mut size, mut res) = (String::new(), 0u32, 0.0f64);
     loop {
         let (tok, after) =
@@ -178,7 +181,7 @@ mod tests {
     fn header_round_trip_and_errors() {
         let mut out = Vec::new();
         write_header(&mut out, OT_MAGIC, OCTREE_ID, 33, 0.1);
-        assert_eq!(out.len(), 130); // spec §9.1: tiny.ot header
+        assert_eq!(out.len(), 130); // tiny.ot's header (docs/octomap-compat.md §10.1)
         let (_, rest) = first_line(&out);
         let (h, payload) = read_header(rest).unwrap();
         assert_eq!(

@@ -1,5 +1,8 @@
 //! `.ot` full-tree files: OctoMap's `AbstractOcTree::write/read` with `OcTree`'s payload
-//! (spec §9.3): per node in pre-order its f32 log-odds and a child-existence byte.
+//! (docs/octomap-compat.md §10.3): per node in pre-order its f32 log-odds and a child-existence
+//! byte.
+//!
+//! Entry points: [`OcTree::write_ot`], [`OcTree::from_ot`].
 
 use super::header::{first_line, read_header, write_header, OCTREE_ID, OT_MAGIC};
 use crate::octree::storage::NONE;

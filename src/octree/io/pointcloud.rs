@@ -1,5 +1,5 @@
 //! Plain-text point clouds as OctoMap's `Pointcloud::read(istream)` reads them
-//! (`Pointcloud.cpp`; spec `octomap-1.9.7.md` §10.3): whitespace-separated `x y z` f32 triples,
+//! (`Pointcloud.cpp`; docs/octomap-compat.md §11.4): whitespace-separated `x y z` f32 triples,
 //! read until the first value that fails to parse — the format of OctoMap's `scan.dat`.
 //!
 //! Entry points: [`parse_points`] (bytes in memory), [`read_points`] (a stream),
@@ -15,7 +15,7 @@ use std::io::{ErrorKind, Read};
 use std::path::Path;
 
 use crate::error::{Error, Result};
-use crate::octree::Point3f;
+use crate::octree::octomath::Point3f;
 
 /// `Pointcloud::read`: all complete triples up to the first extraction failure (a trailing
 /// partial triple is dropped). Never fails: text that is not a number simply ends the cloud.
@@ -78,7 +78,7 @@ pub fn load_points(path: impl AsRef<Path>) -> Result<Vec<Point3f>> {
 }
 
 /// `isspace` in the "C" locale.
-pub(crate) fn is_c_space(b: u8) -> bool {
+pub(super) fn is_c_space(b: u8) -> bool {
     matches!(b, b' ' | b'\t' | b'\n' | 0x0b | 0x0c | b'\r')
 }
 
@@ -89,7 +89,7 @@ pub(crate) fn is_c_space(b: u8) -> bool {
 /// 0 for a non-number, ±`f32::MAX` on overflow (and 0 when only whitespace was left, where
 /// libstdc++ leaves the target untouched). After a failure the stream is in a failed state:
 /// callers must stop extracting.
-pub(crate) fn extract_f32(text: &[u8], pos: &mut usize) -> std::result::Result<f32, f32> {
+pub(super) fn extract_f32(text: &[u8], pos: &mut usize) -> std::result::Result<f32, f32> {
     let mut i = *pos;
     while i < text.len() && is_c_space(text[i]) {
         i += 1;

@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use octoslam::octree::io::header::format_g;
+use octoslam::octree::io::format_g;
 use octoslam::octree::{probability, OcTree};
 use octoslam::{Error, Result};
 

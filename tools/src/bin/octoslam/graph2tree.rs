@@ -6,9 +6,8 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use octoslam::octree::io::graph::ScanGraph;
-use octoslam::octree::io::header::format_g;
-use octoslam::octree::pose::{Pose6D, Quaternion};
+use octoslam::octree::io::{format_g, ScanGraph};
+use octoslam::octree::octomath::{Pose6D, Quaternion};
 use octoslam::octree::{InsertOptions, OcTree, OccupancyParams};
 use octoslam::{Error, Result};
 

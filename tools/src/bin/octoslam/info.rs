@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use octoslam::octree::io::header::format_g;
+use octoslam::octree::io::format_g;
 use octoslam::Result;
 
 use crate::tree_file::read_tree;

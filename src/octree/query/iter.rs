@@ -1,13 +1,14 @@
 //! Tree, leaf and leaf-in-box iterators in OctoMap's order: depth-first pre-order with children
-//! visited 0..7 (spec §8.2).
+//! visited 0..7 (docs/octomap-compat.md §9.2).
 //!
 //! Entry points: [`OcTree::iter_tree`], [`OcTree::iter_leafs`], [`OcTree::iter_leafs_bbx`],
 //! yielding [`NodeInfo`]; `OcTree::for_each_leaf`, the leaf iterator as a plain recursion (for
 //! whole-tree statistics).
 
-use super::key::{compute_child_key, compute_index_key, KeySpace, OcTreeKey, Point3f};
-use super::storage::{NodeRef, ABSENT, NONE};
-use super::tree::OcTree;
+use crate::octree::key::{compute_child_key, compute_index_key, KeySpace, OcTreeKey};
+use crate::octree::octomath::Point3f;
+use crate::octree::storage::{NodeRef, ABSENT, NONE};
+use crate::octree::tree::OcTree;
 use crate::Result;
 
 /// One node visited by an iterator.

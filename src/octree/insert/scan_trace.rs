@@ -10,11 +10,12 @@
 
 use rayon::prelude::*;
 
-use super::insert::cut_at_range;
-use super::key::{OcTreeKey, Point3f};
 use super::keyset::{for_each_sorted, ScanKeySets};
-use super::ray::{norm, sub, RayWalk};
-use super::tree::OcTree;
+use super::options::cut_at_range;
+use crate::octree::key::OcTreeKey;
+use crate::octree::octomath::{Point3f, Vector3};
+use crate::octree::ray::RayWalk;
+use crate::octree::tree::OcTree;
 
 /// Fewest rays per thread worth a parallel split.
 const MIN_RAYS_PER_THREAD: usize = 2048;
@@ -54,7 +55,7 @@ impl OcTree {
             }
         };
         for &p in cloud {
-            let in_range = max_range < 0.0 || norm(sub(p, origin)) <= max_range;
+            let in_range = max_range < 0.0 || p.sub(origin).norm() <= max_range;
             let end = if in_range {
                 p
             } else {

@@ -1,9 +1,12 @@
 //! Whole-tree structure edits: OctoMap's `prune` (with its early exit), `expand`,
-//! `toMaxLikelihood` and `deleteNode` (spec §4.4–4.6).
+//! `toMaxLikelihood` and `deleteNode` (docs/octomap-compat.md §5.5–§5.7).
+//!
+//! Entry points: [`OcTree::prune`], [`OcTree::expand`], [`OcTree::to_max_likelihood`],
+//! [`OcTree::delete_node`].
 
-use super::key::{compute_child_idx, OcTreeKey};
-use super::storage::NodeRef;
-use super::tree::OcTree;
+use crate::octree::key::{compute_child_idx, OcTreeKey};
+use crate::octree::storage::NodeRef;
+use crate::octree::tree::OcTree;
 
 impl OcTree {
     /// OctoMap `prune()`: for depth 15 down to 1, merge collapsible nodes at exactly that depth;

@@ -10,9 +10,9 @@
 //! cell still gets exactly the generic treatment. The arithmetic (f64 border parameters, f32
 //! length, ties to the higher axis, both stops) is computeRayKeys' own, operation for operation.
 
-use super::key::OcTreeKey;
 use super::keyset::{brick_bit, ScanKeySets};
-use super::ray::RayWalk;
+use crate::octree::key::OcTreeKey;
+use crate::octree::ray::RayWalk;
 
 /// What one step of the walk decided.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -149,8 +149,9 @@ fn fast_walk_is_exact(w: &RayWalk) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::octree::key::{KeySpace, Point3f};
-    use crate::octree::keyset::for_each_sorted;
+    use crate::octree::insert::keyset::for_each_sorted;
+    use crate::octree::key::KeySpace;
+    use crate::octree::octomath::Point3f;
     use rand::{Rng, SeedableRng};
 
     /// Every key of `sets` with its occupied flag, in Morton order.

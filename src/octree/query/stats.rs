@@ -1,9 +1,14 @@
 //! Statistics: metric extent, volume, node and leaf counts, OctoMap's `memoryUsage` formula beside
-//! the bytes we really hold (spec §8.3).
+//! the bytes we really hold (docs/octomap-compat.md §9.3, eq. (6)).
+//!
+//! Entry points: [`OcTree::metric_bounds`] (`metric_min`, `metric_max`, `metric_size`,
+//! `volume`), [`OcTree::calc_num_nodes`], [`OcTree::num_leaf_nodes`],
+//! [`OcTree::memory_usage`], [`OcTree::heap_bytes`], [`OCTOMAP_TREE_SIZEOF`],
+//! [`OCTOMAP_NODE_SIZEOF`].
 
-use super::key::{OcTreeKey, TREE_MAX_VAL};
-use super::storage::NodeRef;
-use super::tree::OcTree;
+use crate::octree::key::{OcTreeKey, TREE_MAX_VAL};
+use crate::octree::storage::NodeRef;
+use crate::octree::tree::OcTree;
 
 /// OctoMap's `sizeof(OcTreeBaseImpl<OcTreeNode, AbstractOccupancyOcTree>)` on Debian x86-64,
 /// the constant term of its `memoryUsage()`.
@@ -170,7 +175,7 @@ impl OcTree {
     pub fn heap_bytes(&self) -> usize {
         std::mem::size_of::<OcTree>()
             + self.store.heap_bytes()
-            + self.changed.capacity() * (std::mem::size_of::<super::OcTreeKey>() + 1)
+            + self.changed.capacity() * (std::mem::size_of::<OcTreeKey>() + 1)
     }
 }
 

@@ -1,10 +1,14 @@
-//! Point and key lookup: OctoMap's `search(key, depth)` (spec §8.1), and [`PathCache`], a
-//! depth-16 search that resumes from the last search's path (for keys walked cell by cell).
+//! Point and key lookup: OctoMap's `search(key, depth)` (docs/octomap-compat.md §9.1), and
+//! [`PathCache`], a depth-16 search that resumes from the last search's path (for keys walked
+//! cell by cell).
+//!
+//! Entry points: [`OcTree::search`], [`OcTree::search_point`], [`OcTree::is_occupied`],
+//! [`Found`]; `OcTree::search_node` and `OcTree::search_cached` with [`PathCache`] (in-crate).
 
-use super::batch::morton;
-use super::key::{adjust_key_at_depth, compute_child_idx, OcTreeKey, Point3f};
-use super::storage::{InnerBlock, NodeRef, ABSENT, FIRST_BLOCK, NONE};
-use super::tree::OcTree;
+use crate::octree::key::{adjust_key_at_depth, compute_child_idx, morton, OcTreeKey};
+use crate::octree::octomath::Point3f;
+use crate::octree::storage::{InnerBlock, NodeRef, ABSENT, FIRST_BLOCK, NONE};
+use crate::octree::tree::OcTree;
 use crate::Result;
 
 /// A node found by [`OcTree::search`].

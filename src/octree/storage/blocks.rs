@@ -4,7 +4,7 @@
 //! Block indices 0 and 1 of both arenas are sentinels, never allocated: inner block [`ABSENT`]
 //! has eight absent children and inner block [`NONE`] eight childless ones, so a search walk
 //! that has left the tree reads a sentinel that names itself and goes on without a branch
-//! (`search.rs`); leaf blocks 0 and 1 have no children.
+//! (`query/search.rs`); leaf blocks 0 and 1 have no children.
 
 use super::chunked::Chunked;
 

@@ -1,13 +1,13 @@
 //! Reading 4×4×4 nodes at once: the 64 nodes of one depth under their common ancestor two levels
 //! up, each exactly what [`OcTree::search`] returns for it. Readers that sample many nearby
-//! cells (the matcher's interpolation, spec `slam.md` §3) fetch a brick with one walk and two
+//! cells (the matcher's interpolation, docs/design.md §5.2) fetch a brick with one walk and two
 //! block reads instead of 64 walks from the root.
 //!
 //! Entry points: [`OcTree::read_brick`], [`brick_index`], [`BRICK_CELLS`].
 
-use super::key::OcTreeKey;
-use super::storage::{ABSENT, NONE};
-use super::tree::OcTree;
+use crate::octree::key::OcTreeKey;
+use crate::octree::storage::{ABSENT, NONE};
+use crate::octree::tree::OcTree;
 
 /// Nodes in one brick (4 per axis).
 pub const BRICK_CELLS: usize = 64;

@@ -1,45 +1,14 @@
-//! Keys: discrete cell addresses and their conversion to and from metric coordinates
-//! (OctoMap 1.9.7 `OcTreeKey.h` / `OcTreeBaseImpl`; spec `octomap-1.9.7.md` §1).
+//! [`KeySpace`]: the resolution-dependent conversion between metric coordinates and keys,
+//! checked and unchecked, at depth 16 and at any depth (OctoMap 1.9.7 `OcTreeBaseImpl`;
+//! docs/octomap-compat.md §2, eqs. (1)–(3)).
 //!
-//! Entry points: [`OcTreeKey`], [`KeySpace`] (`coord_to_key_checked`, `key_to_coord`, …),
-//! [`adjust_key_at_depth`], [`compute_child_idx`], [`compute_child_key`], [`compute_index_key`].
+//! Entry points: [`KeySpace`] (`coord_to_key_checked`, `point_to_key_checked`, `coord_to_key`,
+//! `key_to_coord`, `key_to_coord_at_depth`, `key_to_point`, …).
 
-use super::key_bits::floor_i64;
+use super::tree_key::{OcTreeKey, TREE_MAX_VAL};
 use crate::error::{Error, Result};
-
-/// Depth of every tree: 16 levels below the root.
-pub const TREE_DEPTH: u8 = 16;
-/// Key of the map origin on each axis (`tree_max_val`).
-pub const TREE_MAX_VAL: u32 = 32768;
-
-/// A point in OctoMap's single precision (`octomath::Vector3`): x, y, z in metres.
-pub type Point3f = [f32; 3];
-
-/// The address of a cell: one 16-bit key per axis; key 32768 holds the cell `[0, res)`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
-pub struct OcTreeKey(pub [u16; 3]);
-
-impl OcTreeKey {
-    /// A key from its three components.
-    pub const fn new(x: u16, y: u16, z: u16) -> Self {
-        OcTreeKey([x, y, z])
-    }
-    /// The root's key (32768, 32768, 32768).
-    pub const ROOT: OcTreeKey = OcTreeKey([32768, 32768, 32768]);
-}
-
-impl std::ops::Index<usize> for OcTreeKey {
-    type Output = u16;
-    fn index(&self, i: usize) -> &u16 {
-        &self.0[i]
-    }
-}
-
-impl std::ops::IndexMut<usize> for OcTreeKey {
-    fn index_mut(&mut self, i: usize) -> &mut u16 {
-        &mut self.0[i]
-    }
-}
+use crate::math::floor_i64;
+use crate::octree::octomath::Point3f;
 
 /// The resolution-dependent key arithmetic of one tree (`resolution`, `resolution_factor`,
 /// `sizeLookupTable`), all in f64 exactly as OctoMap computes them.
@@ -206,56 +175,10 @@ impl KeySpace {
     }
 }
 
-/// `adjustKeyAtDepth`: the center key of the depth-`depth` node that contains depth-16 key `key`
-/// (clear the low `16 - depth` bits, set bit `15 - depth`). Depth 16 (or more) returns `key`.
-pub fn adjust_key_at_depth(key: OcTreeKey, depth: u8) -> OcTreeKey {
-    if depth >= 16 {
-        return key;
-    }
-    let diff = 16 - depth as u32;
-    let adjust = |k: u16| -> u16 {
-        let v = ((k as i32 - TREE_MAX_VAL as i32) >> diff << diff) + (1 << (diff - 1));
-        (v + TREE_MAX_VAL as i32) as u16
-    };
-    OcTreeKey([adjust(key[0]), adjust(key[1]), adjust(key[2])])
-}
-
-/// `computeIndexKey(level, key)`: clear the low `level` bits of every component.
-pub fn compute_index_key(level: u8, key: OcTreeKey) -> OcTreeKey {
-    if level == 0 {
-        return key;
-    }
-    let mask = (0xFFFFu32 << level) as u16;
-    OcTreeKey([key[0] & mask, key[1] & mask, key[2] & mask])
-}
-
-/// `computeChildIdx(key, bit)`: which of the 8 children (bit0 = x, bit1 = y, bit2 = z) holds
-/// `key` when descending through the level that tests `bit` (15 at the root).
-#[inline]
-pub fn compute_child_idx(key: OcTreeKey, bit: u32) -> usize {
-    (((key[0] >> bit) & 1) | (((key[1] >> bit) & 1) << 1) | (((key[2] >> bit) & 1) << 2)) as usize
-}
-
-/// `computeChildKey(pos, center_offset_key, parent_key)`: center key of child `pos` of the node
-/// with center key `parent`, where `center_offset = 32768 >> child_depth`.
-#[inline]
-pub fn compute_child_key(pos: usize, center_offset: u16, parent: OcTreeKey) -> OcTreeKey {
-    let mut child = parent;
-    for axis in 0..3 {
-        child[axis] = if pos & (1 << axis) != 0 {
-            parent[axis].wrapping_add(center_offset)
-        } else {
-            parent[axis]
-                .wrapping_sub(center_offset)
-                .wrapping_sub((center_offset == 0) as u16)
-        };
-    }
-    child
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::octree::key::adjust_key_at_depth;
 
     /// `contains_coord` agrees with `coord_to_key_checked` at the edges of the key range, on
     /// huge, non-finite and random coordinates.
@@ -316,25 +239,6 @@ mod tests {
         for r in [0.0, -0.1, f64::NAN, f64::INFINITY] {
             assert!(KeySpace::new(r).is_err());
         }
-    }
-
-    #[test]
-    fn child_keys_and_adjust() {
-        let d1 = compute_child_key(0, 32768 >> 1, OcTreeKey::ROOT);
-        assert_eq!(d1, OcTreeKey([16384; 3]));
-        let d1 = compute_child_key(7, 32768 >> 1, OcTreeKey::ROOT);
-        assert_eq!(d1, OcTreeKey([49152; 3]));
-        let k15 = OcTreeKey([101, 101, 101]);
-        assert_eq!(compute_child_key(0, 0, k15), OcTreeKey([100; 3]));
-        assert_eq!(compute_child_key(7, 0, k15), k15);
-        assert_eq!(
-            adjust_key_at_depth(OcTreeKey([100, 101, 32768]), 15).0,
-            [101, 101, 32769]
-        );
-        assert_eq!(
-            compute_index_key(1, OcTreeKey([101, 100, 7])).0,
-            [100, 100, 6]
-        );
     }
 
     #[test]

@@ -1,23 +1,11 @@
-//! Node storage: an arena of 8-child blocks instead of OctoMap's pointer-per-node layout.
-//!
-//! A node that has children owns one *block* holding its eight child slots (value + existence).
-//! Blocks whose children sit at depth 16 can never have grandchildren, so they live in a
-//! separate, smaller arena ([`LeafBlock`]: values and mask only); all other blocks are
-//! [`InnerBlock`]s that hold, per child, one *code* telling existence and the child's own block
-//! at once: [`ABSENT`], [`NONE`] (exists, childless) or a block index. An inner block is one
-//! 64-byte cache line, so a search touches one line per level.
-//!
-//! Block indices 0 and 1 of both arenas are sentinels that are never allocated (`blocks.rs`).
-//!
-//! OctoMap semantics carried over exactly: a node "has children" iff at least one child exists
-//! (we free a block the moment its mask becomes empty, which is OctoMap's all-NULL array);
-//! new nodes start at log-odds 0; `expand` copies the parent's value into eight children; `prune`
-//! merges eight childless children with bit-equal (`==`) values.
+//! The arena itself: [`Storage`] (both block arenas, the root, the free lists, the node count)
+//! and [`NodeRef`], the address of one node; OctoMap's node operations (`createNodeChild`,
+//! `expandNode`, `pruneNode`, `deleteNode`'s deletions, `getMaxChildLogOdds`) on it.
 //!
 //! Entry points: [`Storage`], [`NodeRef`].
 
 use super::blocks::{push_index, push_inner};
-pub(crate) use super::blocks::{InnerBlock, LeafBlock, ABSENT, FIRST_BLOCK, NONE};
+use super::blocks::{InnerBlock, LeafBlock, ABSENT, FIRST_BLOCK, NONE};
 use super::chunked::Chunked;
 
 /// One node: the root (`depth == 0`) or slot `slot` of block `block` at `depth` 1..=16.

@@ -2,83 +2,26 @@
 //!
 //! OctoMap applies the keys of a scan one by one (a search for the early abort, then a descent
 //! from the root with prune-or-max on every level). Because the keys of one scan are distinct,
-//! the final tree does not depend on their order (spec §6.2), and a node's prune-or-max only
-//! needs to run after the last key below it. Sorting the keys by Morton code (the path of child
-//! indices from the root) makes every subtree's keys contiguous, so one traversal visits each
-//! touched node once and runs its prune-or-max once, after its whole subtree: the same tree
-//! with far fewer node visits. The early abort at the clamping bounds is decided on the node a
-//! search would stop at, exactly as `updateNode` does.
+//! the final tree does not depend on their order (docs/octomap-compat.md §5.3), and a node's
+//! prune-or-max only needs to run after the last key below it. Sorting the keys by Morton code
+//! (the path of child indices from the root) makes every subtree's keys contiguous, so one
+//! traversal visits each touched node once and runs its prune-or-max once, after its whole
+//! subtree: the same tree with far fewer node visits. The early abort at the clamping bounds is
+//! decided on the node a search would stop at, exactly as `updateNode` does.
+//!
+//! Entry points: `OcTree::update_batch`, [`BatchItem`].
 
-use super::key::OcTreeKey;
-use super::storage::NodeRef;
-use super::tree::OcTree;
+use crate::octree::key::unmorton;
+use crate::octree::storage::NodeRef;
+use crate::octree::tree::OcTree;
 
 /// One update of a batch: a key's Morton code and its log-odds change.
 #[derive(Clone, Copy, Debug)]
-pub struct BatchItem {
-    /// [`morton`] of the depth-16 key: child-index path from the root, 3 bits per level.
+pub(crate) struct BatchItem {
+    /// [`morton`](crate::octree::key::morton) of the depth-16 key: child-index path from the root, 3 bits per level.
     pub code: u64,
     /// Log-odds to add (clamped), as `updateNode(key, delta)`.
     pub delta: f32,
-}
-
-/// The Morton code of a key: child index at the root in the top 3 of 48 bits.
-#[inline]
-pub fn morton(k: OcTreeKey) -> u64 {
-    spread(k[0]) | (spread(k[1]) << 1) | (spread(k[2]) << 2)
-}
-
-/// Spreads 16 bits so that bit i lands at bit 3i (two lookups in a 256-entry table).
-#[inline]
-fn spread(v: u16) -> u64 {
-    SPREAD8[usize::from(v & 0xFF)] | (SPREAD8[usize::from(v >> 8)] << 24)
-}
-
-/// `SPREAD8[b]`: the 8 bits of `b` at bit positions 0, 3, 6, …, 21.
-static SPREAD8: [u64; 256] = {
-    let mut t = [0u64; 256];
-    let mut b = 0;
-    while b < 256 {
-        let mut i = 0;
-        while i < 8 {
-            t[b] |= (((b >> i) & 1) as u64) << (3 * i);
-            i += 1;
-        }
-        b += 1;
-    }
-    t
-};
-
-/// The key of a Morton code (inverse of [`morton`]).
-#[inline]
-pub fn unmorton(code: u64) -> OcTreeKey {
-    let mut k = [0u16; 3];
-    for (axis, out) in k.iter_mut().enumerate() {
-        let mut v = 0u16;
-        for i in 0..16 {
-            v |= (((code >> (3 * i + axis)) & 1) as u16) << i;
-        }
-        *out = v;
-    }
-    OcTreeKey(k)
-}
-
-/// Bits 0, 3, 6, … of `x` packed into bits 0, 1, 2, … (the inverse of [`spread`]).
-#[inline]
-fn compact(x: u64) -> u16 {
-    let mut x = x & 0x1249_2492_4924_9249;
-    x = (x | (x >> 2)) & 0x10c3_0c30_c30c_30c3;
-    x = (x | (x >> 4)) & 0x100f_00f0_0f00_f00f;
-    x = (x | (x >> 8)) & 0x001f_0000_ff00_00ff;
-    x = (x | (x >> 16)) & 0x001f_0000_0000_ffff;
-    x = (x | (x >> 32)) & 0x001f_ffff;
-    x as u16
-}
-
-/// [`unmorton`] by bit compaction (a few shifts and masks per axis).
-#[inline]
-pub fn unmorton_fast(code: u64) -> OcTreeKey {
-    OcTreeKey([compact(code), compact(code >> 1), compact(code >> 2)])
 }
 
 /// The open nodes of the batch walk: the path from the root to the deepest node whose items are
@@ -98,7 +41,7 @@ impl OcTree {
     /// its path with the previous one down to the depth of their first differing child index
     /// (the leading zeros of the two codes' xor), so only the rest of the path is closed and
     /// opened, instead of splitting the item range by child index on every level.
-    pub fn update_batch(&mut self, items: &[BatchItem], lazy: bool) {
+    pub(crate) fn update_batch(&mut self, items: &[BatchItem], lazy: bool) {
         if items.is_empty() {
             return;
         }
@@ -244,41 +187,5 @@ impl OcTree {
             }
         }
         st.size += created;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn morton_orders_by_child_path() {
-        let k = OcTreeKey([0x8000, 0, 0]);
-        assert_eq!(morton(k) >> 45, 1); // root-level child index 1 = +x
-        let k = OcTreeKey([0, 0x8000, 0x8000]);
-        assert_eq!(morton(k) >> 45, 6);
-        assert_eq!(morton(OcTreeKey([1, 0, 0])), 1);
-        assert_eq!(morton(OcTreeKey([0, 0, 1])), 4);
-        for k in [[0, 0, 0], [65535, 1, 32768], [12345, 54321, 7], [65535; 3]] {
-            assert_eq!(unmorton(morton(OcTreeKey(k))), OcTreeKey(k));
-            assert_eq!(unmorton_fast(morton(OcTreeKey(k))), OcTreeKey(k));
-        }
-    }
-
-    /// The search reads a key's whole path from its Morton code.
-    #[test]
-    fn morton_holds_every_child_index() {
-        let keys = [[0, 0, 0], [65535; 3], [32768, 1, 40000], [12345, 54321, 7]];
-        for k in keys.map(OcTreeKey) {
-            let p = morton(k);
-            assert_eq!(p >> 48, 0);
-            for bit in 0..16 {
-                assert_eq!(
-                    (p >> (3 * bit)) as usize & 7,
-                    crate::octree::key::compute_child_idx(k, bit),
-                    "{k:?}"
-                );
-            }
-        }
     }
 }

@@ -1,9 +1,14 @@
 //! Single-cell updates: OctoMap's `updateNode`, `setNodeValue`, `updateInnerOccupancy`, and the
-//! change detection they maintain (spec §4.2, §4.3, §6.5).
+//! change detection they maintain (docs/octomap-compat.md §5.2, §5.4, §5.8).
+//!
+//! Entry points: [`OcTree::update_node`], [`OcTree::integrate`], [`OcTree::integrate_point`],
+//! [`OcTree::set_node_value`], [`OcTree::update_inner_occupancy`]; `OcTree::track_change` (the
+//! change record, shared with the batched update).
 
-use super::key::{compute_child_idx, OcTreeKey, Point3f};
-use super::storage::NodeRef;
-use super::tree::OcTree;
+use crate::octree::key::{compute_child_idx, OcTreeKey};
+use crate::octree::octomath::Point3f;
+use crate::octree::storage::NodeRef;
+use crate::octree::tree::OcTree;
 use crate::{Error, Result};
 
 /// What happens at the depth-16 leaf.

@@ -11,8 +11,7 @@
 
 use std::collections::HashSet;
 
-use super::batch::{morton, unmorton_fast};
-use super::key::OcTreeKey;
+use crate::octree::key::{morton, unmorton_fast, OcTreeKey};
 
 /// Largest bitmap we allocate (64-bit words); larger boxes fall back to hash sets.
 const MAX_WORDS: u64 = 1 << 26;

@@ -9,8 +9,8 @@
 //! meets the keys of the band `[z_min, z_max]` (the cells containing z_min … z_max); a pruned
 //! leaf covers all of its cells. Per cell, occupied wins over free, free over unknown.
 
-use super::key::OcTreeKey;
-use super::tree::OcTree;
+use crate::octree::key::OcTreeKey;
+use crate::octree::tree::OcTree;
 use crate::{Error, Result};
 
 /// Cells of edge `resolution` (m), row-major with row 0 at the smallest y.

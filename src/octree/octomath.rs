@@ -1,10 +1,12 @@
-//! OctoMap's single-precision pose arithmetic (`octomath::Vector3`, `Quaternion`, `Pose6D`,
-//! 1.9.7 `src/math/*.cpp`; spec `octomap-1.9.7.md` §7 and §10.3), reproduced bit for bit.
+//! OctoMap's single-precision math (`octomath::Vector3`, `Quaternion`, `Pose6D`, 1.9.7
+//! `src/math/*.cpp`; docs/octomap-compat.md §8 and §11.3), reproduced bit for bit: the f32
+//! point type every octree operation takes, and the pose arithmetic of the `.graph` tools.
 //!
-//! Entry points: [`Vector3`] (OctoMap's vector operations on [`Point3f`]: `add`, `sub`, `dot`,
-//! `norm`, `normalize`, `rotate_ip`, `rotate_ip_as_debian`, …), [`deg2rad`], [`Quaternion`] (`from_rpy`, the Hamilton product `a * b`,
-//! `rotate`, `norm`, `normalize`, `conj`/`inv`, `to_euler`) and [`Pose6D`] (`from_xyz_rpy`,
-//! `transform`, `inv`, composition `a * b`).
+//! Entry points: [`Point3f`], [`Vector3`] (OctoMap's vector operations on a [`Point3f`]: `add`,
+//! `sub`, `dot`, `norm`, `normalize`, `rotate_ip`, `rotate_ip_as_debian`, …), [`deg2rad`],
+//! [`Quaternion`] (`from_rpy`, the Hamilton product `a * b`, `rotate`, `norm`, `normalize`,
+//! `conj`/`inv`, `to_euler`) and [`Pose6D`] (`from_xyz_rpy`, `transform`, `inv`, composition
+//! `a * b`).
 //!
 //! Exactness: every expression is evaluated in the precision and order OctoMap's C++ uses on
 //! x86-64 (SSE2, no FMA): f32 operations stay f32, mixed ones widen to f64 first, sums run left to
@@ -14,7 +16,8 @@
 //! 516 cases of every operation generated with the library). One exception is a compiler
 //! artefact of Debian's binary, not OctoMap's code: see [`Vector3::rotate_ip_as_debian`].
 
-use super::Point3f;
+/// A point in OctoMap's single precision (`octomath::Vector3`): x, y, z in metres.
+pub type Point3f = [f32; 3];
 
 /// OctoMap's `octomath::Vector3` operations on a [`Point3f`] (x, y, z in m, or roll, pitch, yaw).
 pub trait Vector3: Sized {
@@ -56,6 +59,7 @@ impl Vector3 for Point3f {
     fn add(self, o: Self) -> Self {
         [self[0] + o[0], self[1] + o[1], self[2] + o[2]]
     }
+    #[inline]
     fn sub(self, o: Self) -> Self {
         [self[0] - o[0], self[1] - o[1], self[2] - o[2]]
     }
@@ -72,15 +76,19 @@ impl Vector3 for Point3f {
             self[0] * o[1] - self[1] * o[0],
         ]
     }
+    #[inline]
     fn dot(self, o: Self) -> f64 {
         f64::from(self[0] * o[0] + self[1] * o[1] + self[2] * o[2])
     }
+    #[inline]
     fn norm_sq(self) -> f64 {
         self.dot(self)
     }
+    #[inline]
     fn norm(self) -> f64 {
         self.norm_sq().sqrt()
     }
+    #[inline]
     fn normalize(&mut self) {
         let len = self.norm();
         if len > 0.0 {
@@ -88,6 +96,7 @@ impl Vector3 for Point3f {
             *self = [self[0] / len, self[1] / len, self[2] / len];
         }
     }
+    #[inline]
     fn normalized(mut self) -> Self {
         self.normalize();
         self
@@ -340,7 +349,8 @@ mod tests {
 
     #[test]
     fn spec_rotate_ip_vector() {
-        // Spec §10.3: rotate_IP(π, 1, 0.1) of (1, 1, 1) = (1.2750367, -1.1329513, 0.30116868).
+        // rotate_IP (docs/octomap-compat.md §11.3) by (π, 1, 0.1) of (1, 1, 1) is
+        // (1.2750367, -1.1329513, 0.30116868).
         let mut v: Point3f = [1.0, 1.0, 1.0];
         v.rotate_ip(std::f64::consts::PI, 1.0, 0.1);
         assert_eq!(v, [1.2750367, -1.1329513, 0.30116868]);
