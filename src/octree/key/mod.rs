@@ -4,7 +4,7 @@
 //! Entry points: [`OcTreeKey`] with the key arithmetic of the tree's levels
 //! ([`adjust_key_at_depth`], [`compute_child_idx`], [`compute_child_key`],
 //! [`compute_index_key`]; `tree_key.rs`), [`KeySpace`] (coordinate ↔ key; `space.rs`) and the
-//! keys' Morton codes ([`morton`], [`unmorton`], [`unmorton_fast`]; `morton.rs`).
+//! keys' Morton codes ([`morton()`], [`unmorton`], [`unmorton_fast`]; `morton.rs`).
 
 mod morton;
 mod space;
