@@ -1,12 +1,11 @@
 //! OctoMap's single-precision math (`octomath::Vector3`, `Quaternion`, `Pose6D`, 1.9.7
 //! `src/math/*.cpp`; docs/octomap-compat.md §8 and §11.3), reproduced bit for bit: the f32
-//! point type every octree operation takes, and the pose arithmetic of the `.graph` tools.
+//! point type of every octree operation and the pose arithmetic of the `.graph` tools.
 //!
-//! Entry points: [`Point3f`], [`Vector3`] (OctoMap's vector operations on a [`Point3f`]: `add`,
-//! `sub`, `dot`, `norm`, `normalize`, `rotate_ip`, `rotate_ip_as_debian`, …), [`deg2rad`],
-//! [`Quaternion`] (`from_rpy`, the Hamilton product `a * b`, `rotate`, `norm`, `normalize`,
-//! `conj`/`inv`, `to_euler`) and [`Pose6D`] (`from_xyz_rpy`, `transform`, `inv`, composition
-//! `a * b`).
+//! Entry points: [`Point3f`] with [`Vector3`] (`add`, `sub`, `dot`, `norm`, `normalize`,
+//! `rotate_ip`, `rotate_ip_as_debian`, …), [`deg2rad`], [`Quaternion`] (`from_rpy`, the Hamilton
+//! product `a * b`, `rotate`, `norm`, `normalize`, `conj`/`inv`, `to_euler`) and [`Pose6D`]
+//! (`from_xyz_rpy`, `transform`, `inv`, composition `a * b`).
 //!
 //! Exactness: every expression is evaluated in the precision and order OctoMap's C++ uses on
 //! x86-64 (SSE2, no FMA): f32 operations stay f32, mixed ones widen to f64 first, sums run left to
@@ -59,7 +58,6 @@ impl Vector3 for Point3f {
     fn add(self, o: Self) -> Self {
         [self[0] + o[0], self[1] + o[1], self[2] + o[2]]
     }
-    #[inline]
     fn sub(self, o: Self) -> Self {
         [self[0] - o[0], self[1] - o[1], self[2] - o[2]]
     }
@@ -76,11 +74,9 @@ impl Vector3 for Point3f {
             self[0] * o[1] - self[1] * o[0],
         ]
     }
-    #[inline]
     fn dot(self, o: Self) -> f64 {
         f64::from(self[0] * o[0] + self[1] * o[1] + self[2] * o[2])
     }
-    #[inline]
     fn norm_sq(self) -> f64 {
         self.dot(self)
     }
@@ -88,7 +84,6 @@ impl Vector3 for Point3f {
     fn norm(self) -> f64 {
         self.norm_sq().sqrt()
     }
-    #[inline]
     fn normalize(&mut self) {
         let len = self.norm();
         if len > 0.0 {
@@ -349,8 +344,7 @@ mod tests {
 
     #[test]
     fn spec_rotate_ip_vector() {
-        // rotate_IP (docs/octomap-compat.md §11.3) by (π, 1, 0.1) of (1, 1, 1) is
-        // (1.2750367, -1.1329513, 0.30116868).
+        // rotate_IP(π, 1, 0.1) of (1, 1, 1), as docs/octomap-compat.md §11.3 defines it.
         let mut v: Point3f = [1.0, 1.0, 1.0];
         v.rotate_ip(std::f64::consts::PI, 1.0, 0.1);
         assert_eq!(v, [1.2750367, -1.1329513, 0.30116868]);

@@ -9,6 +9,8 @@
 //! checked. A ray that leaves the box is handed back to the generic path at that step, so every
 //! cell still gets exactly the generic treatment. The arithmetic (f64 border parameters, f32
 //! length, ties to the higher axis, both stops) is computeRayKeys' own, operation for operation.
+//!
+//! Entry point: [`ScanKeySets::trace_free`].
 
 use super::keyset::{brick_bit, ScanKeySets};
 use crate::octree::key::OcTreeKey;

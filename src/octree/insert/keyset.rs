@@ -8,6 +8,9 @@
 //! the bricks (one code per brick, not per cell). The radix sort is written here because the
 //! codes are fixed 48-bit integers and three 16-bit passes beat a comparison sort by ~5×; no
 //! dependency is needed for twenty lines.
+//!
+//! Entry points: [`ScanKeySets`] (`new`, `insert_occupied`, `insert_free_unless_occupied`),
+//! [`for_each_sorted`], [`radix_sort48`], [`brick_bit`].
 
 use std::collections::HashSet;
 

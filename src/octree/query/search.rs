@@ -193,9 +193,9 @@ impl OcTree {
 }
 
 /// The inner levels of [`OcTree::walk`]: from the root's children block `root`, `levels`
-/// blocks along `path` (the key's [`morton`] code). Returns `code`, the block the walk is in after them (its
-/// last child code once it has left the tree), and `block`, the last real block, the
-/// `reached`-th one read.
+/// blocks along `path` (the key's [`morton`] code). Returns `code`, the block the walk is in
+/// after them (its last child code once it has left the tree), and `block`, the last real
+/// block, the `reached`-th one read.
 #[inline(always)]
 fn descend(inner: &[InnerBlock], root: u32, path: u64, levels: u8) -> (u32, u32, u8) {
     let (mut code, mut block, mut reached) = (root, NONE, 0u8);

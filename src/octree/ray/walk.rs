@@ -99,7 +99,8 @@ pub(crate) fn trace_ray(
 }
 
 /// computeRayKeys' DDA state between two steps, so that a specialised tracer (the scan key sets'
-/// brick walk) can run the same arithmetic itself and hand the rest of a ray back to [`RayWalk::run`].
+/// brick walk) can run the same arithmetic itself and hand the rest of a ray back to
+/// [`RayWalk::run`].
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct RayWalk {
     /// Sign of the direction per axis (0, ±1).

@@ -5,6 +5,9 @@
 //! has eight absent children and inner block [`NONE`] eight childless ones, so a search walk
 //! that has left the tree reads a sentinel that names itself and goes on without a branch
 //! (`query/search.rs`); leaf blocks 0 and 1 have no children.
+//!
+//! Entry points: [`InnerBlock`], [`LeafBlock`], [`ABSENT`], [`NONE`], [`FIRST_BLOCK`],
+//! [`push_index`], [`push_inner`].
 
 use super::chunked::Chunked;
 

@@ -2,6 +2,8 @@
 //! than one partly used chunk, so the octree's real memory stays close to what it stores
 //! (a `Vec` doubling its capacity can hold up to twice that). Written here because the need is
 //! twenty lines: index, push, clear, bytes.
+//!
+//! Entry points: [`Chunked`] (`push`, indexing, `iter`, `clear`, `heap_bytes`).
 
 use std::ops::{Index, IndexMut};
 

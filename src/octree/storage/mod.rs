@@ -2,10 +2,10 @@
 //!
 //! A node that has children owns one *block* holding its eight child slots (value + existence).
 //! Blocks whose children sit at depth 16 can never have grandchildren, so they live in a
-//! separate, smaller arena ([`LeafBlock`](blocks::LeafBlock): values and mask only); all other blocks are
-//! [`InnerBlock`]s that hold, per child, one *code* telling existence and the child's own block
-//! at once: [`ABSENT`], [`NONE`] (exists, childless) or a block index. An inner block is one
-//! 64-byte cache line, so a search touches one line per level.
+//! separate, smaller arena ([`LeafBlock`](blocks::LeafBlock): values and mask only); all other
+//! blocks are [`InnerBlock`]s that hold, per child, one *code* telling existence and the child's
+//! own block at once: [`ABSENT`], [`NONE`] (exists, childless) or a block index. An inner block
+//! is one 64-byte cache line, so a search touches one line per level.
 //!
 //! Block indices 0 and 1 of both arenas are sentinels that are never allocated (`blocks.rs`).
 //!

@@ -18,7 +18,8 @@ use crate::octree::tree::OcTree;
 /// One update of a batch: a key's Morton code and its log-odds change.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct BatchItem {
-    /// [`morton`](crate::octree::key::morton) of the depth-16 key: child-index path from the root, 3 bits per level.
+    /// [`morton`](crate::octree::key::morton) of the depth-16 key: child-index path from the
+    /// root, 3 bits per level.
     pub code: u64,
     /// Log-odds to add (clamped), as `updateNode(key, delta)`.
     pub delta: f32,
