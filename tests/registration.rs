@@ -309,7 +309,7 @@ fn mc() -> MatcherConfig {
     MatcherConfig {
         fine_iterations: 10,
         coarse_iterations: 10,
-        ..MatcherConfig::default()
+        ..MatcherConfig::hector()
     }
 }
 

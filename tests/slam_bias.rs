@@ -85,15 +85,15 @@ fn errors_from_start(
     [sum / n, max, ex / n, ey / n]
 }
 
-fn config(stop: f64, interpolate_z: bool) -> SlamConfig {
+fn config(interpolate_z: bool) -> SlamConfig {
     let mut config = SlamConfig::default();
     config.map.interpolate_z = interpolate_z;
-    config.map.free_space_stop_distance = stop;
     config
 }
 
-/// Prints the table the fix was chosen from (`cargo test --release --lib bias_table --
-/// --ignored --nocapture`).
+/// Prints the per-scan error from the true pose with and without z interpolation, exact and
+/// noisy ranges, the map frame on the world's or half a cell off (docs/results.md §5:
+/// `cargo test --release --test slam_bias bias_table -- --ignored --nocapture`).
 #[test]
 #[ignore = "diagnostic: prints per-scan errors, takes a minute"]
 fn bias_table() {
@@ -105,10 +105,10 @@ fn bias_table() {
         for noisy in [false, true] {
             let f = flight(world, noisy, seconds);
             for offset in [0.0, 0.025] {
-                for (stop, z) in [(0.0, false), (0.05, false), (0.0, true), (0.05, true)] {
-                    let [mean, max, ex, ey] = errors_from_truth(&f, config(stop, z), offset);
+                for z in [false, true] {
+                    let [mean, max, ex, ey] = errors_from_truth(&f, config(z), offset);
                     println!(
-                        "{world:12} noisy={noisy:5} offset={offset:.3} stop={stop:.2} z={z:5}: \
+                        "{world:12} noisy={noisy:5} offset={offset:.3} z={z:5}: \
                          mean {:5.1} mm, max {:5.1} mm, mean ex {:+5.1} ey {:+5.1} mm",
                         mean * 1e3,
                         max * 1e3,
@@ -123,9 +123,9 @@ fn bias_table() {
 
 /// The matcher on its own, without the feedback of mapping with its own poses: every scan of
 /// 30 s noisy flights matched against the octree built from the true poses, starting 0–0.2 m
-/// (and up to 3.4°) off the truth. Prints the table in README ("Where the error comes from")
-/// and checks that every start converges to within 3 cm on average (`cargo test --release
-/// --lib convergence_table -- --ignored --nocapture`).
+/// (and up to 3.4°) off the truth. Prints the table of docs/results.md §5 and checks that every
+/// start converges to within 3 cm on average (`cargo test --release --test slam_bias
+/// convergence_table -- --ignored --nocapture`).
 #[test]
 #[ignore = "diagnostic: prints per-scan errors, takes a minute"]
 fn convergence_table() {

@@ -354,16 +354,15 @@ fn a_config_file_reproduces_the_run() {
 }
 
 #[test]
-#[ignore = "measurement: prints the 3D RMSE for the insertion and interpolation options"]
+#[ignore = "measurement: prints the 3D RMSE with and without z interpolation"]
 fn map_options_measured() {
     for (name, noise) in [("perfect", PERFECT), ("noisy", NOISY)] {
-        for (stop, z) in [(0.0, false), (0.05, false), (0.0, true), (0.05, true)] {
+        for z in [false, true] {
             let mut c = config(MapMode::ThreeD, MappingPolicy::Constant);
-            c.map.free_space_stop_distance = stop;
             c.map.interpolate_z = z;
             let r = run(c, noise);
             println!(
-                "{name} scans, stop {stop} m, z interpolation {z}: 3D RMSE {:.1} mm",
+                "{name} scans, z interpolation {z}: 3D RMSE {:.1} mm",
                 r.rmse * 1e3
             );
         }

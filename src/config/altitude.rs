@@ -14,9 +14,12 @@ pub struct AltitudeConfig {
     /// A change of the range-derived height between consecutive scans larger than
     /// `floor_step_threshold + max_climb_rate·Δt` (m) is taken as a step of the surface below,
     /// not as a climb: z is held across it and the step is added to the floor height under
-    /// the vehicle. 0 = off (z follows the range, as over flat ground). Default 0.2 m.
+    /// the vehicle. 0 = off (z follows the range, as over flat ground). Default 0.2 m: far
+    /// above an ultrasonic altimeter's centimetre noise, below the crates and desks a vehicle
+    /// flies over (docs/design.md §12).
     pub floor_step_threshold: f64,
-    /// Fastest vertical speed the vehicle flies (m/s), for the threshold above. Default 1.0.
+    /// Fastest vertical speed the vehicle flies (m/s), for the threshold above. Default 1.0, a
+    /// brisk climb for an indoor quadrotor.
     pub max_climb_rate: f64,
 }
 

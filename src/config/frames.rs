@@ -40,9 +40,11 @@ impl MountPose {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct FramesConfig {
-    /// The laser in the base frame (spec §2; default identity, as when a bag has no transform).
+    /// The laser in the base frame (docs/design.md §2). Default identity, what a bag without
+    /// the transform implies (docs/design.md §17.3).
     pub base_from_laser: MountPose,
     /// Added to a downward range's height: z = r·cos φ·cos θ + `altitude_offset` (m), e.g. the
-    /// height of the base origin above the range sensor. Not applied to z readings.
+    /// height of the base origin above the range sensor. Not applied to z readings. Default 0:
+    /// the range is read as the base's height.
     pub altitude_offset: f64,
 }

@@ -21,7 +21,8 @@ pub enum MapMode {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum MappingPolicy {
-    /// Constant in mode "3d" (OctoSLAM), threshold in mode "2d" (Hector's default; spec §5).
+    /// Constant in mode "3d" (OctoSLAM), threshold in mode "2d" (Hector's default;
+    /// docs/design.md §11 and §14).
     #[default]
     Auto,
     /// Every scan (needed to build a 3D map from a 2D scanner).
@@ -31,108 +32,77 @@ pub enum MappingPolicy {
     Threshold,
 }
 
-/// The map: mode, mapping policy, resolution, OctoMap sensor model, ranges.
+/// The map: mode, mapping policy, resolution, OctoMap sensor model, ranges. Each field's doc
+/// says why its default is what it is; the measurements behind them are in
+/// `docs/experiments.md`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct MapConfig {
-    /// Registration target. Default: "3d".
+    /// Registration target. Default "3d": OctoSLAM is what the library is for.
     pub mode: MapMode,
-    /// Insertion policy. Default: "auto" (constant in 3D, threshold in 2D).
+    /// Insertion policy. Default "auto": constant in 3D, threshold in 2D, the paper's pairing
+    /// of each method with the policy it is known for.
     pub mapping: MappingPolicy,
-    /// Threshold policy: distance moved since the last insertion (m). hector: 0.4.
+    /// Threshold policy: distance moved since the last insertion (m). Default 0.4, hector's.
     pub map_update_distance_thresh: f64,
-    /// Threshold policy: yaw turned since the last insertion (rad). hector: 0.9.
+    /// Threshold policy: yaw turned since the last insertion (rad). Default 0.9, hector's.
     pub map_update_angle_thresh: f64,
     /// Threshold policy, mode "3d" only: height change since the last insertion (m) that also
-    /// triggers one. A 2D scanner sees a new slice of the world whenever the vehicle climbs or
-    /// tilts; hector's planar thresholds never map it, so the octree has nothing at the new
-    /// height (the paper's "pose has changed by a certain amount", read for the 6-DoF pose).
-    /// 0 = off (hector's rule). Default 0.025 (half a 5 cm cell). Measured (`octoslam run`, 3D,
-    /// threshold mapping, simulated 60 s URG-04LX flights, seeds 1–8, mean position RMSE):
-    /// tilted wall 1.656 m off → 0.378 m at 0.025 m / 0.01 rad (0.513 at 0.05 / 0.02, 0.620 at
-    /// 0.1 / 0.05, 0.983 at 0.05 m without tilt); corridor 2.357 → 0.799 m (0.874, 1.243,
-    /// 1.209). Same flights, 2D threshold: 0.512 / 2.641 m; 3D constant: 0.426 / 0.623 m. On a
-    /// tilting flight this maps most scans (tests/slam_pipeline.rs: 242 of 300, RMSE 22.7 mm;
-    /// 28 of 300 and 138.8 mm with the planar rule alone).
+    /// triggers one; 0 = off (hector's planar rule). Default 0.025 (half a 5 cm cell): a 2D
+    /// scanner sees a new slice of the world whenever the vehicle climbs, and with the planar
+    /// rule alone those slices are never mapped (docs/design.md §11).
     pub map_update_height_thresh: f64,
     /// Threshold policy, mode "3d" only: roll or pitch change since the last insertion (rad)
-    /// that also triggers one (a tilt of 0.01 rad moves the slice 2.5 cm at 2.5 m). 0 = off.
-    /// Default 0.01 (see `map_update_height_thresh` for the measurement).
+    /// that also triggers one; 0 = off. Default 0.01: at 2.5 m range a tilt of 0.01 rad moves
+    /// the scan plane by 2.5 cm, half a cell, as `map_update_height_thresh` does.
     pub map_update_tilt_thresh: f64,
-    /// Finest cell edge (m): the octree's leaf and the 2D grid's finest cell. hector: 0.05.
+    /// Finest cell edge (m): the octree's leaf and the 2D grid's finest cell. Default 0.05,
+    /// hector's.
     pub map_resolution: f64,
-    /// Matching levels L (octree depths 16 … 17 − L; grid cells r … 2^(L−1)·r). hector: 3.
+    /// Matching levels L (octree depths 16 … 17 − L; grid cells r … 2^(L−1)·r). Default 3,
+    /// hector's.
     pub map_multi_res_levels: usize,
-    /// OctoMap `prob_hit`. Default 0.7.
+    /// OctoMap `prob_hit`. Default 0.7, OctoMap's.
     pub prob_hit: f64,
-    /// OctoMap `prob_miss` of the SLAM's octree. Default 0.45, not OctoMap's 0.4: a 2D scanner's
-    /// rays graze the walls of its own scan plane, and at 0.4 two grazing misses undo a hit, so
-    /// walls erode in a pattern that follows the sensor's own path (the matcher then reads
-    /// structure along a featureless wall; tests/registration.rs, corridor covariance) and a
-    /// tilted wall loses the slices it was seen in. Measured (`octoslam run`, 3D, constant
-    /// mapping, simulated 60 s flights, seeds 1–16, mean position RMSE): tilted wall 0.565 m at
-    /// 0.4 → 0.370 m at 0.45 (0.48: 0.346 m on seeds 1–8, but tests/slam_pipeline.rs perfect
-    /// scans 25 → 72 mm); corridor 0.468 → 0.567 m (same median; two flights that reach a
-    /// fresh slice under the ceiling fail worse). tests/slam_pipeline.rs 3D RMSE 25.1 → 24.0 mm
-    /// (perfect), 23.6 → 20.7 mm (noisy). The tree stays OctoMap-exact for the parameter given.
+    /// OctoMap `prob_miss` of the SLAM's octree. Default 0.45 rather than OctoMap's 0.4: a 2D
+    /// scanner's rays graze the walls of its own scan plane, and at 0.4 two grazing misses
+    /// undo a hit, so the walls erode along the sensor's path (docs/design.md §4.2). The tree
+    /// stays OctoMap-exact for the value given.
     pub prob_miss: f64,
-    /// OctoMap `clamping_thres_min`. Default 0.12 (octomap_server's).
+    /// OctoMap `clamping_thres_min`. Default 0.12, octomap_server's.
     pub clamping_thres_min: f64,
-    /// OctoMap `clamping_thres_max`. Default 0.97 (octomap_server's).
+    /// OctoMap `clamping_thres_max`. Default 0.97, octomap_server's.
     pub clamping_thres_max: f64,
-    /// OctoMap `occupancy_thres`. Default 0.5.
+    /// OctoMap `occupancy_thres`. Default 0.5, OctoMap's.
     pub occupancy_thres: f64,
     /// OctoMap `maxrange` of insertPointCloud (m): endpoints farther from the laser only clear
-    /// free space up to this distance. `None` = unlimited.
+    /// free space up to this distance. Default `None` (unlimited), OctoMap's.
     pub max_range: Option<f64>,
     /// Beams without a return clear free space up to this distance (m), never marking a hit.
-    /// `None` = they clear nothing (hector_mapping).
+    /// Default `None` (they clear nothing), hector_mapping's behaviour (docs/design.md §4.3).
     pub no_return_clear_distance: Option<f64>,
-    /// OctoMap `discretize` of insertPointCloud. Default false.
+    /// OctoMap `discretize` of insertPointCloud. Default false, OctoMap's.
     pub discretize: bool,
     /// The paper's unknown-space heuristic for matching on the octree: an endpoint in unknown
-    /// space is interpolated at the spacing of the deepest existing node containing it.
-    /// Default false: it widens the basin of attraction but, on maps built from a 2D scanner,
-    /// pulls endpoints to coarse-cell centres and raised the tracking error in our tests.
+    /// space is interpolated at the spacing of the deepest existing node containing it
+    /// (docs/design.md §5.4). Default false: it widens the basin of attraction, but on maps
+    /// built from a 2D scanner it pulls endpoints to coarse-cell centres and tracks worse.
     pub widen_unknown_space: bool,
-    /// The coarsest lattice level the widening may reach (cells of 2ⁿ·`map_resolution`);
-    /// 15 = no cap (the deepest existing node, however coarse). Default 15.
+    /// The coarsest lattice level the widening may reach (cells of 2ⁿ·`map_resolution`).
+    /// Default 15, no cap: the deepest existing node, however coarse, as in the paper.
     pub unknown_space_max_level: usize,
     /// Matching on the octree: an unknown cell is read from the nearest known cells of its
     /// column (same x, y) up to this many cells of the level below and above, interpolated in
-    /// z. A 2D scanner on a tilting vehicle sees a new thin slice of the world with every scan;
-    /// without this most endpoints of a fresh slice sit in unknown cells and carry no gradient.
-    /// 0 = off (default): measured on the simulated flights (seeds 2–5) it helps as often as
-    /// it hurts (on tilted walls the borrowed slice is biased by dz·tan(tilt)), on
-    /// tests/slam_pipeline.rs it raises the 3D RMSE (28 → 67 mm at 8 cells) and costs ≈4× the
-    /// matching time.
+    /// z (docs/design.md §5.5). Default 0 (off): on tilted walls the borrowed slice is biased
+    /// by dz·tan(tilt), and it tracked worse than without.
     pub vertical_search_cells: usize,
     /// Matching on the octree: interpolate each cell linearly in z between the two slices
-    /// around the endpoint's height (trilinear M) instead of reading the slice containing it.
-    /// Default true: with perfect poses and attitude (`slam::bias_tests`, seed 1, 10 s, noisy
-    /// URG-04LX) the per-scan error from the true pose fell 14.3 → 11.1 mm mean, 58 → 27 mm max
-    /// (corridor), 179 → 113 mm max (tilted wall); tests/slam_pipeline.rs 3D RMSE 33.1 → 25.1 mm
-    /// (perfect scans), 28.5 → 23.6 mm (noisy).
+    /// around the endpoint's height (trilinear M) instead of reading the slice containing it
+    /// (docs/design.md §5.3). Default true: it lowers the error of every 3D configuration
+    /// measured.
     pub interpolate_z: bool,
-    /// Octree insertion: a ray clears free space only up to this distance (m) before its
-    /// endpoint, so the rays of later scans that graze a wall do not clear the cells earlier
-    /// scans marked occupied. 0 = OctoMap's `insertPointCloud` exactly. Default 0: matched
-    /// from the true pose (`slam::bias_tests`) 0.05 m lowered the per-scan error (with z
-    /// interpolation 11.1 → 9.2 mm mean, corridor; 23.7 → 16.3 mm, tilted wall), but while
-    /// tracking (tests/slam_pipeline.rs) it raised the 3D RMSE (25.1 → 86.2 mm perfect scans,
-    /// 23.6 → 32.5 mm noisy): walls left behind by slightly wrong poses are never cleared.
-    pub free_space_stop_distance: f64,
-    /// Octree insertion: a ray clears free space only up to `margin / sin(α)` before its
-    /// endpoint (at most 0.5 m), α the angle between the ray and the surface it hit (estimated
-    /// from the neighbouring endpoints of the scan): the cells a grazing ray crosses within
-    /// `margin` of the surface — the wall's own row — are not worn away. 0 = off (default).
-    /// Measured (`octoslam run`, 3D, constant mapping, simulated flights, seeds 1–8, mean
-    /// position RMSE; off: tilted wall 0.426 m, corridor 0.623 m): 0.025 m → 0.360 / 0.872 m,
-    /// 0.0125 m → 0.410 / 0.609 m — mixed, so off. In tests/registration.rs's corridor octree
-    /// 0.025 m raised the covariance ratio along/across from 13 to 32.
-    pub free_space_grazing_margin: f64,
-    /// In mode "2d", also build the octree from the 2D-SLAM poses (the paper's Fig. 3 compares
-    /// these 3D maps). Default true.
+    /// In mode "2d", also build the octree from the 2D-SLAM poses. Default true: the paper's
+    /// Fig. 3 compares these 3D maps.
     pub octree_in_2d_mode: bool,
 }
 
@@ -159,8 +129,6 @@ impl Default for MapConfig {
             unknown_space_max_level: 15,
             vertical_search_cells: 0,
             interpolate_z: true,
-            free_space_stop_distance: 0.0,
-            free_space_grazing_margin: 0.0,
             octree_in_2d_mode: true,
         }
     }
@@ -197,9 +165,6 @@ impl MapConfig {
         }
         if self.vertical_search_cells > 1024 {
             return bad("vertical_search_cells must be in 0..=1024");
-        }
-        if !nonneg(self.free_space_stop_distance) || !nonneg(self.free_space_grazing_margin) {
-            return bad("free_space_stop_distance/_grazing_margin must be finite and >= 0");
         }
         if self.unknown_space_max_level > 15 {
             return bad("unknown_space_max_level must be in 0..=15");

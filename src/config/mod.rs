@@ -3,8 +3,11 @@
 //! vocabulary for the sensor model.
 //!
 //! Entry points: [`SlamConfig`] (`from_toml_str`, `to_toml_string`, `load`, `save`,
-//! `validate`); the sections [`MapConfig`] (with [`MapMode`], [`MappingPolicy`]) and
-//! [`FramesConfig`] (with [`MountPose`]) live in [`map`] and [`frames`].
+//! `validate`; the default and the preset [`SlamConfig::for_planar_logs`]); the sections
+//! [`MapConfig`] (with [`MapMode`], [`MappingPolicy`]), [`FramesConfig`] (with [`MountPose`])
+//! and [`AltitudeConfig`] live in [`map`], [`frames`] and [`altitude`]; [`removed`] lists the
+//! keys this version no longer reads. hector_slam's own matcher is
+//! [`MatcherConfig::hector`].
 //!
 //! ```toml
 //! [map]                       # what is mapped, when, and how (MapConfig)
@@ -28,6 +31,7 @@
 pub mod altitude;
 pub mod frames;
 pub mod map;
+pub mod removed;
 
 pub use altitude::AltitudeConfig;
 pub use frames::{FramesConfig, MountPose};
@@ -41,8 +45,9 @@ use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-/// The whole configuration (module docs show the TOML layout).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// The whole configuration (module docs show the TOML layout). [`SlamConfig::default`] is
+/// every section's default, the matcher included ([`MatcherConfig::default`], the pipeline's).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SlamConfig {
     /// The map: mode, policy, resolution, sensor model.
@@ -58,29 +63,8 @@ pub struct SlamConfig {
     pub frames: FramesConfig,
     /// Height from a downward range sensor: floor steps.
     pub altitude: AltitudeConfig,
-    /// Pose T = (x, y, ψ) of the first scan (m, m, rad).
+    /// Pose T = (x, y, ψ) of the first scan (m, m, rad). Default the origin.
     pub initial_pose: PlanarPose,
-}
-
-impl Default for SlamConfig {
-    /// Every section's defaults, except the matcher: [`MatcherConfig::robust`] (step halving,
-    /// a weak pull towards the prediction, per-level support and cost checks, a
-    /// constant-velocity start). On OctoMap's log-odds (hit 0.7, clamped at 0.97) the
-    /// residuals stay large at the optimum, and undamped Gauss–Newton (hector's) 2-cycles by
-    /// centimetres or diverges there; a level with no support let the coarse levels slide the
-    /// pose by metres (tests/slam_pipeline.rs: noisy 3D RMSE 34.5 mm with hector + halving,
-    /// 28.5 mm with the robust matcher).
-    fn default() -> Self {
-        Self {
-            map: MapConfig::default(),
-            filter: FilterConfig::default(),
-            matcher: MatcherConfig::robust(),
-            grid: GridConfig::default(),
-            frames: FramesConfig::default(),
-            altitude: AltitudeConfig::default(),
-            initial_pose: PlanarPose::default(),
-        }
-    }
 }
 
 /// Writes `over` into `base`, table by table (keys of `over` win).
@@ -97,17 +81,11 @@ fn merge_tables(base: &mut toml::Table, over: toml::Table) {
 
 impl SlamConfig {
     /// The preset `octoslam run --carmen` uses without `--config`: a ground robot's planar logs
-    /// (CARMEN) in mode "2d" with the odometry prior, four matching levels (40 cm coarsest cells
-    /// for the larger motion between keyframes), 12 fine / 8 coarse Gauss–Newton steps and a
-    /// stronger pull towards the odometry prediction (200 instead of 40), and a local grid of
-    /// the last 20 mapped scans (`grid.window_scans`). Measured (keyframe relative error
-    /// against the corrected poses, mean, from [`SlamConfig::default`] in mode "2d"): Intel
-    /// 0.0479 m / 1.167° → 0.0351 m / 0.819° (levels, steps, weights) → 0.0286 / 0.471 (with
-    /// skipped keyframes' odometry carried and the window), ACES 0.0460 / 0.606 → 0.0424 /
-    /// 0.377 → 0.0436 / 0.335, FR079 0.0249 / 0.500 → 0.0249 / 0.493 → 0.0248 / 0.495. Window
-    /// sizes 5 / 10 / 40 scans read about the same (Intel 0.0285 / 0.0284 / 0.0284 m); tried and
-    /// worse overall: 5 levels, 20 / 12 steps, prior weights 500 or 2000, a rotation weight of
-    /// 1000, 4 levels alone, 2.5–3 cm cells.
+    /// (CARMEN) in mode "2d" with the odometry prior, four matching levels (40 cm coarsest
+    /// cells for the larger motion between keyframes), 12 fine / 8 coarse Gauss–Newton steps,
+    /// a stronger pull towards the odometry prediction (200 instead of 40) and a local grid of
+    /// the last 20 mapped scans (`grid.window_scans`); together they lowered the keyframe error
+    /// on the Intel, ACES and FR079 logs (docs/experiments.md §5).
     pub fn for_planar_logs() -> Self {
         let mut config = Self::default();
         config.map.mode = MapMode::TwoD;
@@ -155,16 +133,17 @@ impl SlamConfig {
         Ok(())
     }
 
-    /// Parses TOML and validates it. Missing keys take [`SlamConfig::default`]'s values (so
-    /// the matcher is [`MatcherConfig::robust`] unless the file says otherwise); `[grid]`'s resolution and
-    /// levels default to `[map]`'s.
+    /// Parses TOML and validates it. Missing keys take [`SlamConfig::default`]'s values;
+    /// `[grid]`'s resolution and levels default to `[map]`'s.
     ///
     /// # Errors
-    /// [`Error::Config`] for a syntax error, an unknown key, a wrong type or a failed
+    /// [`Error::Config`] for a syntax error, a key this version no longer reads (the message
+    /// names it and says why it went: [`removed`]), an unknown key, a wrong type or a failed
     /// [`SlamConfig::validate`].
     pub fn from_toml_str(text: &str) -> Result<Self> {
         let config_error = |e: toml::de::Error| Error::Config(e.to_string());
         let table: toml::Table = toml::from_str(text).map_err(config_error)?;
+        removed::check(&table)?;
         let grid = table.get("grid").and_then(toml::Value::as_table);
         let has = |key: &str| grid.is_some_and(|g| g.contains_key(key));
         let (has_resolution, has_levels) = (has("map_resolution"), has("map_multi_res_levels"));
@@ -297,7 +276,7 @@ mod tests {
             (c.frames.base_from_laser.z, c.frames.base_from_laser.x),
             (0.2, 0.0)
         );
-        assert_eq!(c.matcher, MatcherConfig::robust());
+        assert_eq!(c.matcher, MatcherConfig::default());
         let partial = SlamConfig::from_toml_str("[matcher]\nfine_iterations = 9").unwrap();
         assert!(partial.matcher.backtracking && partial.matcher.fine_iterations == 9);
     }

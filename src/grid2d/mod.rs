@@ -22,31 +22,35 @@ pub use window::ScanWindow;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 
-/// The 2D map's parameters (hector_mapping names and defaults, except `map_growable`).
+/// The 2D map's parameters (hector_mapping names and defaults, except `map_growable` and
+/// `map_max_size`, which hector does not have).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct GridConfig {
-    /// Finest cell edge r (m). hector: 0.05.
+    /// Finest cell edge r (m). Default 0.05, hector's.
     pub map_resolution: f64,
-    /// Number of levels L (cells r … 2^(L−1)·r). hector: 3.
+    /// Number of levels L (cells r … 2^(L−1)·r). Default 3, hector's.
     pub map_multi_res_levels: usize,
-    /// Cells per side of the finest level at start (coarser levels: halved per level). hector: 1024.
+    /// Cells per side of the finest level at start (coarser levels: halved per level).
+    /// Default 1024, hector's.
     pub map_size: usize,
-    /// Where the map origin sits along x as a fraction of the width. hector: 0.5.
+    /// Where the map origin sits along x as a fraction of the width. Default 0.5, hector's.
     pub map_start_x: f64,
-    /// Where the map origin sits along y as a fraction of the height. hector: 0.5.
+    /// Where the map origin sits along y as a fraction of the height. Default 0.5, hector's.
     pub map_start_y: f64,
-    /// Grow the map when a scan leaves it (hector's map is fixed: rays leaving it are dropped).
-    /// Default: true.
+    /// Grow the map when a scan leaves it. Default true: hector's fixed map (51 m across at
+    /// the defaults) drops the rays that leave it.
     pub map_growable: bool,
     /// Upper bound on cells per side of the finest level when growing (≈8 bytes per cell).
+    /// Default 8192: a 410 m square at 5 cm, about 0.5 GB for the finest level.
     pub map_max_size: usize,
-    /// Probability of a free observation (log-odds ≈ −0.405). hector: 0.4.
+    /// Probability of a free observation (log-odds ≈ −0.405). Default 0.4, hector's.
     pub update_factor_free: f64,
-    /// Probability of an occupied observation (log-odds ≈ +2.197). hector: 0.9.
+    /// Probability of an occupied observation (log-odds ≈ +2.197). Default 0.9, hector's.
     pub update_factor_occupied: f64,
     /// Hold only the last N mapped scans (a local map, rebuilt at every mapped scan; see
-    /// [`ScanWindow`]); 0 = every scan, as hector. `SlamConfig::for_planar_logs` uses 20.
+    /// [`ScanWindow`]); 0 = every scan. Default 0, hector's global map;
+    /// `SlamConfig::for_planar_logs` uses 20.
     pub window_scans: usize,
 }
 

@@ -248,9 +248,9 @@ mod tests {
         let eq = normal_equations(&Ramp, &scan, &PlanarPose::default(), 0);
         assert_eq!((eq.points_sampled, eq.points_informative), (2, 2));
         assert_eq!(eq.hessian[(1, 1)], 0.0);
-        assert!(solve_step(&eq, &MatcherConfig::default()).is_none());
+        assert!(solve_step(&eq, &MatcherConfig::hector()).is_none());
         let start = PlanarPose::new(1.0, 2.0, 0.3);
-        let out = refine_on_level(&Ramp, &scan, (start, &start), 0, &MatcherConfig::default());
+        let out = refine_on_level(&Ramp, &scan, (start, &start), 0, &MatcherConfig::hector());
         assert_eq!((out.pose, out.steps), (PlanarPose::new(1.0, 2.0, 0.3), 0));
     }
 
@@ -263,11 +263,11 @@ mod tests {
         };
         let config = MatcherConfig {
             max_translation_step: Some(0.5),
-            ..Default::default()
+            ..MatcherConfig::hector()
         };
         let step = solve_step(&eq, &config).unwrap();
         assert!((step - Vec3::new(0.3, 0.4, -0.2)).norm() < 1e-12);
-        let free = solve_step(&eq, &MatcherConfig::default()).unwrap();
+        let free = solve_step(&eq, &MatcherConfig::hector()).unwrap();
         assert!((free - Vec3::new(3.0, 4.0, -0.2)).norm() < 1e-12);
     }
 }

@@ -39,61 +39,89 @@ pub struct StabilizedScan<'a> {
     pub z: f64,
 }
 
-/// Gauss–Newton settings; defaults are hector_slam's behaviour.
+/// Gauss–Newton settings. The default is the pipeline's matcher ([`crate::config::SlamConfig`]
+/// uses it): hector_slam's iterations and clamps with step halving, a weak pull towards the
+/// prediction, per-level checks and a constant-velocity start; [`MatcherConfig::hector`] is
+/// hector_slam's own. Each field's doc says why its default is what it is; the measurements
+/// are in `docs/experiments.md`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct MatcherConfig {
-    /// GN steps at the finest level. hector: 6.
+    /// GN steps at the finest level. Default 6, hector's.
     pub fine_iterations: usize,
-    /// GN steps at each coarser level. hector: 4.
+    /// GN steps at each coarser level. Default 4, hector's.
     pub coarse_iterations: usize,
-    /// Stop a level once a step moves less than this (m) … (0 = never stop early, as hector).
+    /// Stop a level once a step moves less than this (m) … Default 0 (never stop early, as
+    /// hector): with `backtracking` a level already stops when no step lowers the cost.
     pub convergence_translation: f64,
-    /// … and turns less than this (rad). 0 = never stop early, as hector.
+    /// … and turns less than this (rad). Default 0, as `convergence_translation`.
     pub convergence_rotation: f64,
-    /// Clamp of |Δψ| per step (rad). hector: 0.2.
+    /// Clamp of |Δψ| per step (rad). Default 0.2, hector's.
     pub max_rotation_step: f64,
-    /// Clamp of |Δ(x, y)| per step (m); `None` = no clamp (hector).
+    /// Clamp of |Δ(x, y)| per step (m). Default `None` (no clamp, as hector): step halving
+    /// already refuses a step that raises the cost.
     pub max_translation_step: Option<f64>,
-    /// σ of a residual `1 − M` for Σ = σ²·H⁻¹; `None` = estimate σ² = Σeᵢ²/(n − 3).
+    /// σ of a residual `1 − M` for Σ = σ²·H⁻¹. Default `None`: σ² = Σeᵢ²/(n − 3) is estimated
+    /// from the match, so Σ grows when the scan fits the map badly.
     pub residual_sigma: Option<f64>,
     /// Halve a step that does not lower Σeᵢ² (up to 5 times) and stop a level when none does.
-    /// Undamped GN (hector, `false`) ends in a ±few-mm 2-cycle around the optimum, because M
-    /// has a kink at cell centres; turn this on for the convergence tolerances to bite.
+    /// Default true: on OctoMap's log-odds the residuals stay large at the optimum and M has a
+    /// kink at cell centres, so undamped GN (hector's, `false`) 2-cycles by centimetres or
+    /// diverges there.
     pub backtracking: bool,
     /// Weight λₜ (1/m²) of a Tikhonov term λₜ·‖(x, y) − (x, y)₀‖² added to Σeᵢ², pulling the
-    /// match towards its start (the prediction). An endpoint on a wall adds |∇M|² ≈ 10–400 /m²
-    /// to H, so a λₜ of tens is negligible where the scan constrains the pose and decides only
-    /// along directions it does not constrain (a featureless corridor's axis), where
-    /// unregularised GN slides on noise. 0 = off (hector).
+    /// match towards its start (the prediction); 0 = off (hector). Default 40: an endpoint on
+    /// a wall adds |∇M|² ≈ 10–400 /m² to H, so the term is negligible where the scan constrains
+    /// the pose and decides only along directions it does not (a featureless corridor's
+    /// axis), where unregularised GN slides on noise.
     pub prior_weight_translation: f64,
-    /// Weight λ_ψ (1/rad²) of the same term for the yaw: λ_ψ·(ψ − ψ₀)². 0 = off (hector).
+    /// Weight λ_ψ (1/rad²) of the same term for the yaw: λ_ψ·(ψ − ψ₀)²; 0 = off (hector).
+    /// Default 40, for the same reason as `prior_weight_translation`.
     pub prior_weight_rotation: f64,
     /// Keep a level's result only if it ends with at least `min_points_per_level` informative
     /// endpoints and a cost (Σeᵢ² + prior) no higher than the level's start; and keep the
     /// coarse-to-fine result only if the finest level's cost there is no higher than at the
-    /// start pose (otherwise the finest level alone, from the start). `false` = hector.
+    /// start pose (otherwise the finest level alone, from the start); `false` = hector.
+    /// Default true: early scans fall in slices of the octree no scan has filled, where a
+    /// level without support lets the coarse levels slide the pose by metres.
     pub level_checks: bool,
     /// The support a level needs with `level_checks` (endpoints with a non-zero gradient).
+    /// Default 10, a few times the three unknowns of a step.
     pub min_points_per_level: usize,
     /// Used by [`crate::slam::Slam`], not by [`match_scan`]: without an odometry prior, start
     /// each match from the last pose moved by the last estimated velocity (x, y) over the time
     /// since the last scan (a constant-velocity model; the yaw still comes from the yaw-rate
-    /// prior, if any). `false` = the last pose (hector).
+    /// prior, if any); `false` = the last pose (hector). Default true: a vehicle flying at
+    /// 1 m/s has moved 10 cm between scans at 10 Hz, which the prediction takes out of the
+    /// match.
     pub constant_velocity: bool,
     /// Degenerate directions (see [`degeneracy`]): a step's components along eigenvectors of
     /// the data Hessian H with eigenvalues below this ratio × H's largest (ψ counted at 1 m)
-    /// are replaced by the pull to the prediction. 0 = off (hector, and the default: on the
-    /// simulated 60 s flights, 3D constant mapping, corridor / tilted-wall seeds 1–4, RMSE (m)
-    /// 0.76 0.29 0.25 0.87 / 0.47 0.26 0.45 0.87 off; 3.00 0.61 0.17 0.39 / 0.36 0.22 0.64
-    /// 0.91 at 0.03; 0.08–0.10 lets corridors slide further. In a corridor's fresh slice the
-    /// axis is not unconstrained but wrongly constrained by the last scans inserted, λ_min ≈
-    /// 2–5 % of λ_max: the remedy is not this threshold alone.)
+    /// are replaced by the pull to the prediction; 0 = off (hector). Default 0: on the
+    /// simulated flights it fixes some corridor flights and breaks others (docs/design.md §10).
     pub degeneracy_ratio: f64,
 }
 
 impl Default for MatcherConfig {
+    /// The pipeline's matcher (the type's docs).
     fn default() -> Self {
+        Self {
+            backtracking: true,
+            prior_weight_translation: 40.0,
+            prior_weight_rotation: 40.0,
+            level_checks: true,
+            min_points_per_level: 10,
+            constant_velocity: true,
+            ..Self::hector()
+        }
+    }
+}
+
+impl MatcherConfig {
+    /// hector_slam's matcher: undamped Gauss–Newton with 6 fine / 4 coarse steps, the 0.2 rad
+    /// yaw clamp, no pull towards the prediction, no per-level checks, each match started
+    /// from the last pose.
+    pub fn hector() -> Self {
         Self {
             fine_iterations: 6,
             coarse_iterations: 4,
@@ -109,22 +137,6 @@ impl Default for MatcherConfig {
             min_points_per_level: 0,
             constant_velocity: false,
             degeneracy_ratio: 0.0,
-        }
-    }
-}
-
-impl MatcherConfig {
-    /// The pipeline's matcher ([`crate::config::SlamConfig`]'s default): hector's iterations
-    /// and clamps with step halving, a weak pull towards the prediction and per-level checks.
-    pub fn robust() -> Self {
-        Self {
-            backtracking: true,
-            prior_weight_translation: 40.0,
-            prior_weight_rotation: 40.0,
-            level_checks: true,
-            min_points_per_level: 10,
-            constant_velocity: true,
-            ..Self::default()
         }
     }
 }
@@ -185,12 +197,18 @@ mod tests {
 
     #[test]
     fn config_defaults_and_validation() {
-        let c = MatcherConfig::default();
-        assert!(c.validate().is_ok());
+        let (c, h) = (MatcherConfig::default(), MatcherConfig::hector());
+        assert!(c.validate().is_ok() && h.validate().is_ok());
         assert_eq!(
             (c.fine_iterations, c.coarse_iterations, c.max_rotation_step),
+            (h.fine_iterations, h.coarse_iterations, h.max_rotation_step)
+        );
+        assert_eq!(
+            (h.fine_iterations, h.coarse_iterations, h.max_rotation_step),
             (6, 4, 0.2)
         );
+        assert!(c.backtracking && c.level_checks && c.constant_velocity);
+        assert!(!h.backtracking && !h.level_checks && !h.constant_velocity);
         let with = |f: fn(&mut MatcherConfig)| {
             let mut c = MatcherConfig::default();
             f(&mut c);

@@ -254,7 +254,7 @@ mod basin {
             backtracking: true,
             fine_iterations: 10,
             coarse_iterations: 6,
-            ..Default::default()
+            ..MatcherConfig::hector()
         }
     }
 

@@ -119,7 +119,7 @@ fn match_from(
         points_in_stabilized: &points,
         z: 0.0,
     };
-    match_scan(grid, &scan, start, &MatcherConfig::default()).unwrap()
+    match_scan(grid, &scan, start, &MatcherConfig::hector()).unwrap()
 }
 
 /// Walls through 5 cm cell centres: the map's M peaks exactly on them (no quantization bias).
@@ -256,16 +256,16 @@ fn unknown_map_and_empty_scan() {
         z: 0.0,
     };
     let start = PlanarPose::new(0.1, 0.2, 0.3);
-    let r = match_scan(&grid, &scan, &start, &MatcherConfig::default()).unwrap();
+    let r = match_scan(&grid, &scan, &start, &MatcherConfig::hector()).unwrap();
     assert_eq!((r.pose, r.points_used), (start, 0));
     assert_eq!(r.iterations_per_level, vec![0, 0, 0]);
     let empty = StabilizedScan {
         points_in_stabilized: &[],
         z: 0.0,
     };
-    assert!(match_scan(&grid, &empty, &start, &MatcherConfig::default()).is_err());
+    assert!(match_scan(&grid, &empty, &start, &MatcherConfig::hector()).is_err());
     let nan = PlanarPose::new(f64::NAN, 0.0, 0.0);
-    assert!(match_scan(&grid, &scan, &nan, &MatcherConfig::default()).is_err());
+    assert!(match_scan(&grid, &scan, &nan, &MatcherConfig::hector()).is_err());
 }
 
 #[test]
@@ -281,7 +281,7 @@ fn backtracking_lets_the_convergence_tolerance_stop_early() {
     let tolerant = MatcherConfig {
         convergence_translation: 1e-3,
         convergence_rotation: 1e-3,
-        ..Default::default()
+        ..MatcherConfig::hector()
     };
     // Undamped GN 2-cycles around the optimum, so the tolerance never fires (hector's behaviour).
     let plain = match_scan(&grid, &scan, &start, &tolerant).unwrap();

@@ -24,17 +24,17 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct FilterConfig {
-    /// Endpoints at or below this range are dropped (m). hector_mapping default: 0.4.
+    /// Endpoints at or below this range are dropped (m). Default 0.4, hector_mapping's.
     pub laser_min_dist: f64,
-    /// Endpoints at or beyond this range are dropped (m). hector_mapping default: 30.
+    /// Endpoints at or beyond this range are dropped (m). Default 30, hector_mapping's.
     pub laser_max_dist: f64,
     /// Lowest endpoint height relative to the laser kept by the 2D down-projection (m).
-    /// hector_mapping default: −1.
+    /// Default −1, hector_mapping's.
     pub laser_z_min_value: f64,
     /// Highest endpoint height relative to the laser kept by the 2D down-projection (m).
-    /// hector_mapping default: +1.
+    /// Default +1, hector_mapping's.
     pub laser_z_max_value: f64,
-    /// Keep every n-th beam (1 = all).
+    /// Keep every n-th beam. Default 1: every beam, as the scanner gives them.
     pub beam_decimation: usize,
 }
 
