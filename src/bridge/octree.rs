@@ -7,7 +7,8 @@ use std::os::unix::ffi::OsStrExt;
 use std::path::Path;
 
 use super::ffi::{OccupancyOut, ParamsIO, RayOut, Vec3f};
-use super::status::{guard, guard_mut, guard_ref, BridgeResult};
+use super::status::{guard, guard_change, guard_read, BridgeResult};
+use crate::ffi::failure::Guarded;
 use crate::octree::io::header::{BT_MAGIC, OT_MAGIC};
 use crate::octree::{probability, InsertOptions, OcTree, Point3f};
 use crate::{Error, Result};
@@ -15,16 +16,14 @@ use crate::{Error, Result};
 /// An octree owned by a C++ `octoslam::OcTree`.
 #[derive(Debug)]
 pub struct RsOcTree {
-    tree: OcTree,
-    poisoned: bool,
+    tree: Guarded<OcTree>,
 }
 
 impl RsOcTree {
     /// Wraps a tree.
     pub fn boxed(tree: OcTree) -> Box<Self> {
         Box::new(Self {
-            tree,
-            poisoned: false,
+            tree: Guarded::new(tree),
         })
     }
 }
@@ -94,12 +93,11 @@ pub fn octree_from_bytes(bytes: &[u8]) -> BridgeResult<Box<RsOcTree>> {
 
 impl RsOcTree {
     fn read<T>(&self, body: impl FnOnce(&OcTree) -> Result<T>) -> BridgeResult<T> {
-        guard_ref(self.poisoned, || body(&self.tree))
+        guard_read(&self.tree, body)
     }
 
     fn change<T>(&mut self, body: impl FnOnce(&mut OcTree) -> Result<T>) -> BridgeResult<T> {
-        let tree = &mut self.tree;
-        guard_mut(&mut self.poisoned, || body(tree))
+        guard_change(&mut self.tree, body)
     }
 
     /// Writes `.bt` (0) or `.ot` (1) to `path`.

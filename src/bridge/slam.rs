@@ -5,7 +5,8 @@ use super::config::{iso3_to_array, to_slam_config};
 use super::ffi::{AltitudeIn, AttitudeIn, ConfigFields, EstimateOut, Pose2, PriorIn, ScanHeader};
 use super::map_reader::RsMapReader;
 use super::octree::{encode, path_of};
-use super::status::{guard, guard_mut, guard_ref, BridgeResult};
+use super::status::{guard, guard_change, guard_read, BridgeResult};
+use crate::ffi::failure::Guarded;
 use crate::scan::{Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, PlanarPose};
 use crate::slam::{Estimate, Slam};
 use crate::Result;
@@ -13,8 +14,7 @@ use crate::Result;
 /// A pipeline owned by a C++ `octoslam::Slam`.
 #[derive(Debug)]
 pub struct RsSlam {
-    slam: Slam,
-    poisoned: bool,
+    slam: Guarded<Slam>,
 }
 
 /// `Slam(config)`.
@@ -22,8 +22,7 @@ pub fn slam_new(config: &ConfigFields) -> BridgeResult<Box<RsSlam>> {
     guard(|| {
         let slam = Slam::new(to_slam_config(config)?)?;
         Ok(Box::new(RsSlam {
-            slam,
-            poisoned: false,
+            slam: Guarded::new(slam),
         }))
     })
 }
@@ -103,12 +102,11 @@ fn estimate_out(e: &Estimate) -> EstimateOut {
 
 impl RsSlam {
     fn read<T>(&self, body: impl FnOnce(&Slam) -> Result<T>) -> BridgeResult<T> {
-        guard_ref(self.poisoned, || body(&self.slam))
+        guard_read(&self.slam, body)
     }
 
     fn change<T>(&mut self, body: impl FnOnce(&mut Slam) -> Result<T>) -> BridgeResult<T> {
-        let slam = &mut self.slam;
-        guard_mut(&mut self.poisoned, || body(slam))
+        guard_change(&mut self.slam, body)
     }
 
     /// `Slam::process`: one scan; on an error the pose and the map are unchanged.

@@ -1,14 +1,14 @@
-//! The panic boundary of the cxx bridge and the error that crosses it.
+//! The cxx bridge's side of the panic boundary: the catch, the failure and the poison flag are
+//! the C ABI's (`crate::ffi::failure`); this module only encodes a failure for C++.
 //!
-//! Entry points: [`guard`] (every bridge function's body), [`guard_mut`] (bodies that change a
-//! handle: a panic there poisons it), [`BridgeError`] (`"<status>|<text>"`, parsed back by
+//! Entry points: [`guard`] (a bridge function's body), [`guard_read`] / [`guard_change`]
+//! (bodies on a handle's [`Guarded`] value: a poisoned handle is refused, a panic while
+//! changing it poisons it), [`BridgeError`] (`"<status>|<text>"`, parsed back by
 //! `cpp/facade/error.cc`), [`debug_force_panic`] (test hook).
 
 use std::fmt;
-use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use crate::ffi::octoslam_status;
-use crate::Error;
+use crate::ffi::failure::{catch_panic, Failure, FfiResult, Guarded};
 
 /// An error on its way to C++: the `octoslam_status` number and the text.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -26,72 +26,39 @@ impl fmt::Display for BridgeError {
     }
 }
 
-impl BridgeError {
-    /// An error with a status of the C ABI.
-    pub fn new(status: octoslam_status, message: impl Into<String>) -> Self {
-        Self {
-            status: status as i32,
-            message: message.into(),
-        }
-    }
-}
-
-impl From<Error> for BridgeError {
-    /// The status of the C ABI for the same error kind (`crate::ffi::status`'s mapping).
-    fn from(e: Error) -> Self {
-        Self::new(octoslam_status::from(&e), e.to_string())
-    }
-}
-
 /// What a bridge function returns.
 pub type BridgeResult<T> = Result<T, BridgeError>;
 
-/// The text of a caught panic payload.
-fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
-    let text = payload
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "non-string payload".into());
-    format!("internal panic caught at the C++ boundary: {text}")
+/// `body` behind the shared boundary, its failure encoded for C++.
+fn boundary<T>(body: impl FnOnce() -> FfiResult<T>) -> BridgeResult<T> {
+    catch_panic(body).map_err(|f: Failure| BridgeError {
+        status: f.status as i32,
+        message: f.message,
+    })
 }
 
-/// Runs `body`, turning its [`Error`] into a [`BridgeError`] and a panic into status
-/// `OCTOSLAM_STATUS_PANIC`.
-pub fn guard<T>(body: impl FnOnce() -> crate::Result<T>) -> BridgeResult<T> {
-    match catch_unwind(AssertUnwindSafe(body)) {
-        Ok(result) => result.map_err(BridgeError::from),
-        Err(payload) => Err(BridgeError::new(
-            octoslam_status::Panic,
-            panic_text(payload.as_ref()),
-        )),
-    }
+/// Runs `body`: its [`crate::Error`] keeps the status of the C ABI for the same kind, a panic
+/// becomes status `OCTOSLAM_STATUS_PANIC`.
+pub(crate) fn guard<T>(body: impl FnOnce() -> crate::Result<T>) -> BridgeResult<T> {
+    boundary(|| Ok(body()?))
 }
 
-/// [`guard`] for a body that changes a handle: refuses a poisoned handle
-/// (`OCTOSLAM_STATUS_POISONED`) and poisons it when `body` panics (its state may be half
-/// changed).
-pub fn guard_mut<T>(
-    poisoned: &mut bool,
-    body: impl FnOnce() -> crate::Result<T>,
+/// [`guard`] for a body that reads a handle's value; a poisoned handle is refused
+/// (`OCTOSLAM_STATUS_POISONED`).
+pub(crate) fn guard_read<H, T>(
+    handle: &Guarded<H>,
+    body: impl FnOnce(&H) -> crate::Result<T>,
 ) -> BridgeResult<T> {
-    if *poisoned {
-        return Err(BridgeError::new(
-            octoslam_status::Poisoned,
-            "the object was poisoned by an earlier internal panic; destroy it",
-        ));
-    }
-    let result = guard(body);
-    if matches!(&result, Err(e) if e.status == octoslam_status::Panic as i32) {
-        *poisoned = true;
-    }
-    result
+    boundary(|| Ok(body(handle.get()?)?))
 }
 
-/// [`guard`] for a read-only body of a handle that may be poisoned.
-pub fn guard_ref<T>(poisoned: bool, body: impl FnOnce() -> crate::Result<T>) -> BridgeResult<T> {
-    let mut flag = poisoned;
-    guard_mut(&mut flag, body)
+/// [`guard`] for a body that changes a handle's value: a poisoned handle is refused, and a
+/// panic in `body` poisons it (its state may be half changed).
+pub(crate) fn guard_change<H, T>(
+    handle: &mut Guarded<H>,
+    body: impl FnOnce(&mut H) -> crate::Result<T>,
+) -> BridgeResult<T> {
+    boundary(|| handle.update(|value| Ok(body(value)?)))
 }
 
 /// Panics inside [`guard`] with `what` (for the tests that show a panic becomes a C++
@@ -105,6 +72,8 @@ pub fn debug_force_panic(what: &[u8]) -> BridgeResult<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ffi::octoslam_status;
+    use crate::Error;
 
     #[test]
     fn errors_carry_the_c_status() {
@@ -116,20 +85,19 @@ mod tests {
     }
 
     #[test]
-    fn a_panic_becomes_an_error_and_poisons_a_mutated_handle() {
+    fn a_panic_becomes_an_error_and_poisons_a_changed_handle() {
         let e = debug_force_panic(b"boom").unwrap_err();
         assert_eq!(e.status, octoslam_status::Panic as i32);
-        assert!(e.message.contains("boom"), "{}", e.message);
-        let mut poisoned = false;
-        let r = guard_mut(&mut poisoned, || -> crate::Result<()> {
+        assert_eq!(e.message, "internal panic: boom");
+        let mut handle = Guarded::new(1);
+        let r = guard_change(&mut handle, |_| -> crate::Result<()> {
             panic!("half done")
         });
-        assert!(r.is_err() && poisoned);
-        let again = guard_mut(&mut poisoned, || Ok(())).unwrap_err();
+        assert_eq!(r.unwrap_err().status, octoslam_status::Panic as i32);
+        let again = guard_change(&mut handle, |_| Ok(())).unwrap_err();
         assert_eq!(again.status, octoslam_status::Poisoned as i32);
-        assert_eq!(
-            guard_ref(true, || Ok(())).unwrap_err().status,
-            octoslam_status::Poisoned as i32
-        );
+        let read = guard_read(&handle, |v| Ok(*v)).unwrap_err();
+        assert_eq!(read.status, octoslam_status::Poisoned as i32);
+        assert_eq!(guard_read(&Guarded::new(4), |v| Ok(*v)), Ok(4));
     }
 }

@@ -1,68 +1,27 @@
-//! The boundary every exported function goes through, and the argument checks it offers.
+//! The C side of the panic boundary every exported function goes through, and the argument
+//! checks it offers. The catch itself, [`Failure`] and the poison flag [`Guarded`] are shared
+//! with the cxx bridge (`super::failure`).
 //!
-//! - [`status_boundary`] runs a body returning [`FfiResult`] under `catch_unwind`: `Ok` →
-//!   `OCTOSLAM_STATUS_OK`, `Err` → its status (the detail goes to the thread's last-error
-//!   message), a panic → `OCTOSLAM_STATUS_PANIC`. [`value_boundary`] does the same for the few
-//!   functions that return a plain value (status strings, version, `_free`).
+//! - [`status_boundary`] runs a body returning [`FfiResult`] behind [`catch_panic`]: `Ok` →
+//!   `OCTOSLAM_STATUS_OK`, a failure (an error or a caught panic) → its status, with the detail
+//!   kept as the thread's last-error message ([`last_error_ptr`]). [`value_boundary`] does the
+//!   same for the few functions that return a plain value (status strings, version, `_free`).
 //! - Argument checks turn raw pointers into references only after a NULL and alignment check:
 //!   [`arg_ref`], [`arg_mut`], [`arg_slice`], [`arg_path`], and [`Out`] for out-parameters,
 //!   which bodies write last, after everything that can fail (outputs only on success).
-//! - [`Guarded`] wraps the value behind a handle with a poison flag: a mutation that panics
-//!   leaves the flag set, so later calls get `OCTOSLAM_STATUS_POISONED` instead of a tree whose
-//!   invariants may be broken. That is why `AssertUnwindSafe` below is sound.
 //! - Handles are the Rust structs themselves behind `Box::into_raw` ([`into_handle`],
-//!   [`free_handle`]): a `*const octoslam_octree` can only become an `&octoslam_octree`, never
-//!   another type, so no cast is needed anywhere.
+//!   [`free_handle`]), their values in a [`Guarded`]: a `*const octoslam_octree` can only become
+//!   an `&octoslam_octree`, never another type, so no cast is needed anywhere.
 //!
 //! `tests/ffi_boundary.rs` fails the build's tests if an exported body skips the boundary.
 
-use std::any::Any;
 use std::cell::RefCell;
 use std::ffi::{c_char, CStr, CString};
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
+use super::failure::catch_panic;
+pub(crate) use super::failure::{Failure, FfiResult, Guarded};
 use super::status::octoslam_status;
-use crate::Error;
-
-/// Why a body failed: the status returned to C and the detail kept as the last-error message.
-#[derive(Debug)]
-pub(crate) struct Failure {
-    /// The status returned to C.
-    pub status: octoslam_status,
-    /// Human-readable detail (names the argument or the underlying error).
-    pub message: String,
-}
-
-/// The result of an exported body.
-pub(crate) type FfiResult<T> = Result<T, Failure>;
-
-impl Failure {
-    /// A failure with `status` and `message`.
-    pub fn new(status: octoslam_status, message: impl Into<String>) -> Self {
-        Failure {
-            status,
-            message: message.into(),
-        }
-    }
-    /// `OCTOSLAM_STATUS_INVALID_ARGUMENT` with `message`.
-    pub fn invalid(message: impl Into<String>) -> Self {
-        Self::new(octoslam_status::InvalidArgument, message)
-    }
-    /// `OCTOSLAM_STATUS_NULL_ARGUMENT` naming the argument.
-    pub fn null(name: &str) -> Self {
-        Self::new(octoslam_status::NullArgument, format!("`{name}` is NULL"))
-    }
-}
-
-impl From<Error> for Failure {
-    fn from(e: Error) -> Self {
-        Failure {
-            status: octoslam_status::from(&e),
-            message: e.to_string(),
-        }
-    }
-}
 
 thread_local! {
     /// The detail of the last failed call on this thread.
@@ -90,38 +49,23 @@ pub(crate) fn last_error_ptr() -> *const c_char {
         .unwrap_or(EMPTY_C_STR)
 }
 
-fn panic_message(payload: &(dyn Any + Send)) -> String {
-    let text = payload
-        .downcast_ref::<&str>()
-        .copied()
-        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
-        .unwrap_or("(non-string payload)");
-    format!("internal panic: {text}")
-}
-
 /// Runs `body` behind the panic boundary and turns its result into a status.
 pub(crate) fn status_boundary(body: impl FnOnce() -> FfiResult<()>) -> octoslam_status {
-    // AssertUnwindSafe: a body that panics while mutating a handle leaves it poisoned
-    // (see `Guarded::update`), so no broken state is observed after the panic.
-    match catch_unwind(AssertUnwindSafe(body)) {
-        Ok(Ok(())) => octoslam_status::Ok,
-        Ok(Err(failure)) => {
+    match catch_panic(body) {
+        Ok(()) => octoslam_status::Ok,
+        Err(failure) => {
             record(&failure.message);
             failure.status
-        }
-        Err(payload) => {
-            record(&panic_message(payload.as_ref()));
-            octoslam_status::Panic
         }
     }
 }
 
 /// Runs `body` behind the panic boundary; a panic returns `on_panic`.
 pub(crate) fn value_boundary<T>(on_panic: T, body: impl FnOnce() -> T) -> T {
-    match catch_unwind(AssertUnwindSafe(body)) {
+    match catch_panic(|| Ok(body())) {
         Ok(v) => v,
-        Err(payload) => {
-            record(&panic_message(payload.as_ref()));
+        Err(failure) => {
+            record(&failure.message);
             on_panic
         }
     }
@@ -230,48 +174,6 @@ impl<T> Out<T> {
     }
 }
 
-/// A handle's value with a poison flag (see the module docs).
-#[derive(Debug)]
-pub(crate) struct Guarded<T> {
-    value: T,
-    poisoned: bool,
-}
-
-impl<T> Guarded<T> {
-    /// A fresh, unpoisoned value.
-    pub fn new(value: T) -> Self {
-        Guarded {
-            value,
-            poisoned: false,
-        }
-    }
-
-    fn check(&self) -> FfiResult<()> {
-        if self.poisoned {
-            return Err(Failure::new(
-                octoslam_status::Poisoned,
-                "handle poisoned by an earlier panic",
-            ));
-        }
-        Ok(())
-    }
-
-    /// Shared access, refused when poisoned.
-    pub fn get(&self) -> FfiResult<&T> {
-        self.check()?;
-        Ok(&self.value)
-    }
-
-    /// Runs `f` on the value; if `f` panics the handle stays poisoned.
-    pub fn update<R>(&mut self, f: impl FnOnce(&mut T) -> FfiResult<R>) -> FfiResult<R> {
-        self.check()?;
-        self.poisoned = true;
-        let r = f(&mut self.value);
-        self.poisoned = false;
-        r
-    }
-}
-
 /// Moves `handle` to the heap and gives its pointer to C.
 pub(crate) fn into_handle<H>(handle: H) -> *mut H {
     Box::into_raw(Box::new(handle))
@@ -290,6 +192,7 @@ pub(crate) unsafe fn free_handle<H>(p: *mut H) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Error;
 
     #[test]
     fn panics_become_a_status_and_a_message() {
@@ -312,15 +215,14 @@ mod tests {
     }
 
     #[test]
-    fn a_panicking_update_poisons() {
+    fn a_panicking_update_poisons_and_reports() {
         let mut g = Guarded::new(1);
         let s = status_boundary(|| g.update(|_| -> FfiResult<()> { panic!("mid-update") }));
         assert_eq!(s, octoslam_status::Panic);
-        assert_eq!(g.get().unwrap_err().status, octoslam_status::Poisoned);
-        assert_eq!(
-            g.update(|_| Ok(())).unwrap_err().status,
-            octoslam_status::Poisoned
-        );
+        let s = status_boundary(|| g.get().map(|_| ()));
+        assert_eq!(s, octoslam_status::Poisoned);
+        let msg = unsafe { CStr::from_ptr(last_error_ptr()) };
+        assert_eq!(msg.to_str().unwrap(), "handle poisoned by an earlier panic");
     }
 
     #[test]

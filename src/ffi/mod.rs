@@ -1,7 +1,7 @@
 //! The C ABI (`include/octoslam.h`, generated from this module by cbindgen 0.24.3).
 //!
 //! Entry points, one file per concept:
-//! - `status`: [`octoslam_status`] (OK = 0), [`octoslam_status_str`],
+//! - `status`: [`octoslam_status`] (OK = 0); `status_text`: [`octoslam_status_str`],
 //!   [`octoslam_last_error_message`].
 //! - `version`: `OCTOSLAM_VERSION_*` macros, [`octoslam_version`], [`octoslam_version_number`].
 //! - `octree`: the [`octoslam_octree`] handle — [`octoslam_octree_new`],
@@ -20,7 +20,10 @@
 //!   altitude, optional motion prior) in; `slam_estimate`: the [`octoslam_estimate`] out.
 //! - `slam_map`: [`octoslam_slam_map_copy`] (into a new `octoslam_octree`), `.bt` / `.ot` to and
 //!   from a path or a caller buffer ([`octoslam_slam_map_write_buffer`] …).
-//! - `boundary` (internal): the panic boundary and the argument checks.
+//! - `failure` (internal): the panic boundary shared with the cxx bridge (`Failure`, the catch,
+//!   the poison flag); `boundary` (internal): its C side (status and last-error message) and
+//!   the argument checks. Dependencies go one way: `status` ← `failure` ← `boundary` ← the
+//!   exported functions.
 //!
 //! Conventions (the same for both handles):
 //! - Every fallible function returns an [`octoslam_status`]; outputs go through pointer
@@ -63,6 +66,7 @@
 #![allow(non_camel_case_types)]
 
 mod boundary;
+pub(crate) mod failure;
 pub mod octree;
 pub mod octree_io;
 pub mod octree_query;
@@ -75,6 +79,7 @@ pub mod slam_estimate;
 pub mod slam_map;
 pub mod slam_scan;
 pub mod status;
+pub mod status_text;
 pub mod version;
 
 pub use octree::*;
@@ -89,6 +94,7 @@ pub use slam_estimate::*;
 pub use slam_map::*;
 pub use slam_scan::*;
 pub use status::*;
+pub use status_text::*;
 pub use version::*;
 
 /// Handles cross threads as the docs promise: trees and pipelines must be `Send` (created on one
