@@ -13,7 +13,9 @@
 //!   `octoslam_status` number of the C ABI (`include/octoslam.h`); the facade rethrows it as
 //!   `octoslam::Error`;
 //! - strings (paths, TOML) cross as bytes: a path need not be UTF-8, TOML is checked here;
-//! - points cross as flat `x, y, z` `f32` arrays, poses as column-major 4×4 `f64` matrices.
+//! - points cross as flat `x, y, z` `f32` arrays, poses as column-major 4×4 `f64` matrices; a
+//!   SLAM estimate crosses as the C ABI's `octoslam_estimate` (row-major matrices), the same
+//!   conversion the C functions use.
 
 pub mod config;
 pub mod map_reader;
@@ -26,6 +28,14 @@ use map_reader::RsMapReader;
 use octree::{octree_from_bytes, octree_new, octree_read, RsOcTree};
 use slam::{slam_new, RsSlam};
 use status::debug_force_panic;
+
+// SAFETY: `octoslam_estimate` is `#[repr(C)]` plain data (numbers and bools, no pointers, no
+// destructor), declared identically in `include/octoslam.h` (the header cbindgen generates from
+// it; `tests/abi-check` compares the layouts), so C++ may move it by value.
+unsafe impl cxx::ExternType for crate::ffi::octoslam_estimate {
+    type Id = cxx::type_id!("octoslam_estimate");
+    type Kind = cxx::kind::Trivial;
+}
 
 /// The types and functions shared with C++ (namespace `octoslam::bridge`).
 #[cxx::bridge(namespace = "octoslam::bridge")]
@@ -105,24 +115,6 @@ pub mod ffi {
         yaw_rate: f64,
     }
 
-    #[derive(Debug)]
-    struct EstimateOut {
-        stamp: f64,
-        /// Column-major 4×4 `map_from_base`.
-        map_from_base: [f64; 16],
-        pose: Pose2,
-        /// Column-major 3×3 over (x, y, yaw).
-        covariance: [f64; 9],
-        mapped: bool,
-        points_matched: usize,
-        points_used: usize,
-        beams_skipped: usize,
-        final_residual: f64,
-        filter_seconds: f64,
-        matching_seconds: f64,
-        mapping_seconds: f64,
-    }
-
     /// OctoMap's five occupancy parameters as probabilities.
     #[derive(Debug)]
     struct ParamsIO {
@@ -153,6 +145,14 @@ pub mod ffi {
         width: i32,
         height: i32,
         cells: Vec<i8>,
+    }
+
+    // The C ABI's estimate (`include/octoslam.h`): one flattening of `crate::slam::Estimate`
+    // for both interfaces.
+    #[namespace = ""]
+    unsafe extern "C++" {
+        include!("octoslam.h");
+        type octoslam_estimate = crate::ffi::octoslam_estimate;
     }
 
     extern "Rust" {
@@ -202,7 +202,7 @@ pub mod ffi {
             attitude: &AttitudeIn,
             altitude: &AltitudeIn,
             prior: &PriorIn,
-        ) -> Result<EstimateOut>;
+        ) -> Result<octoslam_estimate>;
         fn pose(self: &RsSlam) -> Result<Pose2>;
         fn set_initial_pose(self: &mut RsSlam, pose: &Pose2) -> Result<()>;
         fn reset(self: &mut RsSlam) -> Result<()>;

@@ -8,12 +8,16 @@ using facade::live;
 
 namespace {
 
-Estimate toEstimate(const bridge::EstimateOut& o) {
+// The C ABI's estimate (the one conversion from the Rust estimate, src/ffi/slam_estimate.rs);
+// its matrices are row-major.
+Estimate toEstimate(const octoslam_estimate& o) {
+  using RowMajor4d = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
+  using RowMajor3d = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
   Estimate e;
   e.stamp = o.stamp;
-  e.map_from_base.matrix() = Eigen::Map<const Eigen::Matrix4d>(o.map_from_base.data());
+  e.map_from_base.matrix() = Eigen::Map<const RowMajor4d>(o.map_from_base_matrix);
   e.pose = Eigen::Vector3d(o.pose.x, o.pose.y, o.pose.yaw);
-  e.covariance = Eigen::Map<const Eigen::Matrix3d>(o.covariance.data());
+  e.covariance = Eigen::Map<const RowMajor3d>(o.covariance);
   e.mapped = o.mapped;
   e.points_matched = o.points_matched;
   e.points_used = o.points_used;

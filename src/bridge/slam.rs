@@ -1,14 +1,16 @@
 //! `octoslam::Slam` over [`Slam`]: [`RsSlam`] and [`slam_new`]; the sensor structs of the
-//! facade become [`LaserScan`], [`Attitude`], [`Altitude`] and [`MotionPrior`] here.
+//! facade become [`LaserScan`], [`Attitude`], [`Altitude`] and [`MotionPrior`] here, and each
+//! estimate leaves as the C ABI's [`octoslam_estimate`] (one conversion for both interfaces).
 
-use super::config::{iso3_to_array, to_slam_config};
-use super::ffi::{AltitudeIn, AttitudeIn, ConfigFields, EstimateOut, Pose2, PriorIn, ScanHeader};
+use super::config::to_slam_config;
+use super::ffi::{AltitudeIn, AttitudeIn, ConfigFields, Pose2, PriorIn, ScanHeader};
 use super::map_reader::RsMapReader;
 use super::octree::{encode, path_of};
 use super::status::{guard, guard_change, guard_read, BridgeResult};
 use crate::ffi::failure::Guarded;
+use crate::ffi::octoslam_estimate;
 use crate::scan::{Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, PlanarPose};
-use crate::slam::{Estimate, Slam};
+use crate::slam::Slam;
 use crate::Result;
 
 /// A pipeline owned by a C++ `octoslam::Slam`.
@@ -80,26 +82,6 @@ fn pose2(p: &PlanarPose) -> Pose2 {
     }
 }
 
-fn estimate_out(e: &Estimate) -> EstimateOut {
-    let d = &e.diagnostics;
-    let mut covariance = [0.0; 9];
-    covariance.copy_from_slice(e.covariance.as_slice());
-    EstimateOut {
-        stamp: e.stamp,
-        map_from_base: iso3_to_array(&e.map_from_base),
-        pose: pose2(&e.pose),
-        covariance,
-        mapped: d.mapped,
-        points_matched: d.points_matched,
-        points_used: d.points_used,
-        beams_skipped: d.skipped.total(),
-        final_residual: d.final_residual,
-        filter_seconds: d.times.filter.as_secs_f64(),
-        matching_seconds: d.times.matching.as_secs_f64(),
-        mapping_seconds: d.times.mapping.as_secs_f64(),
-    }
-}
-
 impl RsSlam {
     fn read<T>(&self, body: impl FnOnce(&Slam) -> Result<T>) -> BridgeResult<T> {
         guard_read(&self.slam, body)
@@ -117,13 +99,12 @@ impl RsSlam {
         attitude: &AttitudeIn,
         altitude: &AltitudeIn,
         prior: &PriorIn,
-    ) -> BridgeResult<EstimateOut> {
+    ) -> BridgeResult<octoslam_estimate> {
         self.change(|s| {
             let scan = scan_of(header, ranges);
             let (attitude, altitude, prior) = inputs_of(attitude, altitude, prior);
-            Ok(estimate_out(
-                &s.process(&scan, &attitude, &altitude, prior)?,
-            ))
+            let estimate = s.process(&scan, &attitude, &altitude, prior)?;
+            Ok(octoslam_estimate::from(&estimate))
         })
     }
 

@@ -1,5 +1,6 @@
 //! [`octoslam_estimate`]: what `octoslam_slam_process()` returns for one scan, converted from
-//! [`crate::slam::Estimate`].
+//! [`crate::slam::Estimate`]. This is the one flattening of an estimate: the C++ facade receives
+//! the same struct through the cxx bridge (`crate::bridge`).
 
 use super::slam_config::octoslam_planar_pose;
 use crate::slam::Estimate;
