@@ -24,13 +24,28 @@ const SEGMENT_MARGIN: f64 = 0.08;
 /// The yaw turn towards a new heading starts this long before the move (s).
 const TURN_LEAD_S: f64 = 0.5;
 
+impl Trajectory {
+    /// Plans a flight of at least `duration_s` in `world`, deterministic in `seed`, that keeps
+    /// `config.clearance` from all geometry at all times (checked before returning).
+    ///
+    /// # Errors
+    /// [`Error::Config`] for a bad config or duration, or when no collision-free flight is found.
+    pub fn generate(
+        world: &World,
+        config: &TrajectoryConfig,
+        seed: u64,
+        duration_s: f64,
+    ) -> Result<Trajectory> {
+        config.validate()?;
+        if !(duration_s.is_finite() && (0.0..=86_400.0).contains(&duration_s)) {
+            return Err(Error::Config(format!("flight duration {duration_s} s")));
+        }
+        fly(world, config, seed, duration_s)
+    }
+}
+
 /// Plans a flight of at least `duration_s`; see [`Trajectory::generate`].
-pub(crate) fn fly(
-    world: &World,
-    cfg: &TrajectoryConfig,
-    seed: u64,
-    duration_s: f64,
-) -> Result<Trajectory> {
+fn fly(world: &World, cfg: &TrajectoryConfig, seed: u64, duration_s: f64) -> Result<Trajectory> {
     for attempt in 0..ATTEMPTS {
         let mut rng = seeding::rng(seed, Stream::Trajectory, attempt);
         let traj = Pilot::new(world, cfg, &mut rng)?.fly(duration_s);

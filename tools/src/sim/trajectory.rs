@@ -3,13 +3,11 @@
 //! climbs and descents, yaw turns, a small wobble, and roll/pitch that follow the horizontal
 //! accelerations (a quadrotor tilts its thrust to accelerate) up to ±15°.
 //!
-//! Entry points: [`Trajectory::generate`], [`Trajectory::state`] → [`VehicleState`],
-//! [`TrajectoryConfig`].
+//! Entry points: [`Trajectory::generate`] (planned by the pilot, `super::pilot`, which builds
+//! the moves defined here), [`Trajectory::state`] → [`VehicleState`], [`TrajectoryConfig`].
 
-use super::pilot;
 use super::profile::{min_jerk, SpeedProfile};
 use super::wobble::Wobble;
-use super::World;
 use octoslam::math::{iso3_from_xyz_rpy, wrap_angle, Iso3, Vec3};
 use octoslam::{Error, Result};
 
@@ -165,24 +163,6 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
-    /// Plans a flight of at least `duration_s` in `world`, deterministic in `seed`, that keeps
-    /// `config.clearance` from all geometry at all times (checked before returning).
-    ///
-    /// # Errors
-    /// [`Error::Config`] for a bad config or duration, or when no collision-free flight is found.
-    pub fn generate(
-        world: &World,
-        config: &TrajectoryConfig,
-        seed: u64,
-        duration_s: f64,
-    ) -> Result<Trajectory> {
-        config.validate()?;
-        if !(duration_s.is_finite() && (0.0..=86_400.0).contains(&duration_s)) {
-            return Err(Error::Config(format!("flight duration {duration_s} s")));
-        }
-        pilot::fly(world, config, seed, duration_s)
-    }
-
     /// End of the last move or hover (s): the flight is planned up to here.
     pub fn duration(&self) -> f64 {
         self.end
@@ -271,6 +251,7 @@ pub fn tilt_for_acceleration(acceleration: &Vec3, yaw: f64, max_tilt: f64) -> (f
 
 #[cfg(test)]
 mod tests {
+    use super::super::World;
     use super::*;
 
     #[test]
