@@ -1,20 +1,22 @@
 //! `octoslam::Slam` over [`Slam`]: [`RsSlam`] and [`slam_new`]; the sensor structs of the
-//! facade become [`LaserScan`], [`Attitude`], [`Altitude`] and [`MotionPrior`] here.
+//! facade become [`LaserScan`], [`Attitude`], [`Altitude`] and [`MotionPrior`] here, and each
+//! estimate leaves as the C ABI's [`octoslam_estimate`] (one conversion for both interfaces).
 
-use super::config::{iso3_to_array, to_slam_config};
-use super::ffi::{AltitudeIn, AttitudeIn, ConfigFields, EstimateOut, Pose2, PriorIn, ScanHeader};
+use super::config::to_slam_config;
+use super::ffi::{AltitudeIn, AttitudeIn, ConfigFields, Pose2, PriorIn, ScanHeader};
 use super::map_reader::RsMapReader;
 use super::octree::{encode, path_of};
-use super::status::{guard, guard_mut, guard_ref, BridgeResult};
+use super::status::{guard, guard_change, guard_read, BridgeResult};
+use crate::ffi::failure::Guarded;
+use crate::ffi::octoslam_estimate;
 use crate::scan::{Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, PlanarPose};
-use crate::slam::{Estimate, Slam};
+use crate::slam::Slam;
 use crate::Result;
 
 /// A pipeline owned by a C++ `octoslam::Slam`.
 #[derive(Debug)]
 pub struct RsSlam {
-    slam: Slam,
-    poisoned: bool,
+    slam: Guarded<Slam>,
 }
 
 /// `Slam(config)`.
@@ -22,8 +24,7 @@ pub fn slam_new(config: &ConfigFields) -> BridgeResult<Box<RsSlam>> {
     guard(|| {
         let slam = Slam::new(to_slam_config(config)?)?;
         Ok(Box::new(RsSlam {
-            slam,
-            poisoned: false,
+            slam: Guarded::new(slam),
         }))
     })
 }
@@ -81,34 +82,13 @@ fn pose2(p: &PlanarPose) -> Pose2 {
     }
 }
 
-fn estimate_out(e: &Estimate) -> EstimateOut {
-    let d = &e.diagnostics;
-    let mut covariance = [0.0; 9];
-    covariance.copy_from_slice(e.covariance.as_slice());
-    EstimateOut {
-        stamp: e.stamp,
-        map_from_base: iso3_to_array(&e.map_from_base),
-        pose: pose2(&e.pose),
-        covariance,
-        mapped: d.mapped,
-        points_matched: d.points_matched,
-        points_used: d.points_used,
-        beams_skipped: d.skipped.total(),
-        final_residual: d.final_residual,
-        filter_seconds: d.times.filter.as_secs_f64(),
-        matching_seconds: d.times.matching.as_secs_f64(),
-        mapping_seconds: d.times.mapping.as_secs_f64(),
-    }
-}
-
 impl RsSlam {
     fn read<T>(&self, body: impl FnOnce(&Slam) -> Result<T>) -> BridgeResult<T> {
-        guard_ref(self.poisoned, || body(&self.slam))
+        guard_read(&self.slam, body)
     }
 
     fn change<T>(&mut self, body: impl FnOnce(&mut Slam) -> Result<T>) -> BridgeResult<T> {
-        let slam = &mut self.slam;
-        guard_mut(&mut self.poisoned, || body(slam))
+        guard_change(&mut self.slam, body)
     }
 
     /// `Slam::process`: one scan; on an error the pose and the map are unchanged.
@@ -119,13 +99,12 @@ impl RsSlam {
         attitude: &AttitudeIn,
         altitude: &AltitudeIn,
         prior: &PriorIn,
-    ) -> BridgeResult<EstimateOut> {
+    ) -> BridgeResult<octoslam_estimate> {
         self.change(|s| {
             let scan = scan_of(header, ranges);
             let (attitude, altitude, prior) = inputs_of(attitude, altitude, prior);
-            Ok(estimate_out(
-                &s.process(&scan, &attitude, &altitude, prior)?,
-            ))
+            let estimate = s.process(&scan, &attitude, &altitude, prior)?;
+            Ok(octoslam_estimate::from(&estimate))
         })
     }
 
