@@ -16,8 +16,6 @@ pub mod gauss_newton;
 pub mod map_access;
 mod multires;
 pub mod octree_map;
-#[cfg(test)]
-mod test_world;
 
 pub use crate::scan::PlanarPose;
 pub use map_access::{

@@ -64,6 +64,21 @@ impl World {
         })
     }
 
+    /// A world of `primitives` alone, for ray casting: its flight region and start area are both
+    /// the primitives' bounding box (a world to take scans in, not to plan a flight through).
+    ///
+    /// # Errors
+    /// As [`World::new`]; also [`Error::InvalidArgument`] when the bounding box is flat.
+    pub fn from_primitives(name: impl Into<String>, primitives: Vec<Primitive>) -> Result<World> {
+        let name = name.into();
+        let bounds = primitives
+            .iter()
+            .map(Primitive::bounding_box)
+            .reduce(|a, b| a.union(&b))
+            .ok_or_else(|| Error::invalid(format!("world {name} has no geometry")))?;
+        World::new(name, primitives, bounds, bounds)
+    }
+
     /// One of the built-in worlds ([`World::NAMES`]).
     ///
     /// # Errors
@@ -126,6 +141,7 @@ impl World {
 mod tests {
     use super::*;
     use crate::sim::geometry::Rect;
+    use octoslam::math::Vec2;
 
     #[test]
     fn by_name_knows_all_worlds_and_rejects_others() {
@@ -151,5 +167,19 @@ mod tests {
         assert!(World::new("empty", vec![], region, start).is_err());
         let outside = Aabb::from_ranges((5.0, 6.0), (1.0, 2.0), (1.0, 1.5));
         assert!(World::new("pad", vec![floor], region, outside).is_err());
+    }
+
+    #[test]
+    fn from_primitives_bounds_the_geometry() {
+        let wall: Primitive =
+            Rect::vertical(Vec2::new(1.0, 0.0), Vec2::new(1.0, 2.0), 0.0, 3.0).into();
+        let floor: Primitive = Rect::horizontal((0.0, 4.0), (0.0, 2.0), 0.0).into();
+        let w = World::from_primitives("wall", vec![wall.clone(), floor]).unwrap();
+        assert_eq!(w.bounds().min, Vec3::new(0.0, 0.0, 0.0));
+        assert_eq!(w.bounds().max, Vec3::new(4.0, 2.0, 3.0));
+        let east = Ray::new(Vec3::new(0.0, 1.0, 1.5), Vec3::x()).unwrap();
+        assert!((w.cast(&east, 5.0).unwrap().t - 1.0).abs() < 1e-12);
+        assert!(World::from_primitives("flat", vec![wall]).is_err());
+        assert!(World::from_primitives("none", vec![]).is_err());
     }
 }

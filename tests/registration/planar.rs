@@ -1,109 +1,31 @@
-//! Test-only synthetic 2D worlds (wall segments), perfect ray-cast scans, maps drawn from them
-//! into a [`GridPyramid`], and the matcher's end-to-end tests on them.
+//! The matcher end to end on the 2D grid pyramid at its defaults (3 levels, 6 / 4 iterations)
+//! in extruded floor plans: an L-shaped room with its walls on the 5 cm cell centres or off
+//! the lattice, and a long corridor with or without a niche; plus a map that knows nothing and
+//! an empty scan.
 
-use super::{match_scan, MatchResult, MatcherConfig, PlanarPose, StabilizedScan};
-use crate::grid2d::{GridConfig, GridPyramid};
-use crate::math::{Vec2, Vec3};
+use crate::scans::{grid, scan, view, View};
+use crate::worlds::{self, PLAN_SCAN_Z};
+use octoslam::grid2d::{GridConfig, GridPyramid};
+use octoslam::matching::{match_scan, MatchResult, MatcherConfig, StabilizedScan};
+use octoslam::math::{Mat3, Vec2, Vec3};
+use octoslam::scan::PlanarPose;
+use octoslam_tools::sim::World;
 
-/// A world of wall segments (m, map frame).
-pub(crate) struct World {
-    pub(crate) walls: Vec<(Vec2, Vec2)>,
+/// A level view at `pose`, at the floor plans' scan height.
+fn at(pose: &PlanarPose) -> View {
+    view(pose.x, pose.y, pose.yaw, PLAN_SCAN_Z)
 }
 
-impl World {
-    /// A closed polygon of walls through `corners`, shifted by `offset`.
-    fn polygon(corners: &[(f64, f64)], offset: Vec2) -> Vec<(Vec2, Vec2)> {
-        let p: Vec<Vec2> = corners
-            .iter()
-            .map(|&(x, y)| Vec2::new(x, y) + offset)
-            .collect();
-        (0..p.len()).map(|i| (p[i], p[(i + 1) % p.len()])).collect()
-    }
+/// The perfect scan at `pose` (up to `max_range`, m).
+fn planar_scan(world: &World, pose: &PlanarPose, max_range: f64) -> Vec<Vec3> {
+    scan(world, &at(pose), max_range)
+}
 
-    /// An 8 m × 7 m L-shaped room with its corner (0, 0) moved to `offset`.
-    pub(crate) fn l_room(offset: Vec2) -> Self {
-        let corners = [
-            (0.0, 0.0),
-            (8.0, 0.0),
-            (8.0, 3.0),
-            (3.0, 3.0),
-            (3.0, 7.0),
-            (0.0, 7.0),
-        ];
-        Self {
-            walls: Self::polygon(&corners, offset),
-        }
-    }
-
-    /// A 60 m corridor along x, 2.02 m wide, optionally with a 1 m × 0.3 m niche at x ∈ [2, 3].
-    pub(crate) fn corridor(niche: bool) -> Self {
-        let (lo, hi) = (-1.013, 1.007);
-        let mut walls = vec![(Vec2::new(-30.0, lo), Vec2::new(30.0, lo))];
-        if niche {
-            let top = [
-                (-30.0, hi),
-                (2.0, hi),
-                (2.0, hi + 0.3),
-                (3.0, hi + 0.3),
-                (3.0, hi),
-                (30.0, hi),
-            ];
-            walls.extend(
-                top.windows(2)
-                    .map(|w| (Vec2::new(w[0].0, w[0].1), Vec2::new(w[1].0, w[1].1))),
-            );
-        } else {
-            walls.push((Vec2::new(-30.0, hi), Vec2::new(30.0, hi)));
-        }
-        Self { walls }
-    }
-
-    /// Distance from `origin` along unit `dir` to the nearest wall, if within `max_range`.
-    fn cast(&self, origin: &Vec2, dir: &Vec2, max_range: f64) -> Option<f64> {
-        let cross = |a: &Vec2, b: &Vec2| a.x * b.y - a.y * b.x;
-        let mut best: Option<f64> = None;
-        for (a, b) in &self.walls {
-            let e = b - a;
-            let denom = cross(dir, &e);
-            if denom.abs() < 1e-12 {
-                continue;
-            }
-            let w = a - origin;
-            let (t, u) = (cross(&w, &e) / denom, cross(&w, dir) / denom);
-            if t > 1e-9 && (0.0..=1.0).contains(&u) && t <= max_range {
-                best = Some(best.map_or(t, |b| b.min(t)));
-            }
-        }
-        best
-    }
-
-    /// A perfect 270° scan (541 beams) at `pose`: endpoints in the laser = stabilized frame.
-    pub(crate) fn scan(&self, pose: &PlanarPose, max_range: f64) -> Vec<Vec3> {
-        let origin = Vec2::new(pose.x, pose.y);
-        (0..541)
-            .filter_map(|i| {
-                let a = (-135.0 + 0.5 * i as f64).to_radians();
-                let world = Vec2::new((a + pose.yaw).cos(), (a + pose.yaw).sin());
-                let r = self.cast(&origin, &world, max_range)?;
-                Some(Vec3::new(r * a.cos(), r * a.sin(), 0.0))
-            })
-            .collect()
-    }
-
-    /// A default-config grid pyramid built from perfect scans at `poses`.
-    pub(crate) fn grid(&self, poses: &[PlanarPose], max_range: f64) -> GridPyramid {
-        let mut grid = GridPyramid::new(&GridConfig::default()).unwrap();
-        for pose in poses {
-            let hits: Vec<Vec2> = self
-                .scan(pose, max_range)
-                .iter()
-                .map(|d| pose.transform(d, 0.0).xy())
-                .collect();
-            grid.insert_scan(&Vec2::new(pose.x, pose.y), &hits, &[])
-                .unwrap();
-        }
-        grid
-    }
+/// A default-config grid pyramid built from perfect scans at `poses`.
+fn planar_grid(world: &World, poses: &[PlanarPose], max_range: f64) -> GridPyramid {
+    let views: Vec<View> = poses.iter().map(at).collect();
+    let levels = GridConfig::default().map_multi_res_levels;
+    grid(world, &views, levels, max_range)
 }
 
 /// Matches the perfect scan at `truth` starting from `start`.
@@ -114,7 +36,7 @@ fn match_from(
     start: &PlanarPose,
     max_range: f64,
 ) -> MatchResult {
-    let points = world.scan(truth, max_range);
+    let points = planar_scan(world, truth, max_range);
     let scan = StabilizedScan {
         points_in_stabilized: &points,
         z: 0.0,
@@ -128,14 +50,14 @@ const ON_CELL_CENTRES: Vec2 = Vec2::new(-1.025, -1.025);
 const OFF_LATTICE: Vec2 = Vec2::new(-1.013, -1.021);
 
 fn room_map(offset: Vec2) -> (World, GridPyramid) {
-    let world = World::l_room(offset);
+    let world = worlds::l_room(offset);
     let poses = [
         PlanarPose::new(1.0, 1.0, 0.3),
         PlanarPose::new(4.0, 0.8, 2.0),
         PlanarPose::new(1.2, 4.0, -1.2),
         PlanarPose::new(0.5, 0.0, -2.5),
     ];
-    let grid = world.grid(&poses, 10.0);
+    let grid = planar_grid(&world, &poses, 10.0);
     (world, grid)
 }
 
@@ -200,11 +122,11 @@ fn covariance_is_symmetric_positive_definite() {
 
 #[test]
 fn covariance_grows_along_a_corridor() {
-    let world = World::corridor(true);
+    let world = worlds::long_corridor(true);
     let poses: Vec<PlanarPose> = (-2..=3)
         .map(|i| PlanarPose::new(1.5 * f64::from(i), 0.0, 0.0))
         .collect();
-    let grid = world.grid(&poses, 6.0);
+    let grid = planar_grid(&world, &poses, 6.0);
     let truth = PlanarPose::new(0.4, 0.1, 0.05);
     let r = match_from(&world, &grid, &truth, &truth, 6.0);
     let s = r.covariance;
@@ -213,7 +135,7 @@ fn covariance_grows_along_a_corridor() {
     let (room_world, room_grid) = room_map(ON_CELL_CENTRES);
     let room_truth = PlanarPose::new(1.8, 1.2, 0.5);
     let room = match_from(&room_world, &room_grid, &room_truth, &room_truth, 10.0).covariance;
-    let along = |m: &crate::math::Mat3| m[(0, 0)] / m[(1, 1)];
+    let along = |m: &Mat3| m[(0, 0)] / m[(1, 1)];
     assert!(
         along(&s) > 5.0 * along(&room),
         "corridor {} vs room {}",
@@ -230,11 +152,11 @@ fn covariance_grows_along_a_corridor() {
 
 #[test]
 fn featureless_corridor_stays_finite_and_keeps_the_cross_track() {
-    let world = World::corridor(false);
+    let world = worlds::long_corridor(false);
     let poses: Vec<PlanarPose> = (-2..=2)
         .map(|i| PlanarPose::new(2.0 * f64::from(i), 0.0, 0.0))
         .collect();
-    let grid = world.grid(&poses, 6.0);
+    let grid = planar_grid(&world, &poses, 6.0);
     let truth = PlanarPose::new(0.3, 0.0, 0.0);
     let start = PlanarPose::new(0.3, 0.08, 0.04);
     let r = match_from(&world, &grid, &truth, &start, 6.0);
@@ -272,7 +194,7 @@ fn unknown_map_and_empty_scan() {
 fn backtracking_lets_the_convergence_tolerance_stop_early() {
     let (world, grid) = room_map(ON_CELL_CENTRES);
     let truth = PlanarPose::new(1.8, 1.2, 0.5);
-    let points = world.scan(&truth, 10.0);
+    let points = planar_scan(&world, &truth, 10.0);
     let scan = StabilizedScan {
         points_in_stabilized: &points,
         z: 0.0,
