@@ -1,6 +1,6 @@
-//! The whole pipeline on a synthetic 3D world built here: a convex room with two tilted walls,
-//! ray-cast by hand, flown along a scripted 6-DoF trajectory (roll/pitch ±10°, climbs and
-//! descents). 3D mode must track within 5 cm RMSE; 2D mode (the Hector baseline) is worse on
+//! The whole pipeline on a synthetic 3D world: a convex room with two tilted walls, made of the
+//! simulator's rectangles and ray-cast by `octoslam_tools::sim::World`, flown along a scripted
+//! 6-DoF trajectory (roll/pitch ±10°, climbs and descents). 3D mode must track within 5 cm RMSE; 2D mode (the Hector baseline) is worse on
 //! the tilted walls; threshold mapping inserts fewer scans; rejected inputs change nothing.
 
 use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
@@ -14,45 +14,54 @@ use rand_distr::{Distribution, Normal};
 
 mod world {
     use super::*;
+    use octoslam_tools::sim::geometry::{Primitive, Ray, Rect};
+    use octoslam_tools::sim::World;
 
-    /// A convex room: the intersection of half-spaces `n·p ≤ d` (n unit, map frame, m).
-    pub struct Room {
-        planes: Vec<(Vec3, f64)>,
+    /// Half extent of each wall's rectangle (m): far beyond the room's faces.
+    const WALL_HALF: f64 = 12.0;
+
+    /// The plane `n·p = d` (n normalized here; moved off the 5 cm lattice in x and y, as real
+    /// walls are) as a square of the simulator centred on the plane's point nearest `centre`.
+    fn plane(n: Vec3, d: f64, centre: &Vec3) -> Primitive {
+        let d = d + n.dot(&Vec3::new(0.013, 0.021, 0.0));
+        let (n, d) = (n / n.norm(), d / n.norm());
+        let u = if n.z.abs() > 0.9 {
+            Vec3::x()
+        } else {
+            Vec3::z()
+        };
+        let u = (u - n * n.dot(&u)).normalize();
+        let v = n.cross(&u);
+        let on_plane = centre + n * (d - n.dot(centre));
+        Rect::new(on_plane, u * WALL_HALF, v * WALL_HALF).into()
     }
 
-    impl Room {
-        fn plane(n: Vec3, d: f64) -> (Vec3, f64) {
-            // Off the 5 cm lattice in x and y, as real walls are.
-            let d = d + n.dot(&Vec3::new(0.013, 0.021, 0.0));
-            let norm = n.norm();
-            (n / norm, d / norm)
-        }
+    /// 7 m × 5.5 m × 3 m, the intersection of half-spaces `n·p ≤ d`; the wall at x = 7 leans in
+    /// by 20° (x + 0.36·z ≤ 7), the wall at y = 5.5 leans out by 15° (y − 0.27·z ≤ 5.5); a
+    /// vertical chamfer cuts the corner. Each plane is a large rectangle: from inside a convex
+    /// room the nearest of them along any ray is the room's own face.
+    pub fn tilted() -> World {
+        let c = Vec3::new(3.5, 2.75, 1.5);
+        let planes = [
+            (Vec3::new(0.0, 0.0, -1.0), 0.0),
+            (Vec3::new(0.0, 0.0, 1.0), 3.0),
+            (Vec3::new(-1.0, 0.0, 0.0), 0.0),
+            (Vec3::new(0.0, -1.0, 0.0), 0.0),
+            (Vec3::new(1.0, 0.0, 0.36), 7.0),
+            (Vec3::new(0.0, 1.0, -0.27), 5.5),
+            (Vec3::new(1.0, 1.0, 0.0), 11.0),
+        ];
+        let walls = planes.iter().map(|(n, d)| plane(*n, *d, &c)).collect();
+        World::from_primitives("tilted_room", walls).unwrap()
+    }
 
-        /// 7 m × 5.5 m × 3 m; the wall at x = 7 leans in by 20° (x + 0.36·z ≤ 7), the wall at
-        /// y = 5.5 leans out by 15° (y − 0.27·z ≤ 5.5); a vertical chamfer cuts the corner.
-        pub fn tilted() -> Self {
-            let p = Self::plane;
-            Self {
-                planes: vec![
-                    p(Vec3::new(0.0, 0.0, -1.0), 0.0),
-                    p(Vec3::new(0.0, 0.0, 1.0), 3.0),
-                    p(Vec3::new(-1.0, 0.0, 0.0), 0.0),
-                    p(Vec3::new(0.0, -1.0, 0.0), 0.0),
-                    p(Vec3::new(1.0, 0.0, 0.36), 7.0),
-                    p(Vec3::new(0.0, 1.0, -0.27), 5.5),
-                    p(Vec3::new(1.0, 1.0, 0.0), 11.0),
-                ],
-            }
-        }
-
-        /// Distance from `origin` (inside) along unit `dir` to the first wall.
-        pub fn cast(&self, origin: &Vec3, dir: &Vec3) -> f64 {
-            self.planes
-                .iter()
-                .filter(|(n, _)| n.dot(dir) > 1e-12)
-                .map(|(n, d)| (d - n.dot(origin)) / n.dot(dir))
-                .fold(f64::INFINITY, f64::min)
-        }
+    /// Distance from `origin` (inside) along unit `dir` to the first wall (m).
+    pub fn cast(room: &World, origin: &Vec3, dir: &Vec3) -> f64 {
+        let ray = Ray {
+            origin: *origin,
+            dir: *dir,
+        };
+        room.cast(&ray, 1e3).map_or(f64::INFINITY, |hit| hit.t)
     }
 
     /// Take-off: a climb from 0.4 m to 1.9 m over [`CLIMB`] s on the spot, turning once and
@@ -120,7 +129,7 @@ mod world {
     }
 
     /// A 270° scan of 541 beams (0.1–20 m) at time t, with a downward range to the floor.
-    pub fn step(room: &Room, t: f64, noise: Noise, rng: &mut StdRng) -> Step {
+    pub fn step(room: &World, t: f64, noise: Noise, rng: &mut StdRng) -> Step {
         let (pose, z, roll, pitch) = truth(t);
         let map_from_base: Iso3 = iso3_from_xyz_rpy(pose.x, pose.y, z, roll, pitch, pose.yaw);
         let origin = map_from_base.translation.vector;
@@ -130,7 +139,7 @@ mod world {
             .map(|i| {
                 let a = angle_min + angle_increment * f64::from(i);
                 let dir = map_from_base.rotation * Vec3::new(a.cos(), a.sin(), 0.0);
-                let r = room.cast(&origin, &dir) + gauss(rng, noise.range);
+                let r = cast(room, &origin, &dir) + gauss(rng, noise.range);
                 if r < 20.0 {
                     r as f32
                 } else {
@@ -147,7 +156,7 @@ mod world {
         };
         let altitude = Altitude {
             stamp: t,
-            value: room.cast(&origin, &down) + gauss(rng, noise.altitude),
+            value: cast(room, &origin, &down) + gauss(rng, noise.altitude),
             kind: AltitudeKind::DownwardRange,
         };
         let scan = LaserScan {
@@ -168,7 +177,7 @@ mod world {
     }
 }
 
-use world::{Noise, Room, NOISY, PERFECT};
+use world::{Noise, NOISY, PERFECT};
 
 /// Scans at 10 Hz: the take-off and one figure eight (20 s).
 const SCANS: usize = 300;
@@ -194,7 +203,7 @@ struct Run {
 }
 
 fn run(config: SlamConfig, noise: Noise) -> Run {
-    let room = Room::tilted();
+    let room = world::tilted();
     let mut rng = StdRng::seed_from_u64(7);
     let mut slam = Slam::new(config).unwrap();
     let (mut sum, mut matching, mut mapping) = (0.0, 0.0, 0.0);
@@ -289,7 +298,7 @@ fn unknown_space_widening_measured() {
 
 #[test]
 fn rejected_inputs_leave_pose_and_map_untouched() {
-    let room = Room::tilted();
+    let room = world::tilted();
     let mut rng = StdRng::seed_from_u64(3);
     let mut slam = Slam::new(config(MapMode::ThreeD, MappingPolicy::Constant)).unwrap();
     for i in 0..10 {
@@ -338,7 +347,7 @@ fn a_config_file_reproduces_the_run() {
     std::fs::remove_file(&path).unwrap();
     assert_eq!(loaded, c);
     let poses = |config: SlamConfig| {
-        let room = Room::tilted();
+        let room = world::tilted();
         let mut rng = StdRng::seed_from_u64(5);
         let mut slam = Slam::new(config).unwrap();
         (0..20)

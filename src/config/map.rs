@@ -53,7 +53,7 @@ pub struct MapConfig {
     /// 0.1 / 0.05, 0.983 at 0.05 m without tilt); corridor 2.357 → 0.799 m (0.874, 1.243,
     /// 1.209). Same flights, 2D threshold: 0.512 / 2.641 m; 3D constant: 0.426 / 0.623 m. On a
     /// tilting flight this maps most scans (tests/slam_pipeline.rs: 242 of 300, RMSE 22.7 mm;
-    /// 28 of 300 and 138.8 mm with the planar rule alone).
+    /// 27 of 300 and 193.0 mm with the planar rule alone).
     pub map_update_height_thresh: f64,
     /// Threshold policy, mode "3d" only: roll or pitch change since the last insertion (rad)
     /// that also triggers one (a tilt of 0.01 rad moves the slice 2.5 cm at 2.5 m). 0 = off.
