@@ -68,7 +68,7 @@ pub struct MapConfig {
     /// OctoMap `prob_miss` of the SLAM's octree. Default 0.45, not OctoMap's 0.4: a 2D scanner's
     /// rays graze the walls of its own scan plane, and at 0.4 two grazing misses undo a hit, so
     /// walls erode in a pattern that follows the sensor's own path (the matcher then reads
-    /// structure along a featureless wall; tests/registration.rs, corridor covariance) and a
+    /// structure along a featureless wall; tests/registration/corridor.rs) and a
     /// tilted wall loses the slices it was seen in. Measured (`octoslam run`, 3D, constant
     /// mapping, simulated 60 s flights, seeds 1–16, mean position RMSE): tilted wall 0.565 m at
     /// 0.4 → 0.370 m at 0.45 (0.48: 0.346 m on seeds 1–8, but tests/slam_pipeline.rs perfect
@@ -128,8 +128,9 @@ pub struct MapConfig {
     /// `margin` of the surface — the wall's own row — are not worn away. 0 = off (default).
     /// Measured (`octoslam run`, 3D, constant mapping, simulated flights, seeds 1–8, mean
     /// position RMSE; off: tilted wall 0.426 m, corridor 0.623 m): 0.025 m → 0.360 / 0.872 m,
-    /// 0.0125 m → 0.410 / 0.609 m — mixed, so off. In tests/registration.rs's corridor octree
-    /// 0.025 m raised the covariance ratio along/across from 13 to 32.
+    /// 0.0125 m → 0.410 / 0.609 m — mixed, so off. In the corridor octree of
+    /// tests/registration/corridor.rs 0.025 m raised the covariance ratio along/across from 13
+    /// to 32.
     pub free_space_grazing_margin: f64,
     /// In mode "2d", also build the octree from the 2D-SLAM poses (the paper's Fig. 3 compares
     /// these 3D maps). Default true.
