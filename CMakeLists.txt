@@ -11,6 +11,9 @@
 #   OCTOSLAM_BUILD_TESTS  the C and C++ API tests, run by ctest (need liboctomap, PCL)       OFF
 #   OCTOSLAM_SANITIZE     build the tests with -fsanitize=address,undefined                  OFF
 #   OCTOSLAM_VALGRIND     run the C tests once more under valgrind (no sanitizers)           OFF
+#   OCTOSLAM_TEST_PACKAGE ctest also installs into a scratch prefix and checks the package:   OFF
+#                         examples via find_package, pkg-config, maps vs liboctomap (needs
+#                         OCTOSLAM_BUILD_TESTS, OCTOSLAM_CXX and octomap-tools)
 # Build types: Debug -> cargo's dev profile; Release (default), RelWithDebInfo, MinSizeRel ->
 # cargo's release profile.
 cmake_minimum_required(VERSION 3.16)
@@ -29,6 +32,7 @@ option(OCTOSLAM_LINK_STATIC "octoslam::octoslam is the static library" OFF)
 option(OCTOSLAM_BUILD_TESTS "Build the C and C++ API tests (ctest; need liboctomap, PCL)" OFF)
 option(OCTOSLAM_SANITIZE "Build the tests with ASan + UBSan" OFF)
 option(OCTOSLAM_VALGRIND "Run the C tests once more under valgrind" OFF)
+option(OCTOSLAM_TEST_PACKAGE "ctest also checks the installed package and its consumers" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug, Release, RelWithDebInfo, MinSizeRel" FORCE)

@@ -5,8 +5,9 @@
  * short scans, NaN ranges, stamps going backwards, bad configurations). The thread-safety
  * claims are tested in slam_threads.c.
  *
- * Builds as C99 and as C++14 with -Wall -Wextra -Wpedantic -Werror; tests/c_api.rs builds it
- * (under AddressSanitizer + UBSan where available) and runs it as `slam_api SCRATCH_DIR`.
+ * Builds as C99 and as C++14 with -Wall -Wextra -Wpedantic -Werror; ctest builds it
+ * (tests/CMakeLists.txt: also against the static library, under ASan + UBSan, and under
+ * valgrind) and runs it as `slam_api SCRATCH_DIR`.
  * Prints one line per failed check and exits 1 if any failed.
  */
 #define _POSIX_C_SOURCE 200809L

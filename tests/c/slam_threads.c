@@ -4,8 +4,9 @@
  * `octoslam_slam_process()` and then frees the pipeline, and `const` calls on one pipeline
  * run concurrently on two threads.
  *
- * Builds as C99 and as C++14 with -Wall -Wextra -Wpedantic -Werror; tests/c_api.rs builds it
- * (under AddressSanitizer + UBSan where available) and runs it as `slam_threads SCRATCH_DIR`.
+ * Builds as C99 and as C++14 with -Wall -Wextra -Wpedantic -Werror; ctest builds it
+ * (tests/CMakeLists.txt: also against the static library, under ASan + UBSan, and under
+ * valgrind) and runs it as `slam_threads SCRATCH_DIR`.
  * Prints one line per failed check and exits 1 if any failed.
  */
 #define _POSIX_C_SOURCE 200809L
