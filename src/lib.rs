@@ -12,6 +12,8 @@
 //! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
 //! - [`config`]: the one configuration tree ([`config::SlamConfig`]), TOML load/save.
 //! - [`slam`]: the pipeline: one scan in, one 6-DoF pose out ([`slam::Slam`]).
+//! - [`sync`]: IMU, altitude and odometry readings matched to scan stamps, offline and online
+//!   ([`sync::SensorSync`]).
 //! - [`error`]: the crate's error type.
 //! - [`ffi`]: the C ABI behind `include/octoslam.h` (handles, status codes, panic boundary).
 //! - `bridge` (feature `cxx`): the cxx bridge behind the C++ facade `include/octoslam.hpp`.
@@ -32,5 +34,6 @@ pub mod math;
 pub mod octree;
 pub mod scan;
 pub mod slam;
+pub mod sync;
 
 pub use error::{Error, Result};

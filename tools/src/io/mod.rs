@@ -7,38 +7,37 @@
 //! - [`read_tum`] / [`write_tum`] (and `_file` variants): `t x y z qx qy qz qw` trajectories.
 //! - [`attitude_at`], [`altitude_at`], [`pose_at`]: values interpolated to a stamp;
 //!   [`odometry_increment`]: the odometry motion prior between two stamps;
-//!   [`attitude_fit_at`]: roll and pitch from a line fitted through the IMU samples around a stamp.
+//!   [`attitude_fit_at`]: roll and pitch from a line fitted through the IMU samples around a stamp;
+//!   [`StampedPose`]: re-exported from the core's [`octoslam::sync`], which the ROS node uses
+//!   too (one implementation of the stamp matching).
 //! - [`read_sensor_log`] → [`SensorLog`]: the typed sensor streams of one or more ROS 1 bags.
 //! - [`BagWriter`] and [`write_sensor_log`]: ROS bag format 2.0 output.
 //! - [`ros_msg`]: the ROS message structs with hand-written, bounds-checked (de)serialization;
 //!   [`msg_defs`]: their type names, md5sums and definitions.
 
-mod attitude_fit;
 mod bag_header;
 mod bag_read;
 mod bag_write;
 mod carmen;
 mod carmen_line;
-mod interpolate;
 pub mod msg_defs;
 mod ros_convert;
 pub mod ros_msg;
 mod ros_wire;
 mod sensor_log;
-mod stamped_pose;
 mod tf_lookup;
 mod tum;
 
-pub use attitude_fit::attitude_fit_at;
 pub use bag_read::{read_bag_messages, read_sensor_log, BagMessage};
 pub use bag_write::BagWriter;
 pub use carmen::{
     read_carmen, read_carmen_file, CarmenLog, CarmenOptions, CarmenScan, OdometrySource,
 };
-pub use interpolate::{altitude_at, attitude_at, odometry_increment, pose_at};
 pub use msg_defs::MsgDef;
+pub use octoslam::sync::{
+    altitude_at, attitude_at, attitude_fit_at, odometry_increment, pose_at, StampedPose,
+};
 pub use ros_convert::{iso3_to_pose, pose_to_iso3};
 pub use ros_wire::{RosTime, WireReader, WireWriter};
 pub use sensor_log::{write_sensor_log, BagTopics, SensorLog};
-pub use stamped_pose::StampedPose;
 pub use tum::{read_tum, read_tum_file, write_tum, write_tum_file};

@@ -7,8 +7,9 @@ use std::time::{Duration, Instant};
 
 use octoslam::scan::{Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, SkipCounts};
 use octoslam::slam::{Estimate, Slam};
+use octoslam::sync::{altitude_for_scan, attitude_for_scan};
 use octoslam::Error;
-use octoslam_tools::io::{altitude_at, attitude_fit_at, odometry_increment, StampedPose};
+use octoslam_tools::io::{odometry_increment, StampedPose};
 
 /// A reading this far (s) from a scan stamp is used when no interpolation is possible (the scan
 /// lies just before the first or after the last reading).
@@ -39,7 +40,7 @@ pub struct Streams<'a> {
     /// Motion priors.
     pub priors: Priors,
     /// Half-width (s) of the window of IMU samples whose fitted line gives roll and pitch at a
-    /// scan stamp ([`attitude_fit_at`]); 0 = linear interpolation between two samples.
+    /// scan stamp (`octoslam::sync::attitude_fit_at`); 0 = linear interpolation between two samples.
     pub attitude_window: f64,
 }
 
@@ -82,17 +83,8 @@ pub struct ReplayOutput {
     pub stats: ReplayStats,
 }
 
-/// The sample nearest to `t` within [`NEAREST_TOLERANCE_S`].
-fn nearest<T: Copy>(samples: &[T], stamp: impl Fn(&T) -> f64, t: f64) -> Option<T> {
-    let hi = samples.partition_point(|s| stamp(s) <= t);
-    let candidates = samples.iter().skip(hi.saturating_sub(1)).take(2);
-    candidates
-        .min_by(|a, b| (stamp(a) - t).abs().total_cmp(&(stamp(b) - t).abs()))
-        .filter(|s| (stamp(s) - t).abs() <= NEAREST_TOLERANCE_S)
-        .copied()
-}
-
-/// Attitude and altitude at `t`, or the reason why there is none.
+/// Attitude and altitude at `t` by the core's per-scan rules (the ones the ROS node applies
+/// online through `octoslam::sync::SensorSync`), or the reason why there is none.
 fn inputs_at(streams: &Streams<'_>, t: f64) -> Result<(Attitude, Altitude), String> {
     let attitude = if streams.attitudes.is_empty() {
         Attitude {
@@ -100,8 +92,8 @@ fn inputs_at(streams: &Streams<'_>, t: f64) -> Result<(Attitude, Altitude), Stri
             ..Default::default()
         }
     } else {
-        attitude_fit_at(streams.attitudes, t, streams.attitude_window)
-            .or_else(|| nearest(streams.attitudes, |a| a.stamp, t))
+        let (w, tol) = (streams.attitude_window, NEAREST_TOLERANCE_S);
+        attitude_for_scan(streams.attitudes, t, w, tol)
             .ok_or_else(|| format!("no IMU reading within {NEAREST_TOLERANCE_S} s"))?
     };
     let altitude = if streams.altitudes.is_empty() {
@@ -111,8 +103,7 @@ fn inputs_at(streams: &Streams<'_>, t: f64) -> Result<(Attitude, Altitude), Stri
             kind: AltitudeKind::Z,
         }
     } else {
-        altitude_at(streams.altitudes, t)
-            .or_else(|| nearest(streams.altitudes, |a| a.stamp, t))
+        altitude_for_scan(streams.altitudes, t, NEAREST_TOLERANCE_S)
             .ok_or_else(|| format!("no altitude reading within {NEAREST_TOLERANCE_S} s"))?
     };
     Ok((attitude, altitude))
@@ -264,19 +255,5 @@ mod tests {
             reason_of("input rejected: scan at 12.5 s has no usable beams (3 of 683)"),
             "input rejected: scan at # s has no usable beams (# of #)"
         );
-    }
-
-    #[test]
-    fn nearest_within_tolerance() {
-        let a: Vec<Attitude> = [1.0, 2.0]
-            .iter()
-            .map(|&t| Attitude {
-                stamp: t,
-                ..Default::default()
-            })
-            .collect();
-        assert_eq!(nearest(&a, |a| a.stamp, 0.95).map(|a| a.stamp), Some(1.0));
-        assert_eq!(nearest(&a, |a| a.stamp, 2.05).map(|a| a.stamp), Some(2.0));
-        assert!(nearest(&a, |a| a.stamp, 0.5).is_none());
     }
 }

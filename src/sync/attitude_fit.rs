@@ -1,15 +1,15 @@
-//! Roll and pitch at a stamp from a least-squares line through the IMU samples around it: an
-//! IMU's attitude output carries white noise (MinIMU-9 class: σ ≈ 0.5° per sample,
-//! docs/design.md §15.1; the fit: §13, eq. (34))
-//! that the two samples a linear interpolation uses pass on in full, while a line fitted
-//! through the n samples within ±w of the stamp keeps a linear trend exactly and divides the
-//! noise by about √n (50 Hz, w = 100 ms as `octoslam run` uses: 11 samples, σ 0.5° → 0.15°).
+//! Roll and pitch at a stamp from a least-squares line through the IMU samples around it
+//! (docs/design.md §13, eq. (34)): an IMU's attitude output carries white noise (MinIMU-9 class:
+//! σ ≈ 0.5° per sample, design.md §15.1) that the two samples a linear interpolation uses pass
+//! on in full, while a line fitted through the n samples within ±w of the stamp keeps a linear
+//! trend exactly and divides the noise by about √n (50 Hz, w = 100 ms as `octoslam run` and the
+//! ROS node use: 11 samples, σ 0.5° → 0.15°).
 //!
 //! Entry points: [`attitude_fit_at`].
 
 use super::interpolate::attitude_at;
-use octoslam::math::wrap_angle;
-use octoslam::scan::Attitude;
+use crate::math::wrap_angle;
+use crate::scan::Attitude;
 
 /// [`attitude_at`] with roll and pitch replaced by the value at `t` of a least-squares line
 /// through the samples with stamps in `[t − half_window, t + half_window]` (s), when there are

@@ -1,37 +1,39 @@
-//! Sensor values interpolated to a stamp (docs/design.md §17.2: match messages by timestamp).
+//! Sensor values interpolated to a stamp (docs/design.md §17.2: readings matched by stamp).
 //!
-//! Every function takes samples sorted by stamp (as [`crate::io::SensorLog`] holds them) and
+//! Every function takes samples sorted by stamp (as a [`super::StampBuffer`] holds them) and
 //! returns `None` when `t` lies outside the covered span `[first.stamp, last.stamp]`, is not
 //! finite, or there are no samples: it never extrapolates. Unsorted input gives unspecified values
 //! but never panics.
 //!
 //! Entry points: [`attitude_at`] (slerp when both samples carry a yaw, angle-wrapped linear
 //! interpolation of roll and pitch otherwise), [`altitude_at`] (linear), [`pose_at`] (linear
-//! translation, slerp rotation), [`odometry_increment`] (the motion prior between two stamps).
+//! translation, slerp rotation), [`odometry_increment`] (the motion prior between two stamps),
+//! [`nearest`] (the sample closest to a stamp within a tolerance, for stamps just outside the
+//! span).
 
-use super::StampedPose;
+use super::{Stamped, StampedPose};
+use crate::math::{wrap_angle, Iso3, UnitQuat};
+use crate::scan::{Altitude, Attitude, MotionPrior};
 use nalgebra::Translation3;
-use octoslam::math::{wrap_angle, Iso3, UnitQuat};
-use octoslam::scan::{Altitude, Attitude, MotionPrior};
 
 /// The two samples around `t` and the fraction `f ∈ [0, 1]` of the way from the first to the
 /// second; both indices are equal when `t` hits a sample stamp exactly.
-fn bracket<T>(samples: &[T], stamp: impl Fn(&T) -> f64, t: f64) -> Option<(usize, usize, f64)> {
+fn bracket<T: Stamped>(samples: &[T], t: f64) -> Option<(usize, usize, f64)> {
     let (first, last) = (samples.first()?, samples.last()?);
-    if !t.is_finite() || t < stamp(first) || t > stamp(last) {
+    if !t.is_finite() || t < first.stamp() || t > last.stamp() {
         return None;
     }
     // First index with stamp > t; t ≥ first stamp, so it is ≥ 1 for sorted input.
-    let hi = samples.partition_point(|s| stamp(s) <= t);
+    let hi = samples.partition_point(|s| s.stamp() <= t);
     if hi == 0 {
         return None;
     }
     let lo = hi - 1;
-    let t_lo = stamp(&samples[lo]);
+    let t_lo = samples[lo].stamp();
     if hi == samples.len() || t == t_lo {
         return Some((lo, lo, 0.0));
     }
-    let dt = stamp(&samples[hi]) - t_lo;
+    let dt = samples[hi].stamp() - t_lo;
     let f = if dt > 0.0 {
         ((t - t_lo) / dt).clamp(0.0, 1.0)
     } else {
@@ -71,7 +73,7 @@ fn slerp(a: &UnitQuat, b: &UnitQuat, f: f64) -> UnitQuat {
 /// pitch stay consistent through a turn); otherwise roll and pitch are interpolated linearly along
 /// the shorter arc and the yaw is `None`. The yaw rate is linear when both neighbours have one.
 pub fn attitude_at(samples: &[Attitude], t: f64) -> Option<Attitude> {
-    let (i, j, f) = bracket(samples, |a| a.stamp, t)?;
+    let (i, j, f) = bracket(samples, t)?;
     let (a, b) = (&samples[i], &samples[j]);
     let yaw_rate = lerp_opt(a.yaw_rate, b.yaw_rate, f, false);
     if let (Some(ya), Some(yb)) = (a.yaw, b.yaw) {
@@ -98,7 +100,7 @@ pub fn attitude_at(samples: &[Attitude], t: f64) -> Option<Attitude> {
 /// Altitude at `t`, linear in value; `None` also when the two neighbours measure different
 /// kinds of altitude.
 pub fn altitude_at(samples: &[Altitude], t: f64) -> Option<Altitude> {
-    let (i, j, f) = bracket(samples, |a| a.stamp, t)?;
+    let (i, j, f) = bracket(samples, t)?;
     let (a, b) = (&samples[i], &samples[j]);
     (a.kind == b.kind).then(|| Altitude {
         stamp: t,
@@ -109,7 +111,7 @@ pub fn altitude_at(samples: &[Altitude], t: f64) -> Option<Altitude> {
 
 /// Pose at `t`: translation linear, rotation slerped.
 pub fn pose_at(samples: &[StampedPose], t: f64) -> Option<Iso3> {
-    let (i, j, f) = bracket(samples, |p| p.stamp, t)?;
+    let (i, j, f) = bracket(samples, t)?;
     let (a, b) = (&samples[i].pose, &samples[j].pose);
     let trans = a.translation.vector.lerp(&b.translation.vector, f);
     Some(Iso3::from_parts(
@@ -132,11 +134,23 @@ pub fn odometry_increment(odometry: &[StampedPose], t_prev: f64, t: f64) -> Opti
     })
 }
 
+/// The sample nearest to `t` if it is at most `tolerance_s` away (the earlier one of two at the
+/// same distance); `None` for no samples or a non-finite `t`. Used where [`attitude_at`] or
+/// [`altitude_at`] find nothing because `t` lies just before the first or after the last sample.
+pub fn nearest<T: Stamped>(samples: &[T], t: f64, tolerance_s: f64) -> Option<&T> {
+    // For sorted samples the nearest is one of the two around the first stamp > t.
+    let hi = samples.partition_point(|s| s.stamp() <= t);
+    let candidates = samples.iter().skip(hi.saturating_sub(1)).take(2);
+    candidates
+        .min_by(|a, b| (a.stamp() - t).abs().total_cmp(&(b.stamp() - t).abs()))
+        .filter(|s| (s.stamp() - t).abs() <= tolerance_s)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use octoslam::math::iso3_from_xyz_rpy;
-    use octoslam::scan::AltitudeKind;
+    use crate::math::iso3_from_xyz_rpy;
+    use crate::scan::AltitudeKind;
     use std::f64::consts::PI;
 
     fn att(stamp: f64, roll: f64, pitch: f64, yaw: Option<f64>) -> Attitude {
@@ -246,5 +260,17 @@ mod tests {
         assert!(pose_at(&[a, c], 12.0).is_some());
         // Duplicate stamps are fine.
         assert!(pose_at(&[a, a, b], 10.0).is_some());
+    }
+
+    #[test]
+    fn nearest_within_tolerance() {
+        let a: Vec<Attitude> = [1.0, 2.0].iter().map(|&t| att(t, 0.0, 0.0, None)).collect();
+        let stamp_of = |t: f64| nearest(&a, t, 0.1).map(|a| a.stamp);
+        assert_eq!(stamp_of(0.95), Some(1.0));
+        assert_eq!(stamp_of(2.05), Some(2.0));
+        let tie = nearest(&a, 1.5, 1.0).map(|a| a.stamp);
+        assert_eq!(tie, Some(1.0), "a tie goes to the earlier sample");
+        assert!(stamp_of(0.5).is_none() && stamp_of(f64::NAN).is_none());
+        assert!(nearest::<Attitude>(&[], 1.0, 0.1).is_none());
     }
 }
