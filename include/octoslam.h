@@ -36,6 +36,29 @@
 #define OCTOSLAM_VERSION_NUMBER 1000
 
 /**
+ * What a push did with a reading.
+ */
+typedef enum octoslam_push_result {
+  /**
+   * Stored (the oldest reading may have been dropped to stay within the capacity).
+   */
+  OCTOSLAM_PUSH_RESULT_STORED = 0,
+  /**
+   * Older than the stream's newest reading by at most `jump_back_s`: dropped.
+   */
+  OCTOSLAM_PUSH_RESULT_OUT_OF_ORDER = 1,
+  /**
+   * Older by more than `jump_back_s`: the stream's readings were dropped, this one stored.
+   */
+  OCTOSLAM_PUSH_RESULT_JUMPED_BACK = 2,
+  /**
+   * The stamp or a value (roll, pitch, altitude, position, quaternion) is NaN or
+   * infinite: dropped.
+   */
+  OCTOSLAM_PUSH_RESULT_NON_FINITE = 3,
+} octoslam_push_result;
+
+/**
  * Why a cast ray stopped.
  */
 typedef enum octoslam_ray_stop {
@@ -128,6 +151,16 @@ typedef enum octoslam_status {
  * concurrently on one tree; a function that takes `octoslam_octree *` needs it alone.
  */
 typedef struct octoslam_octree octoslam_octree;
+
+/**
+ * Matches IMU, altitude and odometry readings to scan stamps with the rules of `octoslam run`
+ * (opaque; only ever used through a pointer).
+ *
+ * Created by `octoslam_sensor_sync_new()`, released by `octoslam_sensor_sync_free()`.
+ * Functions that take `const octoslam_sensor_sync *` may run concurrently on one synchroniser;
+ * a function that takes `octoslam_sensor_sync *` needs it alone.
+ */
+typedef struct octoslam_sensor_sync octoslam_sensor_sync;
 
 /**
  * An OctoSLAM pipeline: one laser scan in, one 6-DoF pose out, building an occupancy octree
@@ -689,6 +722,99 @@ typedef struct octoslam_estimate {
    */
   double mapping_seconds;
 } octoslam_estimate;
+
+/**
+ * Limits of the stamp matching. Fill it with `octoslam_sync_config_default()`, change fields,
+ * pass it to `octoslam_sensor_sync_new()`. Times are in s of the readings' stamps.
+ */
+typedef struct octoslam_sync_config {
+  /**
+   * `sizeof(octoslam_sync_config)`, set by `octoslam_sync_config_default()`.
+   */
+  size_t struct_size;
+  /**
+   * A scan just outside a stream's span takes the nearest reading this close (≥ 0). Default
+   * 0.1.
+   */
+  double nearest_tolerance_s;
+  /**
+   * Half-width of the IMU readings whose least-squares line gives roll and pitch at a scan
+   * (finite, ≥ 0; 0 = interpolate the two readings around it). Default 0.1.
+   */
+  double attitude_window_s;
+  /**
+   * How much newer a scan must be before an older one stops waiting for late readings
+   * (≥ 0, may be infinite). Default 0.1.
+   */
+  double wait_s;
+  /**
+   * A reading older than its stream's newest by more than this empties that stream (the
+   * clock jumped back; ≥ 0, may be infinite). Default 1.
+   */
+  double jump_back_s;
+  /**
+   * Readings kept per stream (values below 2 count as 2). Default 2000.
+   */
+  size_t capacity;
+  /**
+   * Whether IMU readings are expected (without: every scan is level). Default true.
+   */
+  bool use_imu;
+  /**
+   * Whether altitude readings are expected (without: z = 0). Default true.
+   */
+  bool use_altitude;
+  /**
+   * Whether odometry is expected (only `octoslam_sensor_sync_settled()` uses it). Default
+   * false.
+   */
+  bool use_odometry;
+} octoslam_sync_config;
+
+/**
+ * One IMU attitude reading, and the attitude the synchroniser gives a scan.
+ */
+typedef struct octoslam_imu_reading {
+  /**
+   * Measurement time (s).
+   */
+  double stamp;
+  /**
+   * Rotation about the base x axis (rad).
+   */
+  double roll;
+  /**
+   * Rotation about the base y axis (rad).
+   */
+  double pitch;
+  /**
+   * Absolute yaw (rad, e.g. from a magnetometer), NaN when the IMU gives none. Between two
+   * readings with a yaw the whole orientation is slerped.
+   */
+  double yaw;
+  /**
+   * Yaw rate about the map z axis (rad/s), NaN when unknown.
+   */
+  double yaw_rate;
+} octoslam_imu_reading;
+
+/**
+ * A pose at a time: here `odom_from_base`, the base in the odometry frame.
+ */
+typedef struct octoslam_stamped_pose {
+  /**
+   * Time (s).
+   */
+  double stamp;
+  /**
+   * Translation x, y, z (m).
+   */
+  double xyz[3];
+  /**
+   * Rotation as a quaternion x, y, z, w (normalised on input; a zero one is refused).
+   */
+  double quat_xyzw[4];
+} octoslam_stamped_pose;
 
 /**
  * OctoMap's `.bt` "bonsai tree": maximum-likelihood occupancy, 2 bits per node.
@@ -1316,6 +1442,230 @@ const char *octoslam_status_str(int status);
  * None: the function takes no argument.
  */
 const char *octoslam_last_error_message(void);
+
+/**
+ * Fills `*out` with the default limits (those of `octoslam run` and the ROS node) and
+ * `out->struct_size = struct_size`. Pass `sizeof(octoslam_sync_config)` as `struct_size`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` when `struct_size` is not
+ * a size this library knows (`*out` untouched); `OCTOSLAM_STATUS_NULL_ARGUMENT`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: may be called from any thread at any time.
+ *
+ * # Safety
+ * `out` must be NULL or valid for writing `struct_size` bytes.
+ */
+enum octoslam_status octoslam_sync_config_default(size_t struct_size,
+                                                  struct octoslam_sync_config *out);
+
+/**
+ * Creates a synchroniser with empty buffers and `config`'s limits.
+ *
+ * Returns `OCTOSLAM_STATUS_OK` with the synchroniser in `*out`; `OCTOSLAM_STATUS_CONFIG` when
+ * a limit is out of range (the last-error message names it); `OCTOSLAM_STATUS_INVALID_ARGUMENT`
+ * when `config->struct_size` is not a size this library knows; `OCTOSLAM_STATUS_NULL_ARGUMENT`.
+ * On failure `*out` is left unchanged.
+ *
+ * Ownership: on success the caller owns the new synchroniser and must release it with `octoslam_sensor_sync_free()`; octoslam keeps no pointer argument after the call returns.
+ *
+ * Thread safety: may be called from any thread at any time.
+ *
+ * # Safety
+ * `config` must be NULL or point to a readable `octoslam_sync_config`; `out` NULL or valid
+ * for one write.
+ */
+enum octoslam_status octoslam_sensor_sync_new(const struct octoslam_sync_config *config,
+                                              struct octoslam_sensor_sync **out);
+
+/**
+ * Releases a synchroniser and its readings. NULL is a no-op; a poisoned one is released too.
+ *
+ * Ownership: takes back the synchroniser the caller owned; `sync` is invalid afterwards and must not be freed twice.
+ *
+ * Thread safety: needs exclusive access to `sync`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `sync` must be NULL or a synchroniser from this library that has not been freed.
+ */
+void octoslam_sensor_sync_free(struct octoslam_sensor_sync *sync);
+
+/**
+ * Drops every buffered reading (after a reset or a stamp jump). A stream that has sent
+ * readings still counts as present: its scans wait for and need new readings.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`, or `OCTOSLAM_STATUS_NULL_ARGUMENT` / `OCTOSLAM_STATUS_POISONED`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `sync`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `sync` must be NULL or a live synchroniser.
+ */
+enum octoslam_status octoslam_sensor_sync_clear(struct octoslam_sensor_sync *sync);
+
+/**
+ * Adds an IMU reading. From the first call on the IMU counts as present (scans then need a
+ * reading within `nearest_tolerance_s`), even if this reading is dropped.
+ *
+ * Returns `OCTOSLAM_STATUS_OK` with what happened to the reading in `*out` (NULL: not
+ * wanted); `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`. On failure nothing
+ * changes and `*out` is left unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `sync`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `sync` must be NULL or a live synchroniser; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_sensor_sync_push_imu(struct octoslam_sensor_sync *sync,
+                                                   struct octoslam_imu_reading reading,
+                                                   enum octoslam_push_result *out);
+
+/**
+ * Adds an altitude reading (a downward range or a z). From the first call on the altitude
+ * sensor counts as present.
+ *
+ * Returns `OCTOSLAM_STATUS_OK` with what happened to the reading in `*out` (NULL: not
+ * wanted); `OCTOSLAM_STATUS_INVALID_ARGUMENT` for an unknown `reading.kind`;
+ * `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`. On failure nothing changes
+ * and `*out` is left unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `sync`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `sync` must be NULL or a live synchroniser; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_sensor_sync_push_altitude(struct octoslam_sensor_sync *sync,
+                                                        struct octoslam_altitude reading,
+                                                        enum octoslam_push_result *out);
+
+/**
+ * Adds an odometry pose (`odom_from_base` at `reading.stamp`).
+ *
+ * Returns `OCTOSLAM_STATUS_OK` with what happened to the reading in `*out` (NULL: not
+ * wanted); `OCTOSLAM_STATUS_INVALID_ARGUMENT` for a zero quaternion;
+ * `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`. On failure nothing changes
+ * and `*out` is left unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `sync`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `sync` must be NULL or a live synchroniser; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_sensor_sync_push_odometry(struct octoslam_sensor_sync *sync,
+                                                        struct octoslam_stamped_pose reading,
+                                                        enum octoslam_push_result *out);
+
+/**
+ * Stores in `*out` whether every expected stream is final for a scan at `t` (s), given the
+ * newest scan stamp seen `newest_scan`: the IMU once it has a reading at or after
+ * `t + attitude_window_s`, altitude and odometry at or after `t`; a stream is no longer
+ * waited for once `newest_scan` is `wait_s` past that stamp.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`, or `OCTOSLAM_STATUS_NULL_ARGUMENT` / `OCTOSLAM_STATUS_POISONED`
+ * (`*out` unchanged).
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_sensor_sync *` may run concurrently on the same synchroniser; none may overlap a call taking `octoslam_sensor_sync *` on it.
+ *
+ * # Safety
+ * `sync` must be NULL or a live synchroniser; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_sensor_sync_settled(const struct octoslam_sensor_sync *sync,
+                                                  double t,
+                                                  double newest_scan,
+                                                  bool *out);
+
+/**
+ * Stores the attitude of a scan at `t` (s) in `*out`: roll and pitch from the least-squares
+ * line through the IMU readings within ±`attitude_window_s` when there are at least three with
+ * some on each side of `t`, else interpolated between the two readings around `t`, else the
+ * nearest reading within `nearest_tolerance_s` as it was measured (its own stamp). Without an
+ * IMU (`use_imu` false or no reading pushed yet): level, yaw and yaw rate NaN.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_REJECTED` when no reading is close enough
+ * (the scan cannot be used; the last-error message says so); `OCTOSLAM_STATUS_NULL_ARGUMENT`;
+ * `OCTOSLAM_STATUS_POISONED`. On failure `*out` is left unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_sensor_sync *` may run concurrently on the same synchroniser; none may overlap a call taking `octoslam_sensor_sync *` on it.
+ *
+ * # Safety
+ * `sync` must be NULL or a live synchroniser; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_sensor_sync_attitude(const struct octoslam_sensor_sync *sync,
+                                                   double t,
+                                                   struct octoslam_imu_reading *out);
+
+/**
+ * Stores the altitude of a scan at `t` (s) in `*out`: interpolated linearly, else the nearest
+ * reading within `nearest_tolerance_s`. Without an altitude sensor (`use_altitude` false or no
+ * reading pushed yet): value 0 of kind `OCTOSLAM_ALTITUDE_Z`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_REJECTED` when no reading is close enough;
+ * `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`. On failure `*out` is left
+ * unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_sensor_sync *` may run concurrently on the same synchroniser; none may overlap a call taking `octoslam_sensor_sync *` on it.
+ *
+ * # Safety
+ * `sync` must be NULL or a live synchroniser; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_sensor_sync_altitude(const struct octoslam_sensor_sync *sync,
+                                                   double t,
+                                                   struct octoslam_altitude *out);
+
+/**
+ * Stores `odom_from_base` at `t` (s) in `*out`: translation linear, rotation slerped between
+ * the two poses around `t`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_REJECTED` when `t` is outside the buffered
+ * poses' span (never extrapolated); `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
+ * On failure `*out` is left unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_sensor_sync *` may run concurrently on the same synchroniser; none may overlap a call taking `octoslam_sensor_sync *` on it.
+ *
+ * # Safety
+ * `sync` must be NULL or a live synchroniser; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_sensor_sync_odometry(const struct octoslam_sensor_sync *sync,
+                                                   double t,
+                                                   struct octoslam_stamped_pose *out);
+
+/**
+ * Stores in `*out` the odometry motion from `t_prev` to `t` (s) in the base frame at `t_prev`,
+ * as an `OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT` (x, y and the yaw of
+ * `odom_from_base(t_prev)⁻¹ · odom_from_base(t)`), ready for `octoslam_slam_input.prior`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_REJECTED` when either stamp is outside the
+ * buffered poses' span; `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`. On
+ * failure `*out` is left unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_sensor_sync *` may run concurrently on the same synchroniser; none may overlap a call taking `octoslam_sensor_sync *` on it.
+ *
+ * # Safety
+ * `sync` must be NULL or a live synchroniser; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_sensor_sync_odometry_increment(const struct octoslam_sensor_sync *sync,
+                                                             double t_prev,
+                                                             double t,
+                                                             struct octoslam_motion_prior *out);
 
 /**
  * The linked library's version as "MAJOR.MINOR.PATCH" (Cargo.toml's `version`), static and

@@ -12,13 +12,14 @@
 // - a throwing call changes nothing (Slam::process keeps pose and map);
 // - units SI (m, rad, s); poses named by frames (map_from_base: base → map).
 // Entry points: Slam (+ SlamConfig, LaserScan, Attitude, Altitude, MotionPrior, Estimate),
-// MapReader (+ GridSlice), OcTree, version(). OctoMap interop: <octoslam/octomap.hpp>,
-// PCL helpers: <octoslam/pcl.hpp>.
+// MapReader (+ GridSlice), OcTree, SensorSync (+ SyncConfig, PushResult), version(). OctoMap
+// interop: <octoslam/octomap.hpp>, PCL helpers: <octoslam/pcl.hpp>.
 #ifndef OCTOSLAM_HPP
 #define OCTOSLAM_HPP
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -91,7 +92,13 @@ struct LaserScan {  // sensor_msgs/LaserScan semantics
   double stamp = 0, angle_min = 0, angle_increment = 0, range_min = 0, range_max = 0;
   std::vector<float> ranges;  // NaN/inf/negative allowed: skipped and counted
 };
-struct Attitude { double stamp = 0, roll = 0, pitch = 0; };  // rad, from the IMU
+// From the IMU (rad, rad/s). yaw and yaw_rate are optional (NaN = none): SensorSync interpolates
+// them, Slam::process uses roll and pitch only (give a yaw rate to it as a MotionPrior).
+struct Attitude {
+  double stamp = 0, roll = 0, pitch = 0;
+  double yaw = std::numeric_limits<double>::quiet_NaN();       // absolute (magnetometer)
+  double yaw_rate = std::numeric_limits<double>::quiet_NaN();  // about the map z axis
+};
 struct Altitude { double stamp = 0, value = 0; bool downward_range = true; };  // m; false = z
 // Optional start of the match: an odometry increment in the previous base frame
 // (MotionPrior{dx, dy, dyaw}), or a yaw rate integrated over the time since the last scan
@@ -238,6 +245,60 @@ class Slam {
   ~Slam();
   Slam(const Slam&) = delete;
   Slam& operator=(const Slam&) = delete;
+
+  struct Impl;  // the facade's own
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// Limits of SensorSync (times in s of the readings' stamps); the defaults are `octoslam run`'s.
+struct SyncConfig {
+  double nearest_tolerance_s = 0.1;  // a scan just outside a stream takes the nearest reading
+  double attitude_window_s = 0.1;    // ± of the IMU readings fitted by a line (0 = interpolate)
+  double wait_s = 0.1;               // how much newer a scan must be to stop an older one waiting
+  double jump_back_s = 1.0;          // an older stamp by more than this empties the stream
+  std::size_t capacity = 2000;       // readings kept per stream (at least 2)
+  bool use_imu = true, use_altitude = true, use_odometry = false;  // streams expected
+};
+
+enum class PushResult { Stored, OutOfOrder, JumpedBack, NonFinite };  // NonFinite: dropped
+
+// The stamp matching of `octoslam run` for readings that arrive one by one (a ROS node): IMU,
+// altitude and odometry readings in bounded per-stream buffers, matched to each scan's stamp:
+// roll and pitch from the least-squares line through the IMU readings within ±attitude_window_s
+// (at least 3, some on each side), else interpolated (slerped when both carry a yaw), else the
+// nearest reading within nearest_tolerance_s; altitude linear (same fallback); odometry
+// interpolated, never extrapolated. Move-only; not thread-safe. A moved-from one throws 100.
+class SensorSync {
+ public:
+  explicit SensorSync(const SyncConfig& config = SyncConfig());  // throws status 7 (bad limit)
+  // A reading older than the stream's newest is dropped (OutOfOrder) or, more than jump_back_s
+  // older, empties the stream first (JumpedBack). From the first pushImu / pushAltitude on, the
+  // stream counts as present.
+  PushResult pushImu(const Attitude& reading);
+  PushResult pushAltitude(const Altitude& reading);
+  // Throws status 1 when the rotation is not orthonormal (tolerance 1e-6).
+  PushResult pushOdometry(double stamp, const Eigen::Isometry3d& odom_from_base);
+  // Whether a scan at t may be processed: each expected stream has a reading at or after t (the
+  // IMU: t + attitude_window_s), or newest_scan is wait_s past that stamp (stop waiting).
+  bool settled(double t, double newest_scan) const;
+  // The scan's attitude / altitude; false (and *why set) when no reading is close enough. No
+  // IMU (use_imu false or nothing pushed yet): level. No altitude sensor: z = 0
+  // (downward_range = false).
+  bool attitudeAt(double t, Attitude* out, std::string* why) const;
+  bool altitudeAt(double t, Altitude* out, std::string* why) const;
+  // odom_from_base at t; the motion t_prev → t in the base frame at t_prev (an
+  // OdometryIncrement). False when a stamp is outside the buffered poses.
+  bool odometryAt(double t, Eigen::Isometry3d* odom_from_base) const;
+  bool odometryIncrement(double t_prev, double t, MotionPrior* out) const;
+  void clear();  // drops every reading; present streams stay present
+
+  SensorSync(SensorSync&&) noexcept;
+  SensorSync& operator=(SensorSync&&) noexcept;
+  ~SensorSync();
+  SensorSync(const SensorSync&) = delete;
+  SensorSync& operator=(const SensorSync&) = delete;
 
   struct Impl;  // the facade's own
 

@@ -1,9 +1,9 @@
 //! The `#[cxx::bridge]` behind the C++ facade `include/octoslam.hpp` (feature `cxx`).
 //!
 //! This file is the bridge declaration only; the Rust side of each concept lives in
-//! [`status`] (the panic boundary and the error encoding), [`config`], [`octree`], [`slam`] and
-//! [`map_reader`]; the C++ side in `cpp/facade/*.cc`, which hides every `rust::` type behind std
-//! and Eigen types.
+//! [`status`] (the panic boundary and the error encoding), [`config`], [`octree`], [`slam`],
+//! [`map_reader`] and [`sync`]; the C++ side in `cpp/facade/*.cc`, which hides every `rust::`
+//! type behind std and Eigen types.
 //!
 //! Rules of the boundary:
 //! - every function runs inside [`status::guard`] (a `catch_unwind`): a panic becomes an error
@@ -20,12 +20,14 @@ pub mod map_reader;
 pub mod octree;
 pub mod slam;
 pub mod status;
+pub mod sync;
 
 use config::{config_defaults, config_from_toml, config_to_toml};
 use map_reader::RsMapReader;
 use octree::{octree_from_bytes, octree_new, octree_read, RsOcTree};
 use slam::{slam_new, RsSlam};
 use status::debug_force_panic;
+use sync::{sensor_sync_new, RsSensorSync};
 
 /// The types and functions shared with C++ (namespace `octoslam::bridge`).
 #[cxx::bridge(namespace = "octoslam::bridge")]
@@ -155,10 +157,73 @@ pub mod ffi {
         cells: Vec<i8>,
     }
 
+    /// `octoslam::SyncConfig`'s fields.
+    #[derive(Debug)]
+    struct SyncConfigFields {
+        nearest_tolerance_s: f64,
+        attitude_window_s: f64,
+        wait_s: f64,
+        jump_back_s: f64,
+        capacity: usize,
+        use_imu: bool,
+        use_altitude: bool,
+        use_odometry: bool,
+    }
+
+    /// An IMU reading, or a scan's attitude; NaN yaw / yaw_rate = none.
+    #[derive(Debug)]
+    struct AttitudeSample {
+        stamp: f64,
+        roll: f64,
+        pitch: f64,
+        yaw: f64,
+        yaw_rate: f64,
+    }
+
+    #[derive(Debug)]
+    struct OdometryIn {
+        stamp: f64,
+        /// Column-major 4×4 `odom_from_base`.
+        odom_from_base: [f64; 16],
+    }
+
+    /// A scan's attitude; `found = false` (and `why`) when no reading is close enough.
+    #[derive(Debug)]
+    struct AttitudeAt {
+        found: bool,
+        why: String,
+        attitude: AttitudeSample,
+    }
+
+    /// A scan's altitude; `found = false` (and `why`) when no reading is close enough.
+    #[derive(Debug)]
+    struct AltitudeAt {
+        found: bool,
+        why: String,
+        altitude: AltitudeIn,
+    }
+
+    /// `odom_from_base` (column-major 4×4) at a stamp; `found = false` outside the span.
+    #[derive(Debug)]
+    struct PoseAt {
+        found: bool,
+        odom_from_base: [f64; 16],
+    }
+
+    /// An odometry increment; `found = false` when a stamp is outside the span.
+    #[derive(Debug)]
+    struct IncrementAt {
+        found: bool,
+        dx: f64,
+        dy: f64,
+        dyaw: f64,
+    }
+
     extern "Rust" {
         type RsOcTree;
         type RsSlam;
         type RsMapReader;
+        type RsSensorSync;
 
         fn config_defaults() -> Result<ConfigFields>;
         fn config_from_toml(text: &[u8]) -> Result<ConfigFields>;
@@ -217,6 +282,18 @@ pub mod ffi {
         fn to_bytes(self: &RsMapReader, format: u8) -> Result<Vec<u8>>;
         fn snapshot(self: &RsMapReader) -> Result<Box<RsOcTree>>;
         fn size(self: &RsMapReader) -> Result<usize>;
+
+        fn sensor_sync_new(config: &SyncConfigFields) -> Result<Box<RsSensorSync>>;
+        /// The `octoslam::PushResult` code: 0 stored, 1 out of order, 2 jumped back, 3 non-finite.
+        fn push_imu(self: &mut RsSensorSync, reading: &AttitudeSample) -> Result<u8>;
+        fn push_altitude(self: &mut RsSensorSync, reading: &AltitudeIn) -> Result<u8>;
+        fn push_odometry(self: &mut RsSensorSync, reading: &OdometryIn) -> Result<u8>;
+        fn settled(self: &RsSensorSync, t: f64, newest_scan: f64) -> Result<bool>;
+        fn attitude_at(self: &RsSensorSync, t: f64) -> Result<AttitudeAt>;
+        fn altitude_at(self: &RsSensorSync, t: f64) -> Result<AltitudeAt>;
+        fn odometry_at(self: &RsSensorSync, t: f64) -> Result<PoseAt>;
+        fn odometry_increment(self: &RsSensorSync, t_prev: f64, t: f64) -> Result<IncrementAt>;
+        fn clear(self: &mut RsSensorSync) -> Result<()>;
 
         /// For octoslam's tests only: panics inside the boundary (message `what`).
         fn debug_force_panic(what: &[u8]) -> Result<()>;

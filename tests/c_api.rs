@@ -1,5 +1,6 @@
 //! The C API from C: builds `tests/c/octree_api.c` (the octree handle), `tests/c/slam_api.c`
-//! (the SLAM pipeline) and `tests/c/slam_threads.c` (its thread-safety claims) against
+//! (the SLAM pipeline), `tests/c/slam_threads.c` (its thread-safety claims) and
+//! `tests/c/sync_api.c` (the stamp matching, driving a pipeline online) against
 //! `include/octoslam.h` and the staticlib cargo just built, each once as C99 and once as C++14
 //! (`-Wall -Wextra -Wpedantic -Werror`), under AddressSanitizer + UBSan when the compiler
 //! supports them, and runs them. Skips (with a note) when `cc`/`c++` are missing, unless
@@ -195,5 +196,19 @@ fn slam_threads_as_c99() {
 fn slam_threads_as_cxx14() {
     if have("c++") {
         build_and_run("slam_threads", "c++", &["-x", "c++", "-std=c++14"], "cxx14");
+    }
+}
+
+#[test]
+fn sync_api_as_c99() {
+    if have("cc") {
+        build_and_run("sync_api", "cc", &["-x", "c", "-std=c99"], "c99");
+    }
+}
+
+#[test]
+fn sync_api_as_cxx14() {
+    if have("c++") {
+        build_and_run("sync_api", "c++", &["-x", "c++", "-std=c++14"], "cxx14");
     }
 }

@@ -27,6 +27,11 @@ struct Slam::Impl {
   explicit Impl(rust::Box<bridge::RsSlam> s) : slam(std::move(s)) {}
 };
 
+struct SensorSync::Impl {
+  rust::Box<bridge::RsSensorSync> sync;
+  explicit Impl(rust::Box<bridge::RsSensorSync> s) : sync(std::move(s)) {}
+};
+
 namespace facade {
 
 // status of a moved-from object (OCTOSLAM_STATUS_NULL_ARGUMENT).

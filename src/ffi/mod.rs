@@ -20,9 +20,14 @@
 //!   altitude, optional motion prior) in; `slam_estimate`: the [`octoslam_estimate`] out.
 //! - `slam_map`: [`octoslam_slam_map_copy`] (into a new `octoslam_octree`), `.bt` / `.ot` to and
 //!   from a path or a caller buffer ([`octoslam_slam_map_write_buffer`] …).
+//! - `sync`: the [`octoslam_sensor_sync`] stamp-matching handle — [`octoslam_sync_config`] and
+//!   [`octoslam_sync_config_default`], [`octoslam_sensor_sync_new`], [`octoslam_sensor_sync_free`],
+//!   [`octoslam_sensor_sync_clear`]; `sync_io`: readings in (`_push_imu`, `_push_altitude`,
+//!   `_push_odometry`), a scan's values out (`_settled`, `_attitude`, `_altitude`, `_odometry`,
+//!   `_odometry_increment`).
 //! - `boundary` (internal): the panic boundary and the argument checks.
 //!
-//! Conventions (the same for both handles):
+//! Conventions (the same for every handle):
 //! - Every fallible function returns an [`octoslam_status`]; outputs go through pointer
 //!   arguments named `out*` and are written only on success. The one exception is the
 //!   length-in/out pattern (`*len` / `*count`), which receives the size needed together with
@@ -38,6 +43,8 @@
 //!   - Ownership: takes back the tree the caller owned; `tree` is invalid afterwards and must not be freed twice.
 //!   - Ownership: on success the caller owns the new pipeline and must release it with `octoslam_slam_free()`; octoslam keeps no pointer argument after the call returns.
 //!   - Ownership: takes back the pipeline the caller owned; `slam` is invalid afterwards and must not be freed twice.
+//!   - Ownership: on success the caller owns the new synchroniser and must release it with `octoslam_sensor_sync_free()`; octoslam keeps no pointer argument after the call returns.
+//!   - Ownership: takes back the synchroniser the caller owned; `sync` is invalid afterwards and must not be freed twice.
 //!   - Ownership: the returned string is static; the caller must not free or modify it.
 //!   - Ownership: the string belongs to octoslam and stays valid until the next octoslam call on the same thread; copy it to keep it. The caller must not free or modify it.
 //!   - Ownership: no pointers are involved.
@@ -45,6 +52,8 @@
 //!   - Thread safety: needs exclusive access to `tree`: no other call may use it at the same time.
 //!   - Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
 //!   - Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+//!   - Thread safety: calls taking `const octoslam_sensor_sync *` may run concurrently on the same synchroniser; none may overlap a call taking `octoslam_sensor_sync *` on it.
+//!   - Thread safety: needs exclusive access to `sync`: no other call may use it at the same time.
 //!   - Thread safety: may be called from any thread at any time.
 //!   - Thread safety: may be called from any thread at any time; each thread has its own message.
 //!
@@ -75,6 +84,8 @@ pub mod slam_estimate;
 pub mod slam_map;
 pub mod slam_scan;
 pub mod status;
+pub mod sync;
+pub mod sync_io;
 pub mod version;
 
 pub use octree::*;
@@ -89,6 +100,8 @@ pub use slam_estimate::*;
 pub use slam_map::*;
 pub use slam_scan::*;
 pub use status::*;
+pub use sync::*;
+pub use sync_io::*;
 pub use version::*;
 
 /// Handles cross threads as the docs promise: trees and pipelines must be `Send` (created on one
@@ -97,4 +110,5 @@ const _: fn() = || {
     fn assert_send_sync<T: Send + Sync>() {}
     assert_send_sync::<octree::octoslam_octree>();
     assert_send_sync::<slam::octoslam_slam>();
+    assert_send_sync::<sync::octoslam_sensor_sync>();
 };

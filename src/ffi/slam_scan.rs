@@ -121,13 +121,14 @@ unsafe fn laser_scan(scan: &octoslam_laser_scan) -> FfiResult<LaserScan> {
     })
 }
 
-fn altitude(a: &octoslam_altitude) -> FfiResult<Altitude> {
+/// The reading `a` (named `name` in the error): `INVALID_ARGUMENT` for an unknown kind.
+pub(crate) fn altitude_from_c(a: &octoslam_altitude, name: &str) -> FfiResult<Altitude> {
     let kind = match a.kind {
         OCTOSLAM_ALTITUDE_DOWNWARD_RANGE => AltitudeKind::DownwardRange,
         OCTOSLAM_ALTITUDE_Z => AltitudeKind::Z,
         other => {
             return Err(Failure::invalid(format!(
-                "input->altitude.kind {other} (1 = DOWNWARD_RANGE, 2 = Z)"
+                "{name}.kind {other} (1 = DOWNWARD_RANGE, 2 = Z)"
             )))
         }
     };
@@ -136,6 +137,19 @@ fn altitude(a: &octoslam_altitude) -> FfiResult<Altitude> {
         value: a.value,
         kind,
     })
+}
+
+/// The C form of `a`.
+pub(crate) fn altitude_to_c(a: &Altitude) -> octoslam_altitude {
+    let kind = match a.kind {
+        AltitudeKind::DownwardRange => OCTOSLAM_ALTITUDE_DOWNWARD_RANGE,
+        AltitudeKind::Z => OCTOSLAM_ALTITUDE_Z,
+    };
+    octoslam_altitude {
+        stamp: a.stamp,
+        value: a.value,
+        kind,
+    }
 }
 
 /// # Safety
@@ -187,7 +201,10 @@ pub unsafe extern "C" fn octoslam_slam_process(
 ) -> octoslam_status {
     status_boundary(|| {
         let (out, input) = (Out::new(out, "out")?, arg_ref(input, "input")?);
-        let (scan, alt) = (laser_scan(&input.scan)?, altitude(&input.altitude)?);
+        let (scan, alt) = (
+            laser_scan(&input.scan)?,
+            altitude_from_c(&input.altitude, "input->altitude")?,
+        );
         let prior = motion_prior(input.prior)?;
         let a = &input.attitude;
         let attitude = Attitude {

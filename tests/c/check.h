@@ -1,7 +1,7 @@
 /*
- * Check macros of the C API tests (octree_api.c, slam_api.c, slam_threads.c): a failed check
- * prints one line (with the status string and octoslam_last_error_message() for calls) and
- * counts in `failures`; each test's main() exits 1 if any failed.
+ * Check macros of the C API tests (octree_api.c, slam_api.c, slam_threads.c, sync_api.c): a
+ * failed check prints one line (with the status string and octoslam_last_error_message() for
+ * calls) and counts in `failures`; each test's main() exits 1 if any failed.
  */
 #ifndef OCTOSLAM_TEST_CHECK_H
 #define OCTOSLAM_TEST_CHECK_H

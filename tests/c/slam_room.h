@@ -1,6 +1,7 @@
 /*
- * Shared by the SLAM C API tests (slam_api.c, slam_threads.c): the check macros (check.h) and the
- * synthetic box room, whose ranges are computed analytically from the true pose.
+ * Shared by the SLAM C API tests (slam_api.c, slam_threads.c, sync_api.c): the check macros
+ * (check.h) and the synthetic box room, whose ranges are computed analytically from the true
+ * pose.
  * Functions are `static inline` so that a test using only some of them builds warning-free.
  */
 #ifndef OCTOSLAM_TEST_SLAM_ROOM_H

@@ -131,6 +131,21 @@ fn every_repr_c_type_has_the_same_layout() {
             matching_seconds,
             mapping_seconds
         ),
+        same_layout!(
+            octoslam_sync_config,
+            struct_size,
+            nearest_tolerance_s,
+            attitude_window_s,
+            wait_s,
+            jump_back_s,
+            capacity,
+            use_imu,
+            use_altitude,
+            use_odometry
+        ),
+        same_layout!(octoslam_imu_reading, stamp, roll, pitch, yaw, yaw_rate),
+        same_layout!(octoslam_push_result),
+        same_layout!(octoslam_stamped_pose, stamp, xyz, quat_xyzw),
     ]
     .into_iter()
     .map(str::to_string)
@@ -157,6 +172,10 @@ fn typedefs_have_the_same_layout() {
     assert_eq!(
         size_of::<*mut sys::octoslam_slam>(),
         size_of::<*mut rs::octoslam_slam>()
+    );
+    assert_eq!(
+        size_of::<*mut sys::octoslam_sensor_sync>(),
+        size_of::<*mut rs::octoslam_sensor_sync>()
     );
 }
 
@@ -193,6 +212,16 @@ fn enum_values_and_macros_agree() {
         (sys::OCTOSLAM_RAY_STOP_MAP_BORDER, R::MapBorder),
     ];
     for (c, r) in stops {
+        assert_eq!(c, r as u32, "{r:?}");
+    }
+    use rs::octoslam_push_result as P;
+    let pushes = [
+        (sys::OCTOSLAM_PUSH_RESULT_STORED, P::Stored),
+        (sys::OCTOSLAM_PUSH_RESULT_OUT_OF_ORDER, P::OutOfOrder),
+        (sys::OCTOSLAM_PUSH_RESULT_JUMPED_BACK, P::JumpedBack),
+        (sys::OCTOSLAM_PUSH_RESULT_NON_FINITE, P::NonFinite),
+    ];
+    for (c, r) in pushes {
         assert_eq!(c, r as u32, "{r:?}");
     }
     assert_eq!(sys::OCTOSLAM_FORMAT_BT, rs::OCTOSLAM_FORMAT_BT);

@@ -24,3 +24,5 @@ mod calls;
 mod layout;
 #[cfg(test)]
 mod slam_calls;
+#[cfg(test)]
+mod sync_calls;
