@@ -19,7 +19,6 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # Installed binaries keep the path to liboctoslam.so (outside the build tree) in their RPATH.
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
-option(OCTOSLAM_ROS_BUILD_TESTS "Build the ROS-free unit test of the stamp matching" OFF)
 
 # octoslam's static library by default: the plugin and the node are then self-contained (no
 # run-time path to liboctoslam.so), and each holds exactly one Rust staticlib.
@@ -30,8 +29,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(OCTOSLAM_ROS_DEPS roscpp nodelet pluginlib std_msgs std_srvs sensor_msgs nav_msgs
     geometry_msgs tf2 tf2_ros)
+# The stamp matching is the core's (octoslam::SensorSync, unit-tested in octoslam itself).
 set(OCTOSLAM_ROS_SOURCES src/slam_ros.cpp src/slam_ros_services.cpp src/params.cpp
-    src/sensor_sync.cpp src/msg_convert.cpp src/map_publisher.cpp)
+    src/msg_convert.cpp src/map_publisher.cpp)
 
 if(DEFINED CATKIN_DEVEL_PREFIX OR CATKIN_TOPLEVEL)
   set(OCTOSLAM_ROS_CATKIN ON)
@@ -73,11 +73,3 @@ install(TARGETS octoslam_nodelet LIBRARY DESTINATION ${lib_DESTINATION})
 install(TARGETS octoslam_node RUNTIME DESTINATION ${bin_DESTINATION})
 install(FILES package.xml nodelet_plugins.xml DESTINATION ${share_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${share_DESTINATION})
-
-if(OCTOSLAM_ROS_BUILD_TESTS)
-  enable_testing()
-  add_executable(test_sensor_sync test/test_sensor_sync.cpp src/sensor_sync.cpp)
-  target_include_directories(test_sensor_sync PRIVATE src)
-  target_link_libraries(test_sensor_sync PRIVATE Eigen3::Eigen)
-  add_test(NAME sensor_sync COMMAND test_sensor_sync)
-endif()

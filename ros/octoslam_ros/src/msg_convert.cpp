@@ -25,22 +25,39 @@ bool quaternionOk(double x, double y, double z, double w, Eigen::Quaterniond* ou
   *out = q.normalized();
   return true;
 }
+
+// Roll, pitch, yaw of a rotation (R = Rz(yaw)·Ry(pitch)·Rx(roll)), Slabaugh's extraction from
+// the rotation matrix, as octoslam's bag reader does it.
+Eigen::Vector3d rollPitchYaw(const Eigen::Quaterniond& q) {
+  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
+  if (std::abs(r(2, 0)) < 1.0) {
+    const double pitch = -std::asin(r(2, 0));
+    const double c = std::cos(pitch);
+    return {std::atan2(r(2, 1) / c, r(2, 2) / c), pitch, std::atan2(r(1, 0) / c, r(0, 0) / c)};
+  }
+  if (r(2, 0) <= -1.0) return {std::atan2(r(0, 1), r(0, 2)), M_PI / 2, 0.0};
+  return {-std::atan2(-r(0, 1), -r(0, 2)), -M_PI / 2, 0.0};
+}
 }  // namespace
 
-bool toImuReading(const sensor_msgs::Imu& msg, ImuReading* out) {
+bool toAttitude(const sensor_msgs::Imu& msg, octoslam::Attitude* out) {
   if (msg.orientation_covariance[0] == -1.0) return false;
   const auto& o = msg.orientation;
-  ImuReading r;
-  if (!quaternionOk(o.x, o.y, o.z, o.w, &r.orientation)) return false;
-  r.has_yaw = msg.orientation_covariance[8] >= 0.0;
-  const Eigen::Vector3d rpy = rollPitchYaw(r.orientation);
+  Eigen::Quaterniond q;
+  if (!quaternionOk(o.x, o.y, o.z, o.w, &q)) return false;
+  const Eigen::Vector3d rpy = rollPitchYaw(q);
+  octoslam::Attitude a;
+  a.stamp = msg.header.stamp.toSec();
+  a.roll = rpy.x();
+  a.pitch = rpy.y();
+  if (msg.orientation_covariance[8] >= 0.0) a.yaw = rpy.z();
   const double wy = msg.angular_velocity.y, wz = msg.angular_velocity.z;
   const bool rates_known = msg.angular_velocity_covariance[0] != -1.0;
   if (rates_known && std::abs(std::cos(rpy.y())) > 1e-6 && std::isfinite(wy) &&
       std::isfinite(wz)) {
-    r.yaw_rate = (wy * std::sin(rpy.x()) + wz * std::cos(rpy.x())) / std::cos(rpy.y());
+    a.yaw_rate = (wy * std::sin(rpy.x()) + wz * std::cos(rpy.x())) / std::cos(rpy.y());
   }
-  *out = r;
+  *out = a;
   return true;
 }
 

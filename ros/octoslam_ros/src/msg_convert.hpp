@@ -1,10 +1,11 @@
 // Conversions between ROS messages and octoslam's facade types, with the conventions of
 // octoslam's bag reader (tools/src/io/ros_convert.rs): an Imu whose orientation_covariance[0] is −1
-// has no orientation; a negative yaw variance (element 8) means "no yaw"; the body rates give
-// the yaw rate about the map z axis, ψ̇ = (ωy·sin φ + ωz·cos φ) / cos θ; a Range outside
-// [min_range, max_range] or not finite is no reading (REP 117).
+// has no orientation; its orientation gives roll, pitch and yaw (REP 103, Rz(yaw)·Ry(pitch)·Rx(roll));
+// a negative yaw variance (element 8) means "no yaw"; the body rates give the yaw rate about the
+// map z axis, ψ̇ = (ωy·sin φ + ωz·cos φ) / cos θ; a Range outside [min_range, max_range] or not
+// finite is no reading (REP 117).
 //
-// Entry points: toScan, toImuReading, rangeValue, isometryFromPose, poseFromIsometry,
+// Entry points: toScan, toAttitude, rangeValue, isometryFromPose, poseFromIsometry,
 // transformFromIsometry, fillPoseCovariance, toPointCloud, toOccupancyGrid.
 #pragma once
 
@@ -20,15 +21,14 @@
 #include <Eigen/Geometry>
 #include <octoslam.hpp>
 
-#include "sensor_sync.hpp"
-
 namespace octoslam_ros {
 
 /// The scan as the facade's LaserScan (stamp from the header, s).
 octoslam::LaserScan toScan(const sensor_msgs::LaserScan& msg);
 
-/// False when the message carries no usable orientation.
-bool toImuReading(const sensor_msgs::Imu& msg, ImuReading* out);
+/// The IMU reading for octoslam::SensorSync::pushImu (stamp from the header; yaw and yaw rate
+/// NaN when the message has none). False when the message carries no usable orientation.
+bool toAttitude(const sensor_msgs::Imu& msg, octoslam::Attitude* out);
 
 /// The range (m); false when it is not a valid distance.
 bool rangeValue(const sensor_msgs::Range& msg, double* range_m);

@@ -12,7 +12,6 @@
 #include <string>
 
 #include "msg_convert.hpp"
-#include "sensor_sync.hpp"
 
 namespace octoslam_ros {
 
@@ -39,7 +38,7 @@ struct Params {
   double slice_thickness = 0.3; ///< m: the OccupancyGrid covers z ± thickness / 2
   double max_stamp_gap = 1.0;   ///< s: a larger scan-to-scan step is a stamp jump (no prior)
   bool use_imu_yaw_rate = true; ///< the motion prior without odometry (as `octoslam run`)
-  SyncConfig sync;
+  octoslam::SyncConfig sync;  ///< stamp matching (octoslam::SensorSync)
   PoseVariances variances;
 };
 

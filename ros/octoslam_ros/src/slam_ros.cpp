@@ -71,25 +71,26 @@ SlamRos::~SlamRos() {
 
 // --- inputs -----------------------------------------------------------------------------
 
-void SlamRos::warnPush(PushResult result, const char* what) {
+void SlamRos::warnPush(octoslam::PushResult result, const char* what) {
+  using octoslam::PushResult;
   if (result == PushResult::JumpedBack) {
     ROS_WARN_THROTTLE(5.0, "octoslam: %s stamps jumped back: older readings dropped", what);
   } else if (result == PushResult::OutOfOrder) {
     ROS_WARN_THROTTLE(5.0, "octoslam: %s message out of order: dropped", what);
   } else if (result == PushResult::NonFinite) {
-    ROS_WARN_THROTTLE(5.0, "octoslam: %s message with a non-finite stamp: dropped", what);
+    ROS_WARN_THROTTLE(5.0, "octoslam: %s message with a non-finite stamp or value: dropped", what);
   }
 }
 
 void SlamRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
-  ImuReading reading;
-  if (!toImuReading(*msg, &reading)) {
+  octoslam::Attitude reading;
+  if (!toAttitude(*msg, &reading)) {
     ROS_WARN_THROTTLE(5.0, "octoslam: IMU message without a usable orientation: ignored");
     return;
   }
   const double v = msg->orientation_covariance[0];
   roll_pitch_variance_ = v > 0 ? v : NAN;
-  warnPush(sync_.addImu(msg->header.stamp.toSec(), reading), "IMU");
+  warnPush(sync_.pushImu(reading), "IMU");
   processReady();
 }
 
@@ -100,7 +101,8 @@ void SlamRos::onAltitude(const sensor_msgs::Range::ConstPtr& msg) {
                       msg->range, msg->min_range, msg->max_range);
     return;
   }
-  warnPush(sync_.addAltitude(msg->header.stamp.toSec(), range), "altitude");
+  const octoslam::Altitude reading{msg->header.stamp.toSec(), range, true};  // downward range
+  warnPush(sync_.pushAltitude(reading), "altitude");
   processReady();
 }
 
@@ -110,7 +112,12 @@ void SlamRos::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "octoslam: odometry with an invalid pose: ignored");
     return;
   }
-  warnPush(sync_.addOdometry(msg->header.stamp.toSec(), odom_from_base), "odometry");
+  try {
+    warnPush(sync_.pushOdometry(msg->header.stamp.toSec(), odom_from_base), "odometry");
+  } catch (const octoslam::Error& e) {
+    ROS_WARN_THROTTLE(5.0, "octoslam: odometry ignored: %s", e.what());
+    return;
+  }
   processReady();
 }
 
@@ -151,7 +158,7 @@ void SlamRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
 }
 
 // Processes the waiting scans, oldest first, as soon as their inputs are final: see
-// SensorSync::settled; or when the queue is full, or a scan waited pending_timeout (wall
+// octoslam::SensorSync::settled; or when the queue is full, or a scan waited pending_timeout (wall
 // clock; the timer in the constructor calls this too, for the last scan of a bag).
 void SlamRos::processReady() {
   const ros::SteadyTime now = ros::SteadyTime::now();
@@ -176,21 +183,17 @@ void SlamRos::processReady() {
 void SlamRos::processScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   const double t = msg->header.stamp.toSec();
   if (!ensureSlam(msg->header.frame_id, t)) return;
-  AttitudeSample attitude;
-  double height = 0;
-  bool is_z = false;
+  octoslam::Attitude attitude;
+  octoslam::Altitude alt;
   std::string why;
-  if (!sync_.attitudeAt(t, &attitude, &why) || !sync_.altitudeAt(t, &height, &is_z, &why)) {
+  if (!sync_.attitudeAt(t, &attitude, &why) || !sync_.altitudeAt(t, &alt, &why)) {
     OCTOSLAM_SKIP(why, t);
     return;
   }
   octoslam::LaserScan scan = toScan(*msg);
   scan.stamp = coreStamp(t);
   const octoslam::Attitude att{scan.stamp, attitude.roll, attitude.pitch};
-  octoslam::Altitude alt;
   alt.stamp = scan.stamp;
-  alt.value = height;
-  alt.downward_range = !is_z;
   octoslam::MotionPrior prior;
   const bool has_prior = priorFor(t, attitude, &prior);
   const double cpu0 = threadCpuSeconds();
@@ -223,7 +226,8 @@ double SlamRos::coreStamp(double t) {
 
 // The start of the match: the odometry increment since the last registered scan, or the IMU
 // yaw rate over the elapsed time (what `octoslam run` uses without odometry), or none.
-bool SlamRos::priorFor(double t, const AttitudeSample& attitude, octoslam::MotionPrior* prior) {
+bool SlamRos::priorFor(double t, const octoslam::Attitude& attitude,
+                       octoslam::MotionPrior* prior) {
   if (std::isnan(last_used_)) return false;
   const double dt = t - last_used_;
   if (dt < 0 || dt > params_.max_stamp_gap) {
@@ -232,15 +236,10 @@ bool SlamRos::priorFor(double t, const AttitudeSample& attitude, octoslam::Motio
     return false;
   }
   if (params_.sync.use_odometry) {
-    Eigen::Isometry3d a, b;
-    if (!sync_.odometryAt(last_used_, &a) || !sync_.odometryAt(t, &b)) {
+    if (!sync_.odometryIncrement(last_used_, t, prior)) {
       ROS_WARN_THROTTLE(5.0, "octoslam: no odometry around %.3f s: no motion prior", t);
       return false;
     }
-    const Eigen::Isometry3d d = a.inverse() * b;
-    prior->dx = d.translation().x();
-    prior->dy = d.translation().y();
-    prior->dyaw = rollPitchYaw(Eigen::Quaterniond(d.rotation())).z();
     return true;
   }
   if (!params_.use_imu_yaw_rate || !std::isfinite(attitude.yaw_rate)) return false;

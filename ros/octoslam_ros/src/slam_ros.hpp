@@ -1,9 +1,9 @@
 // SlamRos: the one implementation behind the nodelet `octoslam_ros/OctoSlamNodelet` and the
 // node `octoslam_node`. It subscribes to the scan, IMU, altitude (and optionally odometry)
-// topics, matches the readings to every scan stamp (SensorSync), runs octoslam::Slam, and
-// publishes the pose (with the core's covariance), tf map → base_frame (or map → odom), and —
-// from MapPublisher's thread, through a MapReader — the map as a point cloud and an occupancy
-// grid slice. Services: save_map (octoslam_ros/SaveMap), reset (std_srvs/Trigger).
+// topics, matches the readings to every scan stamp (octoslam::SensorSync: the core's stamp
+// matching, with the rules of `octoslam run`), runs octoslam::Slam, and publishes the pose (with
+// the core's covariance), tf map → base_frame (or map → odom), and — from MapPublisher's thread,
+// through a MapReader — the map as a point cloud and an occupancy grid slice. Services: save_map (octoslam_ros/SaveMap), reset (std_srvs/Trigger).
 //
 // Threads: every callback runs on the node handle's callback queue, one at a time (the
 // nodelet uses its single-threaded handle); only the map thread runs beside it.
@@ -32,7 +32,6 @@
 
 #include "map_publisher.hpp"
 #include "params.hpp"
-#include "sensor_sync.hpp"
 
 // Counts a skipped scan and warns, throttled per call site (ROS_WARN_THROTTLE), so that each
 // kind of fault is reported even when another one fills the log.
@@ -73,11 +72,11 @@ class SlamRos {
   bool onReset(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
 
   bool acceptScanStamp(const sensor_msgs::LaserScan& msg);
-  void warnPush(PushResult result, const char* what);
+  void warnPush(octoslam::PushResult result, const char* what);
   void processReady();
   void processScan(const sensor_msgs::LaserScan::ConstPtr& msg);
   bool ensureSlam(const std::string& laser_frame, double stamp);
-  bool priorFor(double t, const AttitudeSample& attitude, octoslam::MotionPrior* prior);
+  bool priorFor(double t, const octoslam::Attitude& attitude, octoslam::MotionPrior* prior);
   double coreStamp(double t);
   void publish(const octoslam::Estimate& estimate, const std_msgs::Header& scan_header);
   void skip(const std::string& reason);  ///< counts a skipped scan (see OCTOSLAM_SKIP)
@@ -87,7 +86,7 @@ class SlamRos {
   ros::NodeHandle nh_, pnh_;
   Params params_;
   std::string stats_file_;
-  SensorSync sync_;
+  octoslam::SensorSync sync_;
   struct Pending {
     sensor_msgs::LaserScan::ConstPtr msg;
     ros::SteadyTime arrived;  ///< for pending_timeout (the end of a bag: no newer scan comes)
