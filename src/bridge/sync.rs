@@ -10,7 +10,8 @@ use super::ffi::{
     AltitudeAt, AltitudeIn, AttitudeAt, AttitudeSample, IncrementAt, OdometryIn, PoseAt,
     SyncConfigFields,
 };
-use super::status::{guard, guard_mut, guard_ref, BridgeResult};
+use super::status::{guard, guard_change, guard_read, BridgeResult};
+use crate::ffi::failure::Guarded;
 use crate::math::{Iso3, UnitQuat};
 use crate::scan::{Altitude, AltitudeKind, Attitude, MotionPrior};
 use crate::sync::{PushResult, SensorSync, StampedPose, SyncConfig};
@@ -19,8 +20,7 @@ use crate::{Error, Result};
 /// A synchroniser owned by a C++ `octoslam::SensorSync`.
 #[derive(Debug)]
 pub struct RsSensorSync {
-    sync: SensorSync,
-    poisoned: bool,
+    sync: Guarded<SensorSync>,
 }
 
 /// `SensorSync(config)`.
@@ -37,8 +37,7 @@ pub fn sensor_sync_new(c: &SyncConfigFields) -> BridgeResult<Box<RsSensorSync>> 
             use_odometry: c.use_odometry,
         })?;
         Ok(Box::new(RsSensorSync {
-            sync,
-            poisoned: false,
+            sync: Guarded::new(sync),
         }))
     })
 }
@@ -106,12 +105,11 @@ fn found_or_why<T>(r: Result<T>) -> Result<(Option<T>, String)> {
 
 impl RsSensorSync {
     fn read<T>(&self, body: impl FnOnce(&SensorSync) -> Result<T>) -> BridgeResult<T> {
-        guard_ref(self.poisoned, || body(&self.sync))
+        guard_read(&self.sync, body)
     }
 
     fn change<T>(&mut self, body: impl FnOnce(&mut SensorSync) -> Result<T>) -> BridgeResult<T> {
-        let sync = &mut self.sync;
-        guard_mut(&mut self.poisoned, || body(sync))
+        guard_change(&mut self.sync, body)
     }
 
     /// `SensorSync::push_imu`.
