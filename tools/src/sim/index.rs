@@ -148,16 +148,34 @@ impl PrimitiveIndex {
 
     /// `min(distance(p), cap)` over `prims` (m), looking only at cells within `cap` of `p`.
     pub(crate) fn distance_capped(&self, prims: &[Primitive], p: &Vec3, cap: f64) -> f64 {
+        self.min_capped(prims, p, cap, Primitive::distance)
+    }
+
+    /// `min(surface_distance(p), cap)` over `prims` (m): the distance to the nearest boundary,
+    /// looking only at cells within `cap` of `p` (a boundary within `cap` lies in a primitive
+    /// whose bounding box does).
+    pub(crate) fn surface_distance_capped(&self, prims: &[Primitive], p: &Vec3, cap: f64) -> f64 {
+        self.min_capped(prims, p, cap, Primitive::surface_distance)
+    }
+
+    /// `min(cap, min over the primitives near p of f(prim, p))`.
+    fn min_capped(
+        &self,
+        prims: &[Primitive],
+        p: &Vec3,
+        cap: f64,
+        f: impl Fn(&Primitive, &Vec3) -> f64,
+    ) -> f64 {
         let mut best = cap;
         for &k in &self.global {
-            best = best.min(prims[k as usize].distance(p));
+            best = best.min(f(&prims[k as usize], p));
         }
         let (i0, j0) = self.cell_of(p.x - cap, p.y - cap);
         let (i1, j1) = self.cell_of(p.x + cap, p.y + cap);
         for j in j0..=j1 {
             for i in i0..=i1 {
                 for &k in &self.cells[j * self.nx + i] {
-                    best = best.min(prims[k as usize].distance(p));
+                    best = best.min(f(&prims[k as usize], p));
                 }
             }
         }

@@ -3,8 +3,10 @@
 //! IMU (roll, pitch, yaw rate) and an ultrasonic altimeter — producing the crate's input types.
 //! Everything is seeded and deterministic (ChaCha8 streams).
 //!
-//! Entry points: [`simulate`] with a [`SimConfig`] → [`Flight`]; [`World::by_name`];
-//! [`Trajectory::generate`]; the sensor models [`SensorModel`], [`ImuModel`],
+//! Entry points: [`simulate`] with a [`SimConfig`] → [`Flight`] (its beams' true endpoints:
+//! [`Flight::beam_endpoints`]); [`World::by_name`] and the true surface
+//! ([`World::distance_to_surface`], [`World::surface_samples`]);
+//! [`Trajectory::generate`], the pilots [`PilotStyle`]; the sensor models [`SensorModel`], [`ImuModel`],
 //! [`AltimeterModel`]; the primitives in [`geometry`].
 //!
 //! ```
@@ -30,12 +32,14 @@
 //!   by sphere tracing before it is returned.
 
 mod altimeter;
+mod endpoints;
 mod flight;
 pub mod geometry;
 mod imu;
 mod index;
 mod laser;
 mod pilot;
+mod pilot_style;
 mod planner;
 mod profile;
 mod seeding;
@@ -48,5 +52,6 @@ pub use altimeter::AltimeterModel;
 pub use flight::{simulate, simulate_in, Flight, SimConfig};
 pub use imu::ImuModel;
 pub use laser::{LaserModel, RangeNoise, SensorModel};
+pub use pilot_style::PilotStyle;
 pub use trajectory::{tilt_for_acceleration, Trajectory, TrajectoryConfig, VehicleState, GRAVITY};
 pub use world::World;

@@ -120,6 +120,7 @@ impl<'a> Pilot<'a> {
             segment_clearance: nominal_clearance + SEGMENT_MARGIN,
             step: cfg.step,
             z: z_range,
+            climb: cfg.climb,
         };
         let explorer = Explorer::new(world, limits, rng)?;
         let yaw0 = rng.random_range(-PI..PI);
@@ -206,8 +207,8 @@ impl<'a> Pilot<'a> {
         if d.x.hypot(d.y) < 0.5 {
             return;
         }
-        let crab = if self.rng.random::<f64>() < 0.2 {
-            self.rng.random_range(-0.7..0.7)
+        let crab = if self.rng.random::<f64>() < self.cfg.crab_probability {
+            self.rng.random_range(-self.cfg.crab..self.cfg.crab)
         } else {
             0.0
         };

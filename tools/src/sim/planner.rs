@@ -29,6 +29,8 @@ pub(crate) struct PlannerLimits {
     pub step: (f64, f64),
     /// Range of waypoint heights (m).
     pub z: (f64, f64),
+    /// Largest height change between consecutive waypoints (m).
+    pub climb: f64,
 }
 
 /// Whether every point of the segment `a → b` is at least `clearance` (m) from the geometry,
@@ -144,7 +146,8 @@ impl<'w> Explorer<'w> {
         } else {
             rng.random_range(lo..hi)
         };
-        let z = reflect_into(from.z + rng.random_range(-1.0..1.0), self.limits.z);
+        let climb = self.limits.climb;
+        let z = reflect_into(from.z + rng.random_range(-climb..climb), self.limits.z);
         let p = Vec3::new(
             from.x + len * heading.cos(),
             from.y + len * heading.sin(),
@@ -199,6 +202,7 @@ mod tests {
             segment_clearance: 0.5,
             step: (1.5, 6.0),
             z: (0.6, 2.4),
+            climb: 1.0,
         };
         let mut rng = ChaCha8Rng::seed_from_u64(9);
         let mut ex = Explorer::new(&world, limits, &mut rng).unwrap();

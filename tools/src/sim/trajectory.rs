@@ -41,6 +41,13 @@ pub struct TrajectoryConfig {
     pub pause_s: (f64, f64),
     /// Size of the wobble (0 = none, 1 = a few cm and ≈0.2 m/s² of sway).
     pub wobble: f64,
+    /// Largest altitude change from one waypoint to the next (m): each waypoint's height is
+    /// drawn uniformly within `±climb` of the last one's, folded back into the altitude range.
+    pub climb: f64,
+    /// Probability that a move is flown crabbing: the heading held off the direction of flight.
+    pub crab_probability: f64,
+    /// Largest heading offset of a crabbing move (rad), drawn uniformly within `±crab`.
+    pub crab: f64,
 }
 
 impl Default for TrajectoryConfig {
@@ -57,6 +64,9 @@ impl Default for TrajectoryConfig {
             pause_probability: 0.15,
             pause_s: (1.0, 3.0),
             wobble: 1.0,
+            climb: 1.0,
+            crab_probability: 0.2,
+            crab: 0.7,
         }
     }
 }
@@ -86,6 +96,9 @@ impl TrajectoryConfig {
             ("yaw_rate", self.yaw_rate, 1e-3, 20.0),
             ("pause_probability", self.pause_probability, 0.0, 1.0),
             ("wobble", self.wobble, 0.0, 10.0),
+            ("climb", self.climb, 1e-3, 10.0),
+            ("crab_probability", self.crab_probability, 0.0, 1.0),
+            ("crab", self.crab, 1e-3, 3.0),
         ];
         for (name, v, lo, hi) in scalars {
             if !(v >= lo && v <= hi) {

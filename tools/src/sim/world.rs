@@ -1,7 +1,9 @@
 //! A simulated world: its geometry, the region a vehicle may fly in, and where it starts.
 //!
 //! Entry points: [`World::by_name`] (the built-in worlds, [`World::NAMES`]), [`World::new`],
-//! [`World::cast`] (nearest ray hit), [`World::distance`] / [`World::clearance`].
+//! [`World::cast`] (nearest ray hit), [`World::distance`] / [`World::clearance`], and the true
+//! surface that maps are judged against: [`World::distance_to_surface`],
+//! [`World::surface_samples`].
 
 use super::geometry::{Aabb, Hit, Primitive, Ray};
 use super::index::PrimitiveIndex;
@@ -25,8 +27,15 @@ pub struct World {
 
 impl World {
     /// Names accepted by [`World::by_name`].
-    pub const NAMES: [&'static str; 5] =
-        ["corridor", "tilted_wall", "office", "atrium", "warehouse"];
+    pub const NAMES: [&'static str; 7] = [
+        "corridor",
+        "tilted_wall",
+        "office",
+        "atrium",
+        "warehouse",
+        "long_hall",
+        "mezzanine",
+    ];
 
     /// A world from its primitives, flight region and start area.
     ///
@@ -75,6 +84,8 @@ impl World {
             "office" => worlds::office(),
             "atrium" => worlds::atrium(),
             "warehouse" => worlds::warehouse(),
+            "long_hall" => worlds::long_hall(),
+            "mezzanine" => worlds::mezzanine(),
             _ => Err(Error::invalid(format!(
                 "unknown world {name:?} (known: {})",
                 World::NAMES.join(", ")
@@ -120,6 +131,36 @@ impl World {
     pub fn clearance(&self, p: &Vec3, cap: f64) -> f64 {
         self.index.distance_capped(&self.primitives, p, cap)
     }
+
+    /// Exact distance from `p` to the true surface (m): the union of the primitives'
+    /// boundaries (faces of solids, flat patches), measured from outside or inside a solid.
+    /// Faces hidden inside another solid count as surface too; no beam ever reaches them.
+    pub fn distance_to_surface(&self, p: &Vec3) -> f64 {
+        // Within 1 m the grid index finds the nearest boundary; beyond, look at everything.
+        let near = self.distance_to_surface_capped(p, 1.0);
+        if near < 1.0 {
+            return near;
+        }
+        self.primitives
+            .iter()
+            .map(|q| q.surface_distance(p))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// `min(distance_to_surface(p), cap)` (m), cheaper for a small `cap`.
+    pub fn distance_to_surface_capped(&self, p: &Vec3, cap: f64) -> f64 {
+        self.index.surface_distance_capped(&self.primitives, p, cap)
+    }
+
+    /// Points spread over the true surface about `spacing` (m) apart
+    /// ([`Primitive::sample_surface`] of every primitive, in primitive order).
+    pub fn surface_samples(&self, spacing: f64) -> Vec<Vec3> {
+        let mut out = Vec::new();
+        for p in &self.primitives {
+            p.sample_surface(spacing, &mut out);
+        }
+        out
+    }
 }
 
 #[cfg(test)]
@@ -148,6 +189,9 @@ mod tests {
         assert!((w.cast(&down, 5.0).unwrap().t - 1.0).abs() < 1e-12);
         assert!((w.distance(&Vec3::new(2.0, 2.0, 1.5)) - 1.5).abs() < 1e-12);
         assert_eq!(w.clearance(&Vec3::new(2.0, 2.0, 1.5), 1.0), 1.0);
+        assert!((w.distance_to_surface(&Vec3::new(2.0, 2.0, 1.5)) - 1.5).abs() < 1e-12);
+        assert!((w.distance_to_surface(&Vec3::new(2.0, 2.0, 0.02)) - 0.02).abs() < 1e-12);
+        assert_eq!(w.surface_samples(0.5).len(), 64);
         assert!(World::new("empty", vec![], region, start).is_err());
         let outside = Aabb::from_ranges((5.0, 6.0), (1.0, 2.0), (1.0, 1.5));
         assert!(World::new("pad", vec![floor], region, outside).is_err());

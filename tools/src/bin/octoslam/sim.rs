@@ -1,5 +1,5 @@
 //! `octoslam sim --world NAME --seed N [--sensor urg04lx|utm30lx] [--scan-rate HZ] [--duration S]
-//! [--start-time S] --out F.bag` — simulates a flight through a built-in world and records it as a ROS 1 bag,
+//! [--pilot gentle|normal|brisk] [--start-time S] --out F.bag` — simulates a flight through a built-in world and records it as a ROS 1 bag,
 //! stamped from `--start-time` (default 1 s): the scan on `/scan` (frame `laser`), the IMU on
 //! `/imu`, the ultrasonic altitude on `/altitude` (frame `base_link`), the true pose on
 //! `/ground_truth` (`geometry_msgs/PoseStamped` in `map`) and the laser mounting on `/tf_static`.
@@ -9,7 +9,7 @@ use std::path::PathBuf;
 
 use octoslam::{Error, Result};
 use octoslam_tools::io::{write_sensor_log, write_tum_file, BagTopics, SensorLog, StampedPose};
-use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig, World};
+use octoslam_tools::sim::{simulate, Flight, PilotStyle, SensorModel, SimConfig, World};
 
 use crate::eval::with_path;
 
@@ -61,12 +61,37 @@ impl Sensor {
     }
 }
 
+/// The simulated pilots on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Pilot {
+    /// Cruise 0.2–0.5 m/s, gentle turns, frequent hovers.
+    Gentle,
+    /// Cruise 0.3–1.0 m/s (the demo's pilot).
+    Normal,
+    /// Cruise 2–3 m/s, heading swings up to ±1.5 rad, ±0.7 m climbs, tilts up to ±15°.
+    Brisk,
+}
+
+impl Pilot {
+    /// The simulator's pilot.
+    pub fn style(self) -> PilotStyle {
+        match self {
+            Pilot::Gentle => PilotStyle::Gentle,
+            Pilot::Normal => PilotStyle::Normal,
+            Pilot::Brisk => PilotStyle::Brisk,
+        }
+    }
+}
+
 /// Arguments of `octoslam sim`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// World: corridor, tilted_wall, office, atrium or warehouse.
+    /// World: corridor, tilted_wall, office, atrium, warehouse, long_hall or mezzanine.
     #[arg(long)]
     world: String,
+    /// How the simulated pilot flies.
+    #[arg(long, value_enum, default_value_t = Pilot::Normal)]
+    pilot: Pilot,
     /// Seed of the trajectory and of all sensor noise.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -162,6 +187,7 @@ pub fn run(a: &Args) -> Result<()> {
         seed: a.seed,
         sensor: a.sensor.model_at(a.scan_rate)?,
         duration_s: a.duration,
+        trajectory: a.pilot.style().trajectory_config(),
         ..Default::default()
     };
     let flight = simulate(&config)?;
@@ -175,11 +201,12 @@ pub fn run(a: &Args) -> Result<()> {
     }
     let bytes = std::fs::metadata(&a.out)?.len();
     println!(
-        "{}: world {}, seed {}, {:?}, {:.1} s, {} scans, {} IMU, {} altitude readings, \
+        "{}: world {}, seed {}, {} pilot, {:?}, {:.1} s, {} scans, {} IMU, {} altitude readings, \
          path {:.1} m, {:.1} MB",
         a.out.display(),
         flight.world,
         a.seed,
+        a.pilot.style().name(),
         a.sensor,
         a.duration,
         flight.scans.len(),

@@ -1,7 +1,8 @@
 //! Solid and flat primitives the simulated worlds are built from, with exact ray intersection
 //! and exact Euclidean distance.
 //!
-//! Entry points: [`Primitive`] (one shape of any kind), [`Ray`], [`Hit`], and the shapes
+//! Entry points: [`Primitive`] (one shape of any kind; its true surface:
+//! [`Primitive::surface_distance`], [`Primitive::sample_surface`]), [`Ray`], [`Hit`], and the shapes
 //! [`Rect`] (flat patch), [`InclinedWall`] (a wall leaning from vertical), [`Aabb`] (axis-aligned
 //! box), [`Obb`] (oriented box), [`Cylinder`] (vertical, capped).
 //!
@@ -16,6 +17,7 @@
 mod boxes;
 mod cylinder;
 mod rect;
+mod surface;
 
 pub use boxes::{Aabb, Obb};
 pub use cylinder::Cylinder;

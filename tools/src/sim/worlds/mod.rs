@@ -5,6 +5,10 @@
 
 mod atrium;
 mod corridor;
+#[cfg(test)]
+mod coverage_tests;
+mod long_hall;
+mod mezzanine;
 mod office;
 mod parts;
 mod tilted_wall;
@@ -12,6 +16,8 @@ mod warehouse;
 
 pub use atrium::atrium;
 pub use corridor::corridor;
+pub use long_hall::{long_hall, LEANS_DEG as LONG_HALL_LEANS_DEG};
+pub use mezzanine::mezzanine;
 pub use office::office;
 pub use tilted_wall::{tilted_wall, LEANS_DEG as TILTED_WALL_LEANS_DEG};
 pub use warehouse::warehouse;
