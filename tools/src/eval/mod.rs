@@ -15,12 +15,17 @@
 //! - [`keyframe_error`]: relative error between consecutive keyframes of a CARMEN corrected log
 //!   (Kümmerle et al. 2009), translational (m) and rotational (deg), mean ± std.
 //! - [`ErrorStats`]: rmse / mean / median / std / min / max of a list of errors (evo's set).
+//! - [`map_quality`] → [`MapQuality`]: precision, recall and mean surface distance of an octree
+//!   against a world's true surface, over the samples a flight observed ([`SurfaceReference`]);
+//!   [`PointGrid`], the exact radius query it is built on.
 
 mod align;
 mod associate;
 mod ate;
 mod error_stats;
 mod keyframe;
+mod map_quality;
+mod point_grid;
 mod position;
 mod rpe;
 mod t_dist;
@@ -31,6 +36,10 @@ pub use associate::{associate, associate_poses, Matched, DEFAULT_MAX_DIFF_S};
 pub use ate::{ate, AteOptions, AteResult};
 pub use error_stats::ErrorStats;
 pub use keyframe::{keyframe_error, KeyframeError};
+pub use map_quality::{
+    map_quality, occupied_centres, voxel_tolerance, MapQuality, SurfaceReference,
+};
+pub use point_grid::PointGrid;
 pub use position::{position_errors, position_rmse};
 pub use rpe::{rpe, RpeOptions, RpeResult};
 pub use t_dist::t_quantile_975;
