@@ -3,11 +3,13 @@
 //! tilted-wall worlds × {2D map, 3D map} × {threshold, constant mapping} × N seeded trials of a
 //! UTM-30LX read at 10 Hz (by default), run in parallel. Every trial's flight is
 //! simulated once and fed to all four methods (as the paper records each trial's readings). Prints
-//! the table (mean RMSE, 95 % CI, std, per-trial RMSEs) and writes the report folder: PNG plots,
+//! the table (mean RMSE, 95 % CI, std, per-trial RMSEs, and the maps' mean precision / recall /
+//! surface distance against the world's true surface) and writes the report folder: PNG plots,
 //! the 3D maps as `.bt`, the trajectories as TUM, `summary.md`.
 
 mod files;
-mod trial;
+pub mod surface;
+pub mod trial;
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -21,7 +23,8 @@ use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig, World};
 use rayon::prelude::*;
 
 use crate::sim::Sensor;
-use trial::{mapping_name, mode_name, run_trial, TrialResult, METHODS};
+use surface::{QualityMean, WorldSurface};
+use trial::{mapping_name, mode_name, run_trial, QualityInput, TrialOptions, TrialResult, METHODS};
 
 /// Arguments of `octoslam demo`.
 #[derive(clap::Args)]
@@ -62,7 +65,18 @@ pub struct Row {
     pub mapping: MappingPolicy,
     /// RMSE statistics over the trials.
     pub summary: TrialSummary,
+    /// Map quality over the trials.
+    pub quality: Option<QualityMean>,
 }
+
+/// The header of the map-quality column.
+pub const QUALITY_COLUMN: &str = "map P / R / d̄ (m)";
+
+/// What the map-quality column means.
+pub const QUALITY_NOTE: &str = "map P / R / d̄: the octree (in a 2D-map run, built along its \
+poses) against the world's true surface, mean over trials: precision = share of occupied voxels \
+within half a voxel diagonal of a surface, recall = share of the surface samples the laser hit \
+that have an occupied voxel that close, d̄ = mean distance of occupied voxels to the surface.";
 
 fn bar(len: usize, what: &str) -> ProgressBar {
     let bar = ProgressBar::new(len as u64);
@@ -118,8 +132,19 @@ fn simulate_all(a: &Args, sensor: &SensorModel) -> Result<Vec<(usize, u64, Fligh
     flights
 }
 
-/// Runs all four methods on every flight in parallel.
-fn run_all(flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult>> {
+/// Runs all four methods on every flight in parallel; every map is scored against the true
+/// surface (2D-map runs record their octree for that; their poses do not depend on it).
+fn run_all(a: &Args, flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult>> {
+    let surfaces = a
+        .worlds
+        .par_iter()
+        .map(|w| WorldSurface::new(w))
+        .collect::<Result<Vec<_>>>()?;
+    let surface_of = |f: &Flight| surfaces.iter().find(|s| s.world.name() == f.world);
+    let references: Vec<_> = flights
+        .par_iter()
+        .map(|(_, _, f)| surface_of(f).map(|s| s.reference(f)))
+        .collect();
     let jobs: Vec<(usize, usize)> = (0..flights.len())
         .flat_map(|f| (0..METHODS.len()).map(move |m| (f, m)))
         .collect();
@@ -132,7 +157,18 @@ fn run_all(flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult>> {
         .par_iter()
         .map(|&(f, m)| {
             let (trial, seed, flight) = &flights[f];
-            run_trial(flight, *trial, *seed, METHODS[m], *trial == 0, &|| {
+            let quality = surface_of(flight)
+                .zip(references[f].as_ref())
+                .map(|(s, reference)| QualityInput {
+                    world: &s.world,
+                    reference,
+                });
+            let options = TrialOptions {
+                record_octree: true,
+                keep_bt: *trial == 0,
+                quality,
+            };
+            run_trial(flight, *trial, *seed, METHODS[m], &options, &|| {
                 progress.inc(1)
             })
         })
@@ -157,6 +193,7 @@ fn rows(worlds: &[String], results: &[TrialResult]) -> Result<Vec<Row>> {
                 mode,
                 mapping,
                 summary: TrialSummary::new(&values)?,
+                quality: QualityMean::of(trials.iter().filter_map(|r| r.quality.as_ref())),
             });
         }
     }
@@ -170,13 +207,16 @@ pub fn table_cells(rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
         .map(|s| s.to_string())
         .collect();
     header.extend(TRIAL_COLUMNS.iter().map(|s| s.to_string()));
+    header.push(QUALITY_COLUMN.to_string());
     let cells = rows
         .iter()
         .map(|r| {
-            trial_row(
+            let mut row = trial_row(
                 &[&r.world, mode_name(r.mode), mapping_name(r.mapping)],
                 &r.summary,
-            )
+            );
+            row.push(r.quality.map_or("–".into(), |q| q.cell()));
+            row
         })
         .collect();
     (header, cells)
@@ -218,11 +258,12 @@ pub fn run(a: &Args) -> Result<()> {
         rayon::current_num_threads()
     );
     let flights = simulate_all(a, &sensor)?;
-    let results = run_all(&flights)?;
+    let results = run_all(a, &flights)?;
     let rows = rows(&a.worlds, &results)?;
     let (header, cells) = table_cells(&rows);
     println!("\nposition RMSE per trial (m), the paper's Fig. 2 measure:\n");
     print!("{}", text_table(&header, &cells));
+    println!("\n{QUALITY_NOTE}");
     println!();
     let verdicts = verdicts(&rows);
     for v in &verdicts {

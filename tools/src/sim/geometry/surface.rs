@@ -4,7 +4,7 @@
 //!
 //! Entry points: [`Primitive::surface_distance`], [`Primitive::sample_surface`].
 
-use super::{Aabb, Cylinder, Obb, Primitive, Rect};
+use super::{Aabb, Cylinder, Primitive, Rect};
 use octoslam::math::{Vec2, Vec3};
 use std::f64::consts::TAU;
 
@@ -132,6 +132,7 @@ fn cells(len: f64, h: f64) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::geometry::Obb;
 
     fn shapes() -> Vec<Primitive> {
         vec![

@@ -17,7 +17,7 @@ use octoslam_tools::report::{
 use octoslam_tools::sim::Flight;
 
 use super::trial::{mapping_name, method_tag, mode_name, TrialResult, METHODS};
-use super::{table_cells, Args, Row};
+use super::{table_cells, Args, Row, QUALITY_NOTE};
 use crate::eval::with_path;
 
 /// Altitude band of the map slices (m).
@@ -218,13 +218,18 @@ fn data_files(c: &Context<'_>) -> Result<Vec<String>> {
         write_tum_file(out.join(&name), &crate::sim::ground_truth(flight))?;
         written.push(name);
     }
-    let mut csv =
-        String::from("world,trial,seed,map,mapping,rmse_m,scans,scans_used,scans_mapped,wall_s\n");
+    let mut csv = String::from(
+        "world,trial,seed,map,mapping,rmse_m,scans,scans_used,scans_mapped,wall_s,\
+         max_error_m,map_precision,map_recall,map_mean_distance_m\n",
+    );
     for r in c.results {
         let (n, used, mapped) = r.scans;
+        let quality = r.quality.map_or(",,".to_string(), |q| {
+            format!("{:.4},{:.4},{:.4}", q.precision, q.recall, q.mean_distance)
+        });
         let _ = writeln!(
             csv,
-            "{},{},{},{},{},{:.6},{n},{used},{mapped},{:.3}",
+            "{},{},{},{},{},{:.6},{n},{used},{mapped},{:.3},{:.6},{quality}",
             r.world,
             r.trial,
             r.seed,
@@ -235,7 +240,8 @@ fn data_files(c: &Context<'_>) -> Result<Vec<String>> {
             },
             mapping_name(r.mapping),
             r.rmse,
-            r.wall.as_secs_f64()
+            r.wall.as_secs_f64(),
+            r.max_error
         );
     }
     std::fs::write(out.join("trials.csv"), csv)?;
@@ -258,6 +264,7 @@ fn summary(c: &Context<'_>, plots: &[String]) -> Markdown {
          localized position (m); over trials the mean, the 95 % confidence interval of the mean (Student's t), the \
          sample standard deviation and each trial's value. Both methods start at the true first pose.",
     );
+    md.paragraph(QUALITY_NOTE);
     let (header, cells) = table_cells(c.rows);
     md.table(&header, &cells);
     md.bullets(c.verdicts);
@@ -269,7 +276,7 @@ fn summary(c: &Context<'_>, plots: &[String]) -> Markdown {
     md.bullets(&[
         "`maps/*.bt`: the first trial's octrees (open with octovis); `*_2d_*` is the 3D map built along the 2D-map SLAM poses (the paper's Fig. 3 comparison)",
         "`trajectories/*.tum`: every estimate and every ground truth (`octoslam eval --estimate A --ground-truth B`)",
-        "`trials.csv`: one line per run",
+        "`trials.csv`: one line per run (RMSE, scans, wall time, largest position error, map precision / recall / mean surface distance)",
     ]);
     md
 }

@@ -1,14 +1,18 @@
-//! One trial of the demo: a simulated flight replayed through one SLAM configuration and scored
-//! against its ground truth with the paper's position RMSE.
+//! One trial of the demo (and of `bench-accuracy`): a simulated flight replayed through one SLAM
+//! configuration and scored against its ground truth with the paper's position RMSE, the largest
+//! position error and, when asked, the map's quality against the world's true surface.
 
 use std::time::Duration;
 
 use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
 use octoslam::slam::Slam;
 use octoslam::Result;
-use octoslam_tools::eval::{associate_poses, position_errors, position_rmse, DEFAULT_MAX_DIFF_S};
+use octoslam_tools::eval::{
+    associate_poses, map_quality, position_errors, position_rmse, MapQuality, SurfaceReference,
+    DEFAULT_MAX_DIFF_S,
+};
 use octoslam_tools::io::StampedPose;
-use octoslam_tools::sim::Flight;
+use octoslam_tools::sim::{Flight, World};
 
 use crate::run::replay::{replay, Priors, Streams, DEFAULT_ATTITUDE_WINDOW_S};
 use crate::run::{mount_pose, planar};
@@ -57,6 +61,10 @@ pub struct TrialResult {
     pub mapping: MappingPolicy,
     /// The paper's position RMSE (m).
     pub rmse: f64,
+    /// The largest position error over the scans (m).
+    pub max_error: f64,
+    /// The octree against the true surface, when asked for ([`TrialOptions::quality`]).
+    pub quality: Option<MapQuality>,
     /// `(t, ‖p̂ − p‖)` per scan.
     pub errors: Vec<(f64, f64)>,
     /// The estimated `map_from_base` per used scan.
@@ -65,23 +73,44 @@ pub struct TrialResult {
     pub scans: (usize, usize, usize),
     /// Wall-clock time of the replay.
     pub wall: Duration,
-    /// The octree as `.bt` (kept for the first trial only).
+    /// The octree as `.bt` (when [`TrialOptions::keep_bt`]).
     pub map_bt: Option<Vec<u8>>,
+}
+
+/// The true surface a trial's map is scored against.
+#[derive(Clone, Copy)]
+pub struct QualityInput<'a> {
+    /// The world flown in (its distance to the true surface).
+    pub world: &'a World,
+    /// The surface samples the flight observed.
+    pub reference: &'a SurfaceReference,
+}
+
+/// What a trial keeps and computes besides its trajectory and errors.
+#[derive(Clone, Copy)]
+pub struct TrialOptions<'a> {
+    /// Record the octree in a 2D-map run (3D-map runs always build it).
+    pub record_octree: bool,
+    /// Keep the octree as `.bt` bytes.
+    pub keep_bt: bool,
+    /// Score the octree against the true surface (needs the octree: in a 2D-map run only with
+    /// `record_octree`).
+    pub quality: Option<QualityInput<'a>>,
 }
 
 /// The configuration of a method, starting at the flight's first true pose (x, y, ψ) with the
 /// flight's laser mounting. A 2D-map run records its octree (the paper's Fig. 3 map) only when
-/// `keep_map`: the 2D poses do not depend on it, and it is a third of such a run's time.
+/// `record_octree`: the 2D poses do not depend on it, and it is a third of such a run's time.
 pub fn config_for(
     flight: &Flight,
     mode: MapMode,
     mapping: MappingPolicy,
-    keep_map: bool,
+    record_octree: bool,
 ) -> SlamConfig {
     let mut config = SlamConfig::default();
     config.map.mode = mode;
     config.map.mapping = mapping;
-    config.map.octree_in_2d_mode = keep_map;
+    config.map.octree_in_2d_mode = record_octree;
     config.frames.base_from_laser = mount_pose(&flight.base_from_laser);
     if let Some((_, start)) = flight.ground_truth.first() {
         config.initial_pose = planar(start);
@@ -92,17 +121,18 @@ pub fn config_for(
 /// Replays `flight` through one method and scores it.
 ///
 /// # Errors
-/// A configuration error, or no scan matched to the ground truth.
+/// A configuration error, no scan matched to the ground truth, or no observed surface sample to
+/// score the map against.
 pub fn run_trial(
     flight: &Flight,
     trial: usize,
     seed: u64,
     method: (MapMode, MappingPolicy),
-    keep_map: bool,
+    options: &TrialOptions<'_>,
     on_scan: &dyn Fn(),
 ) -> Result<TrialResult> {
     let (mode, mapping) = method;
-    let mut slam = Slam::new(config_for(flight, mode, mapping, keep_map))?;
+    let mut slam = Slam::new(config_for(flight, mode, mapping, options.record_octree))?;
     let streams = Streams {
         scans: &flight.scans,
         attitudes: &flight.attitudes,
@@ -113,11 +143,21 @@ pub fn run_trial(
     let out = replay(&mut slam, &streams, on_scan);
     let truth = crate::sim::ground_truth(flight);
     let matched = associate_poses(&out.trajectory, &truth, DEFAULT_MAX_DIFF_S)?;
-    let errors = matched
+    let errors: Vec<(f64, f64)> = matched
         .iter()
         .map(|m| m.stamp)
         .zip(position_errors(&matched))
         .collect();
+    let has_octree = mode == MapMode::ThreeD || options.record_octree;
+    let quality = match options.quality.filter(|_| has_octree) {
+        Some(q) => {
+            let handle = slam.map_handle();
+            let tree = handle.read();
+            let distance = |p: &octoslam::math::Vec3| q.world.distance_to_surface(p);
+            Some(map_quality(&tree, q.reference, &distance)?)
+        }
+        None => None,
+    };
     Ok(TrialResult {
         world: flight.world.clone(),
         trial,
@@ -125,10 +165,12 @@ pub fn run_trial(
         mode,
         mapping,
         rmse: position_rmse(&matched)?,
+        max_error: errors.iter().map(|e| e.1).fold(0.0, f64::max),
+        quality,
         errors,
         trajectory: out.trajectory,
         scans: (out.stats.scans, out.stats.used, out.stats.mapped),
         wall: out.stats.wall,
-        map_bt: keep_map.then(|| slam.map_bytes_bt()),
+        map_bt: options.keep_bt.then(|| slam.map_bytes_bt()),
     })
 }
