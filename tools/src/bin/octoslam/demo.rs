@@ -78,7 +78,8 @@ poses) against the world's true surface, mean over trials: precision = share of 
 within half a voxel diagonal of a surface, recall = share of the surface samples the laser hit \
 that have an occupied voxel that close, d̄ = mean distance of occupied voxels to the surface.";
 
-fn bar(len: usize, what: &str) -> ProgressBar {
+/// A progress bar over `len` steps of `what`.
+pub fn bar(len: usize, what: &str) -> ProgressBar {
     let bar = ProgressBar::new(len as u64);
     let template = format!("{{spinner}} [{{elapsed_precise}}] {{bar:40.cyan/blue}} {{pos}}/{{len}} {what} (eta {{eta}})");
     if let Ok(style) = ProgressStyle::with_template(&template) {

@@ -4,8 +4,10 @@
 //! `graph2tree`, `convert` (= `convert_octree`), `compare` (= `compare_octrees`), plus `info`.
 //!
 //! SLAM subcommands: `sim` (a simulated flight → bag), `run` (replay a bag or CARMEN log),
-//! `eval` (trajectory metrics), `demo` (the paper's Fig. 2 experiment with a report folder).
+//! `eval` (trajectory metrics), `demo` (the paper's Fig. 2 experiment with a report folder),
+//! `bench-accuracy` (the accuracy matrix: worlds × sensors × pilots × held-out seeds).
 
+mod bench_accuracy;
 mod compare;
 mod convert;
 mod demo;
@@ -44,6 +46,9 @@ enum Command {
     Run(run::Args),
     /// The paper's simulated experiment (Fig. 2) on built-in data: table and report folder.
     Demo(demo::Args),
+    /// The accuracy matrix: worlds × sensors × pilots × seeds, 3D map vs 2D map, with tables,
+    /// CSV and plots.
+    BenchAccuracy(bench_accuracy::Args),
 }
 
 fn main() {
@@ -58,6 +63,7 @@ fn main() {
         Command::Eval(a) => eval::run(&a),
         Command::Run(a) => run::run(&a),
         Command::Demo(a) => demo::run(&a),
+        Command::BenchAccuracy(a) => bench_accuracy::run(&a),
     };
     if let Err(e) = result {
         eprintln!("octoslam: error: {e}");

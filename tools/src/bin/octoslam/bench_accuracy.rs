@@ -1,0 +1,153 @@
+//! `octoslam bench-accuracy [--quick] [--worlds a,b] [--sensors s,t] [--pilots p,q]
+//! [--seeds tuning|held-out|LIST] [--trials N] [--duration S] [--bags DIR] [--out DIR]` — the
+//! accuracy matrix: every world × laser setting (URG-04LX 10 Hz, UTM-30LX read at 10 Hz,
+//! UTM-30LX 40 Hz) × pilot (gentle, normal, brisk) × seed, 60 s flights, each fed to the 3D map
+//! with constant mapping and the 2D map with threshold mapping (all four methods on the demo's
+//! worlds), with the demo's trial code: `octoslam run`'s replay path, default configuration,
+//! one configuration for every world.
+//!
+//! Seeds: `--seeds tuning` = 1001–1005 may be looked at when choosing settings; the default
+//! `held-out` = 2001–2005 gives the reported figures and must not be. Per run: position RMSE over
+//! all scans, largest position error, diverged (largest error > 0.5 m), map precision / recall /
+//! mean surface distance. Per cell: mean RMSE with 95 % CI, largest error, diverged runs, map
+//! quality, 3D/2D ratio. Writes `summary.md`, `runs.csv`, `cells.csv` and `plots/` to `--out`;
+//! `--bags DIR` also writes every flight as a ROS 1 bag with its ground truth as TUM.
+//! `--quick`: tilted_wall, long_hall, mezzanine × URG 10 Hz + UTM 10 Hz × normal + brisk × 2
+//! seeds × 30 s.
+
+mod cells;
+mod execute;
+mod plan;
+mod plots;
+mod report;
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use octoslam::Result;
+use octoslam_tools::report::{text_table, Markdown};
+use rayon::prelude::*;
+
+use crate::demo::surface::WorldSurface;
+use crate::eval::with_path;
+use crate::sim::Pilot;
+pub use plan::SensorSetting;
+
+/// Arguments of `octoslam bench-accuracy`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Output folder (created).
+    #[arg(long, default_value = "bench-accuracy")]
+    out: PathBuf,
+    /// A slice that runs in about a minute: 3 worlds × 2 sensors × 2 pilots × 2 seeds × 30 s.
+    #[arg(long)]
+    quick: bool,
+    /// Worlds, comma separated (default: all seven; with --quick three).
+    #[arg(long, value_delimiter = ',')]
+    worlds: Vec<String>,
+    /// Laser settings, comma separated (default: all three).
+    #[arg(long, value_enum, value_delimiter = ',')]
+    sensors: Vec<SensorSetting>,
+    /// Pilots, comma separated (default: all three).
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pilots: Vec<Pilot>,
+    /// Seeds: `held-out` (2001–2005, the reported figures), `tuning` (1001–1005) or a list.
+    #[arg(long, default_value = "held-out")]
+    seeds: String,
+    /// Seeds per cell: the first N of the set (default: all; with --quick 2).
+    #[arg(long)]
+    trials: Option<usize>,
+    /// Flight length (s; default 60, with --quick 30).
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Also write every flight as a ROS 1 bag (and its ground truth as TUM) into this folder.
+    #[arg(long)]
+    bags: Option<PathBuf>,
+}
+
+/// Runs the subcommand.
+pub fn run(a: &Args) -> Result<()> {
+    let started = Instant::now();
+    let plan = plan::Plan::from_args(a)?;
+    for dir in [a.out.join("plots")].iter().chain(a.bags.iter()) {
+        std::fs::create_dir_all(dir).map_err(|e| with_path(dir)(e.into()))?;
+    }
+    let jobs = plan.jobs();
+    let scans: usize = jobs.iter().map(|j| plan.scans(j)).sum();
+    println!(
+        "octoslam bench-accuracy: {} worlds × {} sensors × {} pilots × {} {} seeds ({:?}) = {} flights of {} s, {} scans, on {} threads",
+        plan.worlds.len(), plan.sensors.len(), plan.pilots.len(), plan.seeds.len(), plan.seed_set,
+        plan.seeds, jobs.len(), plan.duration_s, scans, rayon::current_num_threads()
+    );
+    let surfaces = plan
+        .worlds
+        .par_iter()
+        .map(|w| WorldSurface::new(w))
+        .collect::<Result<Vec<_>>>()?;
+    let progress = crate::demo::bar(scans, "scans (all flights, all methods)");
+    let records = execute::run_jobs(&plan, &surfaces, a.bags.as_deref(), &progress)?;
+    progress.finish_and_clear();
+    let cells = cells::cells(&plan, &records)?;
+    let elapsed = started.elapsed().as_secs_f64();
+    write_outputs(a, &plan, &records, &cells, elapsed)
+}
+
+/// Prints the tables and writes the folder.
+fn write_outputs(
+    a: &Args,
+    plan: &plan::Plan,
+    records: &[execute::RunRecord],
+    cells: &[cells::Cell],
+    elapsed_s: f64,
+) -> Result<()> {
+    let (header, rows) = report::headline_table(plan, cells);
+    println!("\n3D map (constant mapping) vs 2D map (threshold mapping), position RMSE over all scans:\n");
+    print!("{}", text_table(&header, &rows));
+    let (p_header, p_rows) = report::policy_table(plan, cells);
+    if !p_rows.is_empty() {
+        println!("\nthe demo's worlds, same policy:\n");
+        print!("{}", text_table(&p_header, &p_rows));
+    }
+    let findings = report::findings(plan, cells);
+    println!();
+    for f in &findings {
+        println!("{f}");
+    }
+    let write = |name: &str, text: String| {
+        let path = a.out.join(name);
+        std::fs::write(&path, text).map_err(|e| with_path(&path)(e.into()))
+    };
+    write("runs.csv", report::runs_csv(plan, records))?;
+    write("cells.csv", report::cells_csv(plan, cells))?;
+    let plots = plots::write_plots(&a.out, plan, cells)?;
+    let mut md = Markdown::new("OctoSLAM accuracy matrix");
+    md.paragraph(&format!(
+        "{} flights ({} seeds {:?}, {} s each) in {:.0} s on {} threads. {} {}",
+        plan.jobs().len(),
+        plan.seed_set,
+        plan.seeds,
+        plan.duration_s,
+        elapsed_s,
+        rayon::current_num_threads(),
+        "Diverged: largest position error above 0.5 m.",
+        crate::demo::QUALITY_NOTE
+    ));
+    md.table(&header, &rows);
+    if !p_rows.is_empty() {
+        md.heading(2, "The demo's worlds, same policy");
+        md.table(&p_header, &p_rows);
+    }
+    md.heading(2, "Divergences and cells where the 3D map is worse");
+    md.bullets(&findings);
+    md.heading(2, "Plots");
+    for p in &plots {
+        md.image(p, p);
+    }
+    md.write(&a.out.join("summary.md"))?;
+    println!(
+        "\n{}: summary.md, runs.csv, cells.csv, {} plots; table ready after {elapsed_s:.1} s",
+        a.out.display(),
+        plots.len()
+    );
+    Ok(())
+}
