@@ -1,0 +1,156 @@
+//! A slice of the accuracy matrix for CI: short flights (20 s, tuning seed 1001) through the real
+//! `octoslam bench-accuracy`, both lasers at 10 Hz, the normal pilot in three worlds and the brisk
+//! pilot in the tilted-wall room, with bounds on the position RMSE and the largest position error
+//! of OctoSLAM's 3D map (constant mapping) that a divergence would break.
+//!
+//! The bounds come from the values measured at the commit that added this test (in the comments,
+//! RMSE / max error in m), with margin: RMSE ≤ 1.5 × measured + 0.03 m, max error ≤ 0.5 m (the
+//! matrix's divergence threshold; every measured max error here is ≤ 0.40 m). The flights that
+//! diverge today are `#[ignore]`d with their measured values.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Runs `bench-accuracy` with `args` into a fresh folder and returns `runs.csv`'s rows as
+/// header → value maps.
+fn bench(name: &str, args: &[&str]) -> Vec<std::collections::HashMap<String, String>> {
+    let dir = scratch(name);
+    let out = Command::new(env!("CARGO_BIN_EXE_octoslam"))
+        .args([
+            "bench-accuracy",
+            "--seeds",
+            "1001",
+            "--duration",
+            "20",
+            "--out",
+        ])
+        .arg(&dir)
+        .args(args)
+        .output()
+        .expect("run octoslam");
+    assert!(
+        out.status.success(),
+        "bench-accuracy {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = std::fs::read_to_string(dir.join("runs.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows = lines
+        .map(|l| {
+            header
+                .iter()
+                .zip(l.split(','))
+                .map(|(h, v)| (h.to_string(), v.to_string()))
+                .collect()
+        })
+        .collect();
+    std::fs::remove_dir_all(&dir).unwrap();
+    rows
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("accuracy_slice_{name}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+/// Asserts the 3D-constant run of `world` / `sensor` within the bounds built from `reference`
+/// = (RMSE, max error) (m): the measured values for the flights that hold, the UTM-30LX
+/// tilted-wall flight's for the ignored ones.
+fn check(
+    rows: &[std::collections::HashMap<String, String>],
+    world: &str,
+    sensor: &str,
+    reference: (f64, f64),
+) {
+    let row = rows
+        .iter()
+        .find(|r| r["world"] == world && r["sensor"] == sensor && r["method"] == "3d_constant")
+        .unwrap_or_else(|| panic!("no 3d_constant run for {world} / {sensor}"));
+    let rmse: f64 = row["rmse_m"].parse().unwrap();
+    let max: f64 = row["max_error_m"].parse().unwrap();
+    let what = format!(
+        "{world} / {sensor} / {}: RMSE {rmse:.4} m, max {max:.4} m",
+        row["pilot"]
+    );
+    assert!(
+        rmse <= 1.5 * reference.0 + 0.03,
+        "{what} (reference {reference:?})"
+    );
+    assert!(max <= 0.5, "{what} diverged (reference {reference:?})");
+    assert!(row["diverged"] == "0", "{what}");
+}
+
+#[test]
+fn normal_pilot_both_lasers_three_worlds() {
+    let rows = bench(
+        "normal",
+        &[
+            "--worlds",
+            "tilted_wall,long_hall,mezzanine",
+            "--sensors",
+            "urg04lx-10hz,utm30lx-10hz",
+            "--pilots",
+            "normal",
+        ],
+    );
+    assert_eq!(rows.len(), 4 * 2 + 2 * 2 + 2 * 2);
+    check(&rows, "tilted_wall", "urg04lx-10hz", (0.1464, 0.3406));
+    check(&rows, "tilted_wall", "utm30lx-10hz", (0.0605, 0.1092));
+    check(&rows, "long_hall", "urg04lx-10hz", (0.2930, 0.3898));
+    check(&rows, "long_hall", "utm30lx-10hz", (0.1517, 0.1991));
+    check(&rows, "mezzanine", "urg04lx-10hz", (0.0894, 0.1360));
+    check(&rows, "mezzanine", "utm30lx-10hz", (0.0405, 0.0631));
+}
+
+#[test]
+fn brisk_pilot_utm_tilted_wall() {
+    let rows = bench(
+        "brisk_utm",
+        &[
+            "--worlds",
+            "tilted_wall",
+            "--sensors",
+            "utm30lx-10hz",
+            "--pilots",
+            "brisk",
+        ],
+    );
+    check(&rows, "tilted_wall", "utm30lx-10hz", (0.1558, 0.3571));
+}
+
+#[test]
+#[ignore = "diverges today: tilted_wall / URG-04LX 10 Hz / brisk, 3D constant RMSE 1.568 m, max error 2.452 m"]
+fn brisk_pilot_urg_tilted_wall() {
+    let rows = bench(
+        "brisk_urg_tilted",
+        &[
+            "--worlds",
+            "tilted_wall",
+            "--sensors",
+            "urg04lx-10hz",
+            "--pilots",
+            "brisk",
+        ],
+    );
+    check(&rows, "tilted_wall", "urg04lx-10hz", (0.1558, 0.3571));
+}
+
+#[test]
+#[ignore = "diverges today: long_hall / brisk, 3D constant RMSE 0.859 m, max error 1.253 m (URG-04LX 10 Hz) and 0.777 m, 1.159 m (UTM-30LX 10 Hz)"]
+fn brisk_pilot_long_hall() {
+    let rows = bench(
+        "brisk_long_hall",
+        &[
+            "--worlds",
+            "long_hall",
+            "--sensors",
+            "urg04lx-10hz,utm30lx-10hz",
+            "--pilots",
+            "brisk",
+        ],
+    );
+    check(&rows, "long_hall", "urg04lx-10hz", (0.1558, 0.3571));
+    check(&rows, "long_hall", "utm30lx-10hz", (0.1558, 0.3571));
+}
