@@ -20,6 +20,7 @@ mod execute;
 mod plan;
 mod plots;
 mod report;
+mod runs_file;
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -63,15 +64,37 @@ pub struct Args {
     /// Also write every flight as a ROS 1 bag (and its ground truth as TUM) into this folder.
     #[arg(long)]
     bags: Option<PathBuf>,
+    /// Fly nothing: make the tables, cells and plots from this `runs.csv` (or an interrupted
+    /// run's `runs.partial.csv`), the filters choosing the rows.
+    #[arg(long, value_name = "RUNS.csv")]
+    from_runs: Option<PathBuf>,
 }
 
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     let started = Instant::now();
-    let plan = plan::Plan::from_args(a)?;
+    let mut plan = plan::Plan::from_args(a)?;
     for dir in [a.out.join("plots")].iter().chain(a.bags.iter()) {
         std::fs::create_dir_all(dir).map_err(|e| with_path(dir)(e.into()))?;
     }
+    let records = match &a.from_runs {
+        Some(path) => {
+            let (records, seed_set) = runs_file::read_runs(path)?;
+            let mut seeds: Vec<u64> = records.iter().map(|r| r.job.seed).collect();
+            seeds.sort_unstable();
+            seeds.dedup();
+            (plan.seeds, plan.seed_set) = (seeds, seed_set);
+            records
+        }
+        None => fly(a, &plan)?,
+    };
+    let cells = cells::cells(&plan, &records)?;
+    let elapsed = started.elapsed().as_secs_f64();
+    write_outputs(a, &plan, &records, &cells, elapsed)
+}
+
+/// Flies the plan, appending to `runs.partial.csv` as flights finish.
+fn fly(a: &Args, plan: &plan::Plan) -> Result<Vec<execute::RunRecord>> {
     let jobs = plan.jobs();
     let scans: usize = jobs.iter().map(|j| plan.scans(j)).sum();
     println!(
@@ -84,12 +107,11 @@ pub fn run(a: &Args) -> Result<()> {
         .par_iter()
         .map(|w| WorldSurface::new(w))
         .collect::<Result<Vec<_>>>()?;
+    let partial = execute::PartialRuns::create(&a.out.join("runs.partial.csv"), plan)?;
     let progress = crate::demo::bar(scans, "scans (all flights, all methods)");
-    let records = execute::run_jobs(&plan, &surfaces, a.bags.as_deref(), &progress)?;
+    let records = execute::run_jobs(plan, &surfaces, a.bags.as_deref(), &partial, &progress)?;
     progress.finish_and_clear();
-    let cells = cells::cells(&plan, &records)?;
-    let elapsed = started.elapsed().as_secs_f64();
-    write_outputs(a, &plan, &records, &cells, elapsed)
+    Ok(records)
 }
 
 /// Prints the tables and writes the folder.
@@ -108,7 +130,7 @@ fn write_outputs(
         println!("\nthe demo's worlds, same policy:\n");
         print!("{}", text_table(&p_header, &p_rows));
     }
-    let findings = report::findings(plan, cells);
+    let findings = report::findings(cells);
     println!();
     for f in &findings {
         println!("{f}");
@@ -123,7 +145,11 @@ fn write_outputs(
     let mut md = Markdown::new("OctoSLAM accuracy matrix");
     md.paragraph(&format!(
         "{} flights ({} seeds {:?}, {} s each) in {:.0} s on {} threads. {} {}",
-        plan.jobs().len(),
+        records
+            .iter()
+            .filter(|r| r.mode == octoslam::config::MapMode::ThreeD
+                && r.mapping == octoslam::config::MappingPolicy::Constant)
+            .count(),
         plan.seed_set,
         plan.seeds,
         plan.duration_s,

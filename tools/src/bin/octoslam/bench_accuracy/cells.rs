@@ -55,10 +55,10 @@ pub fn find<'a>(
     })
 }
 
-/// Every cell of `plan` in table order (world, sensor, pilot, method), from `records`.
+/// Every cell of `plan` with runs in `records`, in table order (world, sensor, pilot, method).
 ///
 /// # Errors
-/// A cell without runs or with a non-finite RMSE.
+/// A non-finite RMSE.
 pub fn cells(plan: &Plan, records: &[RunRecord]) -> Result<Vec<Cell>> {
     let mut out = Vec::new();
     for world in &plan.worlds {
@@ -75,6 +75,9 @@ pub fn cells(plan: &Plan, records: &[RunRecord]) -> Result<Vec<Cell>> {
                         })
                         .collect();
                     runs.sort_by_key(|r| r.job.seed);
+                    if runs.is_empty() {
+                        continue;
+                    }
                     out.push(cell(world, sensor, pilot, (mode, mapping), &runs)?);
                 }
             }

@@ -7,6 +7,7 @@
 
 use std::io::{BufWriter, Write};
 use std::path::Path;
+use std::sync::Mutex;
 
 use indicatif::ProgressBar;
 use octoslam::config::{MapMode, MappingPolicy};
@@ -55,7 +56,41 @@ impl RunRecord {
     }
 }
 
-/// Runs every job of `plan`; `surfaces` holds every world of the plan. Bags go to `bags`.
+/// Where finished flights' runs are appended as they complete (`runs.csv`'s format), so that an
+/// interrupted matrix keeps what it measured.
+pub struct PartialRuns {
+    file: Mutex<BufWriter<std::fs::File>>,
+    seed_set: &'static str,
+}
+
+impl PartialRuns {
+    /// Creates `path` with the CSV header.
+    ///
+    /// # Errors
+    /// The file cannot be written.
+    pub fn create(path: &Path, plan: &Plan) -> Result<PartialRuns> {
+        let file = std::fs::File::create(path).map_err(|e| with_path(path)(e.into()))?;
+        let mut file = BufWriter::new(file);
+        file.write_all(super::report::RUNS_HEADER.as_bytes())?;
+        file.flush()?;
+        Ok(PartialRuns {
+            file: Mutex::new(file),
+            seed_set: plan.seed_set,
+        })
+    }
+
+    fn append(&self, records: &[RunRecord]) -> Result<()> {
+        let mut file = self.file.lock().unwrap_or_else(|e| e.into_inner());
+        for r in records {
+            file.write_all(super::report::run_line(self.seed_set, r).as_bytes())?;
+        }
+        file.flush()?;
+        Ok(())
+    }
+}
+
+/// Runs every job of `plan`; `surfaces` holds every world of the plan. Bags go to `bags`, each
+/// flight's runs to `partial` as soon as they are done.
 ///
 /// # Errors
 /// The first failing flight or run.
@@ -63,6 +98,7 @@ pub fn run_jobs(
     plan: &Plan,
     surfaces: &[WorldSurface],
     bags: Option<&Path>,
+    partial: &PartialRuns,
     progress: &ProgressBar,
 ) -> Result<Vec<RunRecord>> {
     let jobs = plan.jobs();
@@ -73,7 +109,9 @@ pub fn run_jobs(
                 .iter()
                 .find(|s| s.world.name() == job.world)
                 .ok_or_else(|| Error::invalid(format!("world {} not prepared", job.world)))?;
-            run_job(plan, job, surface, bags, progress)
+            let records = run_job(plan, job, surface, bags, progress)?;
+            partial.append(&records)?;
+            Ok(records)
         })
         .collect::<Result<Vec<_>>>()?;
     Ok(per_job.into_iter().flatten().collect())

@@ -185,8 +185,9 @@ impl Plan {
         })
     }
 
-    /// Every flight, the most expensive first (40 Hz, then the worlds with four methods), so
-    /// that the parallel run does not end on one long flight.
+    /// Every flight, one laser setting after the other in [`SensorSetting::ALL`] order (the
+    /// cheap URG-04LX first, so that an interrupted run leaves whole settings behind in
+    /// `runs.partial.csv`), within a setting the worlds with four methods first.
     pub fn jobs(&self) -> Vec<Job> {
         let mut jobs = Vec::new();
         for world in &self.worlds {
@@ -204,7 +205,10 @@ impl Plan {
                 }
             }
         }
-        jobs.sort_by(|a, b| self.scans(b).cmp(&self.scans(a)));
+        jobs.sort_by(|a, b| {
+            let key = |j: &Job| (j.sensor, std::cmp::Reverse(self.scans(j)));
+            key(a).cmp(&key(b))
+        });
         jobs
     }
 

@@ -19,34 +19,39 @@ use crate::demo::trial::{mapping_name, method_tag};
 const THREE_C: (MapMode, MappingPolicy) = (MapMode::ThreeD, MappingPolicy::Constant);
 const TWO_T: (MapMode, MappingPolicy) = (MapMode::TwoD, MappingPolicy::Threshold);
 
+/// The header of `runs.csv`.
+pub const RUNS_HEADER: &str =
+    "world,sensor,pilot,seed_set,seed,method,rmse_m,max_error_m,diverged,\
+map_precision,map_recall,map_mean_distance_m,occupied_voxels,observed_samples,scans,scans_used,\
+scans_mapped,wall_s,path_m,max_speed_mps,max_tilt_rad\n";
+
+/// One line of `runs.csv`.
+pub fn run_line(seed_set: &str, r: &RunRecord) -> String {
+    let q = r.quality.map_or(",,,,".to_string(), |q| {
+        let (p, rc, d) = (q.precision, q.recall, q.mean_distance);
+        format!("{p:.4},{rc:.4},{d:.4},{},{}", q.occupied, q.observed)
+    });
+    let (n, used, mapped) = r.scans;
+    let (path, speed, tilt) = r.flight;
+    format!(
+        "{},{},{},{seed_set},{},{},{:.6},{:.6},{},{q},{n},{used},{mapped},{:.3},{path:.1},{speed:.2},{tilt:.3}\n",
+        r.job.world,
+        r.job.sensor.name(),
+        r.job.pilot.style().name(),
+        r.job.seed,
+        record_tag(r),
+        r.rmse,
+        r.max_error,
+        u8::from(r.diverged()),
+        r.wall_s,
+    )
+}
+
 /// One line per run.
 pub fn runs_csv(plan: &Plan, records: &[RunRecord]) -> String {
-    let mut csv = String::from(
-        "world,sensor,pilot,seed_set,seed,method,rmse_m,max_error_m,diverged,map_precision,\
-         map_recall,map_mean_distance_m,occupied_voxels,observed_samples,scans,scans_used,\
-         scans_mapped,wall_s,path_m,max_speed_mps,max_tilt_rad\n",
-    );
+    let mut csv = String::from(RUNS_HEADER);
     for r in records {
-        let q = r.quality.map_or(",,,,".to_string(), |q| {
-            let (p, rc, d) = (q.precision, q.recall, q.mean_distance);
-            format!("{p:.4},{rc:.4},{d:.4},{},{}", q.occupied, q.observed)
-        });
-        let (n, used, mapped) = r.scans;
-        let (path, speed, tilt) = r.flight;
-        let _ = writeln!(
-            csv,
-            "{},{},{},{},{},{},{:.6},{:.6},{},{q},{n},{used},{mapped},{:.3},{path:.1},{speed:.2},{tilt:.3}",
-            r.job.world,
-            r.job.sensor.name(),
-            r.job.pilot.style().name(),
-            plan.seed_set,
-            r.job.seed,
-            record_tag(r),
-            r.rmse,
-            r.max_error,
-            u8::from(r.diverged()),
-            r.wall_s,
-        );
+        csv.push_str(&run_line(plan.seed_set, r));
     }
     csv
 }
@@ -99,9 +104,14 @@ fn mean_ci(s: &TrialSummary) -> String {
     }
 }
 
-/// `max err / diverged`, e.g. `1.83 / 3`.
+/// `max err / diverged of runs`, e.g. `1.83 / 3 of 5`.
 fn worst(c: &Cell) -> String {
-    format!("{:.2} / {}", c.max_error, c.diverged)
+    format!(
+        "{:.2} / {} of {}",
+        c.max_error,
+        c.diverged,
+        c.rmse.values.len()
+    )
 }
 
 fn quality(c: &Cell) -> String {
@@ -110,15 +120,14 @@ fn quality(c: &Cell) -> String {
 
 /// The headline table: per cell, 3D map (constant) against 2D map (threshold).
 pub fn headline_table(plan: &Plan, cells: &[Cell]) -> (Vec<String>, Vec<Vec<String>>) {
-    let n = plan.seeds.len();
     let header = [
         "world".to_string(),
         "sensor".into(),
         "pilot".into(),
         "3D RMSE mean [95 % CI] (m)".into(),
-        format!("3D max err (m) / diverged of {n}"),
+        "3D max err (m) / diverged".into(),
         "2D RMSE mean [95 % CI] (m)".into(),
-        format!("2D max err (m) / diverged of {n}"),
+        "2D max err (m) / diverged".into(),
         "3D/2D".into(),
         "3D map P / R / d̄ (m)".into(),
         "2D map P / R / d̄ (m)".into(),
@@ -196,8 +205,7 @@ pub fn policy_table(plan: &Plan, cells: &[Cell]) -> (Vec<String>, Vec<Vec<String
 
 /// Lines naming the cells where a map diverges, and where the 3D map's mean RMSE is above the
 /// 2D map's (3D constant against 2D threshold).
-pub fn findings(plan: &Plan, cells: &[Cell]) -> Vec<String> {
-    let n = plan.seeds.len();
+pub fn findings(cells: &[Cell]) -> Vec<String> {
     let name = |c: &Cell| {
         format!(
             "{} / {} / {}",
@@ -214,9 +222,10 @@ pub fn findings(plan: &Plan, cells: &[Cell]) -> Vec<String> {
             mapping_name(c.mapping)
         );
         out.push(format!(
-            "diverged: {}: {what}: {} of {n} runs (max error {:.2} m)",
+            "diverged: {}: {what}: {} of {} runs (max error {:.2} m)",
             name(c),
             c.diverged,
+            c.rmse.values.len(),
             c.max_error
         ));
     }
