@@ -1,5 +1,6 @@
 //! How well an occupancy octree matches the true surfaces of a simulated world (the paper's
-//! second claim: the 3D map itself is better). With `d` = half a voxel diagonal
+//! second claim: the 3D map itself is better; beside the trajectory metrics of docs/design.md
+//! §16). With `d` = half a voxel diagonal
 //! (`resolution · √3 / 2`, 0.043 m at 5 cm), every occupied leaf expanded to voxels of the
 //! finest resolution, and the true surface given by a distance function and sample points on
 //! it:

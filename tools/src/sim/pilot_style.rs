@@ -1,4 +1,4 @@
-//! Three simulated pilots as [`TrajectoryConfig`] presets: a gentle one (≤ 0.5 m/s), the normal
+//! Three simulated pilots (docs/design.md §15.3) as [`TrajectoryConfig`] presets: a gentle one (≤ 0.5 m/s), the normal
 //! one (≤ 1 m/s, [`TrajectoryConfig::default`], the demo's) and a brisk one (2–3 m/s, the
 //! heading swinging up to ±1.5 rad off the direction of flight, ±0.7 m climbs between
 //! waypoints, roll/pitch up to ±15° as the multirotor tilts to accelerate).

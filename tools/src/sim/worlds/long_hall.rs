@@ -1,4 +1,4 @@
-//! The long-hall world: a 36 m × 7.5 m hall, 4 m high — six times the URG-04LX's 5.6 m range
+//! The long-hall world (docs/design.md §15.2): a 36 m × 7.5 m hall, 4 m high — six times the URG-04LX's 5.6 m range
 //! — whose four walls lean 10–25° from vertical (the south and west walls overhang the hall, the
 //! north and east walls lean away). Clutter at several heights keeps structure along the hall's
 //! axis within 5.6 m of every point of the flight region (a scan that sees only the two long

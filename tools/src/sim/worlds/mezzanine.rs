@@ -1,4 +1,4 @@
-//! The mezzanine world: a 24 m × 14 m warehouse, 6 m high, on two levels. The east half's
+//! The mezzanine world (docs/design.md §15.2): a 24 m × 14 m warehouse, 6 m high, on two levels. The east half's
 //! south part carries a mezzanine deck (x 12–24, y 0–9) whose walking surface is at 1.2 m, open
 //! underneath between its posts, with a railing (posts, rails at 1.7 and 2.25 m) along its open
 //! edges and a stair up from the hall floor. Climbing changes what the scan plane sees: below
