@@ -1,24 +1,25 @@
-//! Reading ROS 1 bags (format 2.0) with the `rosbag` crate: every chunk (uncompressed, bz2 or
-//! lz4), every connection (several per topic are merged), several files of a split recording.
+//! Reading ROS 1 bags (format 2.0) as a stream, chunk by chunk and message by message
+//! (docs/design.md §17.4–§17.5): the connections of the index section first, then every record
+//! of the chunk section in file order; each chunk (uncompressed, bz2 or lz4) is decompressed on
+//! its own with its size bounded ([`read_chunk_data`]) and its wanted messages are handed to the
+//! caller one at a time, borrowed from the chunk, so at most one decompressed chunk is held. What
+//! the read keeps (connections, messages that come before their connection, the caller's decoded
+//! data) is booked against a [`MemoryBudget`]. Several connections per topic are merged; errors
+//! name the file, the offset of the record or chunk and the reason.
 //!
-//! [`read_bag_messages`] gives the raw messages of chosen topics in file order;
-//! [`read_sensor_log`] decodes them into a [`SensorLog`]: streams sorted by header stamp (the
-//! record time when a header stamp is zero), the laser frame from the scans, and
-//! `base_from_laser` from `/tf_static` (then `/tf`). Messages that decode but carry no usable
-//! value (an Imu without orientation, an out-of-range Range, a zero quaternion) are skipped and
-//! counted in [`SensorLog::notes`]; a message that does not decode is an error.
-//!
-//! Entry points: [`read_bag_messages`], [`read_sensor_log`], [`BagMessage`].
+//! Entry points: [`read_bag_messages`] / [`read_bag_messages_with`] → [`BagMessage`]s; the
+//! crate-internal [`walk_bag`] streams [`MessageView`]s to a visitor (`read_sensor_log`).
 
-use super::bag_header::check_bag_header;
-use super::ros_msg::{
-    ImuMsg, LaserScanMsg, OdometryMsg, PoseStampedMsg, RangeMsg, RosMessage, TfMessageMsg,
+use super::bag_chunk::{read_chunk_data, Compression};
+use super::bag_header::{read_layout, BagLayout};
+use super::bag_record::{
+    read_head, read_vec, split_record, Fields, OP_CHUNK, OP_CONNECTION, OP_MSG_DATA,
 };
-use super::tf_lookup::TfEdges;
-use super::{msg_defs, BagTopics, MsgDef, RosTime, SensorLog, StampedPose};
+use super::budget::{alloc_failed, Ledger, MemoryBudget};
+use super::RosTime;
 use octoslam::{Error, Result};
-use rosbag::{ChunkRecord, IndexRecord, MessageRecord, RosBag};
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
+use std::io::{BufReader, Read, Seek, SeekFrom};
 use std::path::Path;
 
 /// One message as stored in a bag.
@@ -36,323 +37,318 @@ pub struct BagMessage {
     pub data: Vec<u8>,
 }
 
+/// A connection: topic, type and md5sum.
 #[derive(Debug, Clone)]
-struct ConnInfo {
-    topic: String,
-    msg_type: String,
-    md5sum: String,
+pub(crate) struct ConnInfo {
+    pub(crate) topic: String,
+    pub(crate) msg_type: String,
+    pub(crate) md5sum: String,
 }
 
-fn bag_err(path: &Path, e: impl std::fmt::Display) -> Error {
-    Error::format(format!("{}: {e}", path.display()))
+/// One message of the chunk being read.
+#[derive(Debug)]
+pub(crate) struct MessageView<'a> {
+    /// Its connection.
+    pub(crate) conn: &'a ConnInfo,
+    /// Record time.
+    pub(crate) time: RosTime,
+    /// Serialized message.
+    pub(crate) data: &'a [u8],
 }
 
-fn same_topic(a: &str, b: &str) -> bool {
-    a.trim_start_matches('/') == b.trim_start_matches('/')
+impl MessageView<'_> {
+    /// An owned copy.
+    pub(crate) fn to_owned(&self) -> Result<BagMessage> {
+        let mut data = Vec::new();
+        data.try_reserve_exact(self.data.len())
+            .map_err(|_| alloc_failed("message data", self.data.len() as u64))?;
+        data.extend_from_slice(self.data);
+        Ok(BagMessage {
+            topic: self.conn.topic.clone(),
+            msg_type: self.conn.msg_type.clone(),
+            md5sum: self.conn.md5sum.clone(),
+            time: self.time,
+            data,
+        })
+    }
 }
 
-/// The messages on the topics for which `wanted` is true, in file order (not sorted).
+/// Receives each wanted message and the ledger to book what it keeps.
+pub(crate) type Visitor<'v> = dyn FnMut(&MessageView<'_>, &mut Ledger) -> Result<()> + 'v;
+
+/// Bytes booked per connection or pending message besides its strings and data.
+const RECORD_OVERHEAD: u64 = 96;
+
+fn io_err(path: &Path, e: std::io::Error) -> Error {
+    Error::Io(std::io::Error::new(
+        e.kind(),
+        format!("{}: {e}", path.display()),
+    ))
+}
+
+/// Prefixes an error of the data at `where_` with the file and that place.
+fn located(path: &Path, where_: &str) -> impl Fn(Error) -> Error {
+    let at = format!("{}: {where_}", path.display());
+    move |e| match e {
+        Error::Format(m) => Error::Format(format!("{at}: {m}")),
+        Error::InvalidArgument(m) => Error::InvalidArgument(format!("{at}: {m}")),
+        Error::Rejected(m) => Error::Rejected(format!("{at}: {m}")),
+        other => other,
+    }
+}
+
+/// The state of one walk through one file.
+struct Walk<'a> {
+    path: &'a Path,
+    ledger: &'a mut Ledger,
+    wanted: &'a dyn Fn(&str) -> bool,
+    conns: HashMap<u32, ConnInfo>,
+    pending: Vec<(u32, RosTime, Vec<u8>)>,
+}
+
+/// Streams the messages of the topics for which `wanted` is true, in file order (messages that
+/// come before their connection record last), to `visit`.
 ///
 /// # Errors
-/// [`Error::Io`] when the file cannot be opened; [`Error::Format`] when it is not an indexed
-/// ROS bag 2.0 (an unindexed bag needs `rosbag reindex`), a record is malformed, or a chunk fails
-/// to decompress.
-pub fn read_bag_messages(path: &Path, wanted: &dyn Fn(&str) -> bool) -> Result<Vec<BagMessage>> {
-    check_bag_header(path)?;
-    let bag = RosBag::new(path).map_err(|e| bag_err(path, e))?;
-    let mut conns: HashMap<u32, ConnInfo> = HashMap::new();
-    for rec in bag.index_records() {
-        if let IndexRecord::Connection(c) = rec.map_err(|e| bag_err(path, e))? {
-            conns.insert(c.id, conn_info(c.topic, c.tp, &c.md5sum));
-        }
-    }
-    let mut out = Vec::new();
-    let mut pending = Vec::new();
-    for rec in bag.chunk_records() {
-        if let ChunkRecord::Chunk(chunk) = rec.map_err(|e| bag_err(path, e))? {
-            for msg in chunk.messages() {
-                let msg = msg.map_err(|e| bag_err(path, e))?;
-                take_record(msg, &mut conns, wanted, &mut out, &mut pending);
-            }
-        }
-    }
-    // Messages that came before their connection record (not written by rosbag, but legal).
-    for (id, time, data) in pending {
-        let c = conns
-            .get(&id)
-            .ok_or_else(|| bag_err(path, format!("message on unknown connection {id}")))?;
-        if wanted(&c.topic) {
-            out.push(bag_message(c, time, &data));
-        }
-    }
-    Ok(out)
-}
-
-/// Files one record of a chunk: a connection into `conns`, a wanted message into `out`, a
-/// message of a not yet known connection into `pending`.
-fn take_record(
-    rec: MessageRecord<'_>,
-    conns: &mut HashMap<u32, ConnInfo>,
+/// [`Error::Io`] when the file cannot be read; [`Error::Format`] when it is not an indexed ROS
+/// bag 2.0, a record is malformed or a chunk does not decompress to its announced size;
+/// [`Error::Rejected`] when the data exceeds the budget; whatever `visit` returns.
+pub(crate) fn walk_bag(
+    path: &Path,
+    ledger: &mut Ledger,
     wanted: &dyn Fn(&str) -> bool,
-    out: &mut Vec<BagMessage>,
-    pending: &mut Vec<(u32, RosTime, Vec<u8>)>,
-) {
-    match rec {
-        MessageRecord::Connection(c) => {
-            conns.insert(c.id, conn_info(c.topic, c.tp, &c.md5sum));
-        }
-        MessageRecord::MessageData(m) => {
-            let (sec, nsec) = (m.time / 1_000_000_000, m.time % 1_000_000_000);
-            let time = RosTime {
-                sec: sec as u32,
-                nsec: nsec as u32,
-            };
-            match conns.get(&m.conn_id) {
-                Some(c) if wanted(&c.topic) => out.push(bag_message(c, time, m.data)),
-                Some(_) => {}
-                None => pending.push((m.conn_id, time, m.data.to_vec())),
-            }
-        }
-    }
+    visit: &mut Visitor<'_>,
+) -> Result<()> {
+    let file = std::fs::File::open(path).map_err(|e| io_err(path, e))?;
+    let len = file.metadata().map_err(|e| io_err(path, e))?.len();
+    walk_stream(&mut BufReader::new(file), len, path, ledger, wanted, visit)
 }
 
-fn conn_info(topic: &str, msg_type: &str, md5: &[u8; 16]) -> ConnInfo {
-    let md5sum = md5.iter().map(|b| format!("{b:02x}")).collect();
-    ConnInfo {
-        topic: topic.to_owned(),
-        msg_type: msg_type.to_owned(),
-        md5sum,
-    }
-}
-
-fn bag_message(c: &ConnInfo, time: RosTime, data: &[u8]) -> BagMessage {
-    let (topic, msg_type, md5sum) = (c.topic.clone(), c.msg_type.clone(), c.md5sum.clone());
-    BagMessage {
-        topic,
-        msg_type,
-        md5sum,
-        time,
-        data: data.to_vec(),
-    }
-}
-
-/// Which stream a topic feeds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-enum Stream {
-    Scan,
-    Imu,
-    Altitude,
-    Odometry,
-    GroundTruth,
-    Tf,
-    TfStatic,
-}
-
-fn stream_of(topics: &BagTopics, topic: &str) -> Option<Stream> {
-    let is = |t: &Option<String>| t.as_deref().is_some_and(|t| same_topic(t, topic));
-    Some(match () {
-        _ if same_topic(&topics.scan, topic) => Stream::Scan,
-        _ if is(&topics.imu) => Stream::Imu,
-        _ if is(&topics.altitude) => Stream::Altitude,
-        _ if is(&topics.odometry) => Stream::Odometry,
-        _ if is(&topics.ground_truth) => Stream::GroundTruth,
-        _ if same_topic("/tf_static", topic) => Stream::TfStatic,
-        _ if same_topic("/tf", topic) => Stream::Tf,
-        _ => return None,
-    })
-}
-
-/// Decodes `m` as `M` after checking its connection's type and md5sum.
-fn decode<M: RosMessage>(m: &BagMessage) -> Result<M> {
-    check_type(m, M::DEF)?;
-    M::decode(&m.data)
-        .map_err(|e| Error::format(format!("{} message at {:?}: {e}", m.topic, m.time)))
-}
-
-fn check_type(m: &BagMessage, def: MsgDef) -> Result<()> {
-    if m.msg_type != def.name {
-        return Err(Error::invalid(format!(
-            "topic {} has type {}, expected {}",
-            m.topic, m.msg_type, def.name
-        )));
-    }
-    if m.md5sum != def.md5sum {
-        return Err(Error::format(format!(
-            "topic {}: md5sum {} differs from {}",
-            m.topic, m.md5sum, def.md5sum
-        )));
-    }
-    Ok(())
-}
-
-/// The header stamp, or the record time when the header stamp is zero.
-fn stamp_or_record(stamp: RosTime, m: &BagMessage, zero_stamps: &mut usize) -> f64 {
-    if stamp == RosTime::default() {
-        *zero_stamps += 1;
-        m.time.to_secs()
-    } else {
-        stamp.to_secs()
-    }
-}
-
-/// A pose message (Odometry or PoseStamped) → stamped pose, `None` for an invalid pose.
-fn decode_pose(m: &BagMessage, zero: &mut usize) -> Result<Option<StampedPose>> {
-    let (stamp, pose) = if m.msg_type == msg_defs::ODOMETRY.name {
-        let o: OdometryMsg = decode(m)?;
-        (o.header.stamp, o.to_stamped_pose())
-    } else {
-        let p: PoseStampedMsg = decode(m)?;
-        (p.header.stamp, p.to_stamped_pose())
+/// [`walk_bag`] on the `len` bytes of `r`, named `path` in errors.
+pub(crate) fn walk_stream<R: Read + Seek>(
+    r: &mut R,
+    len: u64,
+    path: &Path,
+    ledger: &mut Ledger,
+    wanted: &dyn Fn(&str) -> bool,
+    visit: &mut Visitor<'_>,
+) -> Result<()> {
+    let layout = read_layout(r, len).map_err(|e| located(path, "bag")(Error::Format(e)))?;
+    let mut walk = Walk {
+        path,
+        ledger,
+        wanted,
+        conns: HashMap::new(),
+        pending: Vec::new(),
     };
-    Ok(pose
-        .ok()
-        .map(|p| StampedPose::new(stamp_or_record(stamp, m, zero), p.pose)))
+    walk.index_section(r, &layout)?;
+    walk.chunk_section(r, &layout, visit)?;
+    walk.pending_messages(visit)
 }
 
-/// Reads one or more bags (a split recording) into a [`SensorLog`].
-///
-/// # Errors
-/// As [`read_bag_messages`]; [`Error::InvalidArgument`] when a topic has another type than its
-/// stream expects; [`Error::Format`] when a message does not decode; [`Error::Rejected`] when no
-/// scan was found on `topics.scan`.
-pub fn read_sensor_log<P: AsRef<Path>>(paths: &[P], topics: &BagTopics) -> Result<SensorLog> {
-    let mut messages = Vec::new();
-    for p in paths {
-        messages.extend(read_bag_messages(p.as_ref(), &|t| {
-            stream_of(topics, t).is_some()
-        })?);
-    }
-    let mut acc = Accumulator::default();
-    for m in &messages {
-        let stream = stream_of(topics, &m.topic).expect("filtered by read_bag_messages");
-        acc.add(stream, m)?;
-    }
-    acc.finish(topics)
-}
-
-#[derive(Default)]
-struct Accumulator {
-    log: SensorLog,
-    scan_frames: BTreeMap<String, usize>,
-    tf: TfEdges,
-    skipped: BTreeMap<&'static str, usize>,
-    zero_stamps: usize,
-}
-
-impl Accumulator {
-    fn skip(&mut self, what: &'static str) {
-        *self.skipped.entry(what).or_default() += 1;
+impl Walk<'_> {
+    fn seek(&self, r: &mut impl Seek, pos: u64) -> Result<()> {
+        r.seek(SeekFrom::Start(pos))
+            .map_err(|e| io_err(self.path, e))?;
+        Ok(())
     }
 
-    fn stamp(&mut self, stamp: RosTime, m: &BagMessage) -> f64 {
-        stamp_or_record(stamp, m, &mut self.zero_stamps)
-    }
-
-    fn add(&mut self, stream: Stream, m: &BagMessage) -> Result<()> {
-        match stream {
-            Stream::Scan => {
-                let msg: LaserScanMsg = decode(m)?;
-                let Ok(mut scan) = msg.to_scan() else {
-                    self.skip("LaserScan with non-finite limits");
-                    return Ok(());
-                };
-                scan.stamp = self.stamp(msg.header.stamp, m);
-                *self.scan_frames.entry(msg.header.frame_id).or_default() += 1;
-                self.log.scans.push(scan);
+    /// The connection records after `index_pos`.
+    fn index_section<R: Read + Seek>(&mut self, r: &mut R, l: &BagLayout) -> Result<()> {
+        let mut pos = l.index_pos;
+        self.seek(r, pos)?;
+        while pos < l.len {
+            let (path, here) = (self.path, format!("index record at offset {pos}"));
+            let fmt = |e: String| located(path, &here)(Error::Format(e));
+            let head = read_head(r, l.len - pos).map_err(fmt)?;
+            let fields = Fields::parse(&head.header).map_err(fmt)?;
+            if fields.op() == Ok(OP_CONNECTION) {
+                let data = read_vec(r, head.data_len as u64).map_err(fmt)?;
+                self.connection(&fields, &data)
+                    .map_err(located(self.path, &here))?;
             }
-            Stream::Imu => {
-                let msg: ImuMsg = decode(m)?;
-                let Some(mut a) = msg.to_attitude() else {
-                    self.skip("Imu without orientation");
-                    return Ok(());
-                };
-                a.stamp = self.stamp(msg.header.stamp, m);
-                self.log.attitudes.push(a);
-            }
-            Stream::Altitude => {
-                let msg: RangeMsg = decode(m)?;
-                let Some(mut a) = msg.to_altitude() else {
-                    self.skip("Range outside [min_range, max_range] or not finite");
-                    return Ok(());
-                };
-                a.stamp = self.stamp(msg.header.stamp, m);
-                self.log.altitudes.push(a);
-            }
-            Stream::Odometry | Stream::GroundTruth => self.add_pose(stream, m)?,
-            Stream::Tf | Stream::TfStatic => {
-                let msg: TfMessageMsg = decode(m)?;
-                self.tf.add(&msg, stream == Stream::TfStatic);
-            }
+            pos += head.total_len();
+            self.seek(r, pos)?;
         }
         Ok(())
     }
 
-    fn add_pose(&mut self, stream: Stream, m: &BagMessage) -> Result<()> {
-        match decode_pose(m, &mut self.zero_stamps)? {
-            Some(p) if stream == Stream::Odometry => self.log.odometry.push(p),
-            Some(p) => self.log.ground_truth.push(p),
-            None => self.skip("pose with an invalid quaternion"),
-        }
-        Ok(())
-    }
-
-    fn finish(mut self, topics: &BagTopics) -> Result<SensorLog> {
-        let log = &mut self.log;
-        if log.scans.is_empty() {
-            return Err(Error::Rejected(format!(
-                "no sensor_msgs/LaserScan on {}",
-                topics.scan
+    /// Files a connection record (header `conn`, `topic`; data: the connection header).
+    fn connection(&mut self, fields: &Fields<'_>, data: &[u8]) -> Result<()> {
+        let id = fields.u32("conn").map_err(Error::Format)?;
+        let c = Fields::parse(data).map_err(Error::Format)?;
+        let topic = match c.get("topic") {
+            Some(_) => c.string("topic"),
+            None => fields.string("topic"),
+        };
+        let md5sum = c
+            .string("md5sum")
+            .map_err(Error::Format)?
+            .to_ascii_lowercase();
+        if md5sum.len() != 32 || !md5sum.bytes().all(|b| b.is_ascii_hexdigit()) {
+            return Err(Error::format(format!(
+                "md5sum {md5sum:?} is not 32 hex digits"
             )));
         }
-        log.scans.sort_by(|a, b| a.stamp.total_cmp(&b.stamp));
-        log.attitudes.sort_by(|a, b| a.stamp.total_cmp(&b.stamp));
-        log.altitudes.sort_by(|a, b| a.stamp.total_cmp(&b.stamp));
-        log.odometry.sort_by(|a, b| a.stamp.total_cmp(&b.stamp));
-        log.ground_truth.sort_by(|a, b| a.stamp.total_cmp(&b.stamp));
-        let frame = self
-            .scan_frames
-            .iter()
-            .max_by_key(|(_, n)| **n)
-            .map(|(f, _)| f.clone());
-        log.laser_frame = frame.unwrap_or_default();
-        log.base_from_laser = self.tf.lookup(&topics.base_frame, &log.laser_frame);
-        self.add_notes(topics);
-        Ok(self.log)
+        let info = ConnInfo {
+            topic: topic.map_err(Error::Format)?,
+            msg_type: c.string("type").map_err(Error::Format)?,
+            md5sum,
+        };
+        if !self.conns.contains_key(&id) {
+            let bytes = RECORD_OVERHEAD + (info.topic.len() + info.msg_type.len()) as u64;
+            self.ledger.charge(bytes, &|| "connections".into())?;
+        }
+        self.conns.insert(id, info);
+        Ok(())
     }
 
-    fn add_notes(&mut self, topics: &BagTopics) {
-        let log = &mut self.log;
-        if self.scan_frames.len() > 1 {
-            log.notes.push(format!(
-                "scans carry several frame ids: {:?}",
-                self.scan_frames
-            ));
+    /// The records between the bag header and `index_pos`: chunks, and connection records
+    /// outside chunks (others are skipped).
+    fn chunk_section<R: Read + Seek>(
+        &mut self,
+        r: &mut R,
+        l: &BagLayout,
+        visit: &mut Visitor<'_>,
+    ) -> Result<()> {
+        let mut pos = l.chunks_start;
+        self.seek(r, pos)?;
+        while pos < l.index_pos {
+            let (path, here) = (self.path, format!("record at offset {pos}"));
+            let fmt = |e: String| located(path, &here)(Error::Format(e));
+            let head = read_head(r, l.index_pos - pos).map_err(fmt)?;
+            let fields = Fields::parse(&head.header).map_err(fmt)?;
+            match fields.op() {
+                Ok(OP_CHUNK) => self.chunk(r, pos, &fields, head.data_len, visit)?,
+                Ok(OP_CONNECTION) => {
+                    let data = read_vec(r, head.data_len as u64).map_err(fmt)?;
+                    self.connection(&fields, &data)
+                        .map_err(located(self.path, &here))?;
+                }
+                Ok(_) => {}
+                Err(e) => return Err(fmt(e)),
+            }
+            pos += head.total_len();
+            self.seek(r, pos)?;
         }
-        if log.base_from_laser.is_none() {
-            log.notes.push(format!(
-                "no transform {} → {} in /tf_static or /tf: base_from_laser unknown",
-                topics.base_frame, log.laser_frame
-            ));
+        Ok(())
+    }
+
+    /// Decompresses the chunk at `pos` (within what the budget leaves) and walks its records.
+    fn chunk(
+        &mut self,
+        r: &mut impl Read,
+        pos: u64,
+        fields: &Fields<'_>,
+        data_len: u32,
+        visit: &mut Visitor<'_>,
+    ) -> Result<()> {
+        let (path, here) = (self.path, format!("chunk at offset {pos}"));
+        let fmt = |e: String| located(path, &here)(Error::Format(e));
+        let compression = fields
+            .get("compression")
+            .ok_or_else(|| "chunk header without 'compression'".to_string())
+            .and_then(Compression::from_field)
+            .map_err(fmt)?;
+        let size = fields.u32("size").map_err(fmt)?;
+        let limit = self.ledger.free().min(self.ledger.chunk_limit());
+        let data = read_chunk_data(r, data_len, compression, size, limit).map_err(fmt)?;
+        self.ledger.charge(size as u64, &|| "chunk".into())?;
+        let walked = self.chunk_records(&data, visit);
+        self.ledger.release(size as u64);
+        walked.map_err(located(self.path, &here))
+    }
+
+    /// The connection and message records of one decompressed chunk.
+    fn chunk_records(&mut self, chunk: &[u8], visit: &mut Visitor<'_>) -> Result<()> {
+        let mut rest = chunk;
+        while !rest.is_empty() {
+            let at = chunk.len() - rest.len();
+            let inner = |e: String| Error::format(format!("record at +{at}: {e}"));
+            let (fields, data, tail) = split_record(rest).map_err(inner)?;
+            match fields.op().map_err(inner)? {
+                OP_MSG_DATA => self.message(&fields, data, visit)?,
+                OP_CONNECTION => self.connection(&fields, data)?,
+                op => return Err(inner(format!("record of op {op:#04x} inside a chunk"))),
+            }
+            rest = tail;
         }
-        let requested = [
-            (&topics.imu, log.attitudes.len()),
-            (&topics.altitude, log.altitudes.len()),
-            (&topics.odometry, log.odometry.len()),
-            (&topics.ground_truth, log.ground_truth.len()),
-        ];
-        for (topic, n) in requested {
-            if let (Some(t), 0) = (topic, n) {
-                log.notes.push(format!("no usable messages on {t}"));
+        Ok(())
+    }
+
+    /// Hands a wanted message to `visit`; keeps one of an unknown connection for later.
+    fn message(&mut self, f: &Fields<'_>, data: &[u8], visit: &mut Visitor<'_>) -> Result<()> {
+        let id = f.u32("conn").map_err(Error::Format)?;
+        let time = f.time("time").map_err(Error::Format)?;
+        match self.conns.get(&id) {
+            Some(conn) if (self.wanted)(&conn.topic) => {
+                visit(&MessageView { conn, time, data }, self.ledger)
+            }
+            Some(_) => Ok(()),
+            None => {
+                let bytes = RECORD_OVERHEAD + data.len() as u64;
+                self.ledger
+                    .charge(bytes, &|| "messages before their connection".into())?;
+                let mut owned = Vec::new();
+                owned
+                    .try_reserve_exact(data.len())
+                    .map_err(|_| alloc_failed("message data", data.len() as u64))?;
+                owned.extend_from_slice(data);
+                self.pending.push((id, time, owned));
+                Ok(())
             }
         }
-        for (what, n) in &self.skipped {
-            log.notes.push(format!("skipped {n} messages: {what}"));
-        }
-        if self.zero_stamps > 0 {
-            let n = self.zero_stamps;
-            log.notes.push(format!(
-                "{n} messages with zero header stamp used the record time"
-            ));
-        }
     }
+
+    /// The messages that came before their connection record (legal, not written by rosbag).
+    fn pending_messages(&mut self, visit: &mut Visitor<'_>) -> Result<()> {
+        for (id, time, data) in std::mem::take(&mut self.pending) {
+            let conn = self.conns.get(&id).ok_or_else(|| {
+                Error::format(format!(
+                    "{}: message on unknown connection {id}",
+                    self.path.display()
+                ))
+            })?;
+            if (self.wanted)(&conn.topic) {
+                let data = data.as_slice();
+                visit(&MessageView { conn, time, data }, self.ledger)?;
+            }
+            self.ledger.release(RECORD_OVERHEAD + data.len() as u64);
+        }
+        Ok(())
+    }
+}
+
+/// [`read_bag_messages_with`] under the default [`MemoryBudget`].
+///
+/// # Errors
+/// As [`read_bag_messages_with`].
+pub fn read_bag_messages(path: &Path, wanted: &dyn Fn(&str) -> bool) -> Result<Vec<BagMessage>> {
+    read_bag_messages_with(path, wanted, MemoryBudget::default())
+}
+
+/// The messages on the topics for which `wanted` is true, in file order (not sorted), with
+/// everything read held within `budget`.
+///
+/// # Errors
+/// [`Error::Io`] when the file cannot be read; [`Error::Format`] when it is not an indexed
+/// ROS bag 2.0 (an unindexed bag needs `rosbag reindex`), a record is malformed, or a chunk does
+/// not decompress to the size it announces; [`Error::Rejected`] when the messages exceed the
+/// budget.
+pub fn read_bag_messages_with(
+    path: &Path,
+    wanted: &dyn Fn(&str) -> bool,
+    budget: MemoryBudget,
+) -> Result<Vec<BagMessage>> {
+    let mut ledger = Ledger::new(budget);
+    let mut out = Vec::new();
+    walk_bag(path, &mut ledger, wanted, &mut |m, ledger| {
+        let bytes = (m.data.len() + m.conn.topic.len() + m.conn.msg_type.len() + 32) as u64;
+        ledger.charge(RECORD_OVERHEAD + bytes, &|| "messages".into())?;
+        out.try_reserve(1)
+            .map_err(|_| alloc_failed("messages", out.len() as u64 + 1))?;
+        out.push(m.to_owned()?);
+        Ok(())
+    })?;
+    Ok(out)
 }

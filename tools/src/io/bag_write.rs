@@ -331,6 +331,34 @@ fn append_chunk_info(out: &mut Vec<u8>, c: &ChunkInfo) -> Result<()> {
     record(out, &header, &data)
 }
 
+/// A bag of one chunk record (`compression`, announced `size`, `data` as given, true or not)
+/// whose index section holds a `/scan` LaserScan connection with id 0: the frame of the
+/// `bag_chunk` fuzz target.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] when `data` exceeds 4 GiB.
+pub(crate) fn single_chunk_bag(compression: &str, size: u32, data: &[u8]) -> Result<Vec<u8>> {
+    let mut header = Vec::new();
+    field(&mut header, "op", &[0x05]);
+    field(&mut header, "compression", compression.as_bytes());
+    field(&mut header, "size", &size.to_le_bytes());
+    let mut chunk = Vec::new();
+    record(&mut chunk, &header, data)?;
+    let conn = Connection {
+        topic: "/scan".into(),
+        def: super::msg_defs::LASER_SCAN,
+        callerid: String::new(),
+        latching: false,
+    };
+    let first = bag_header_record(0, 1, 1)?;
+    let index_pos = (MAGIC.len() + first.len() + chunk.len()) as u64;
+    let mut out = MAGIC.to_vec();
+    out.extend(bag_header_record(index_pos, 1, 1)?);
+    out.extend(chunk);
+    conn.append_record(0, &mut out)?;
+    Ok(out)
+}
+
 #[cfg(test)]
 #[path = "bag_tests.rs"]
 mod tests;

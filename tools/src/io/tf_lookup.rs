@@ -38,6 +38,11 @@ impl TfEdges {
         }
     }
 
+    /// Number of frames with a parent.
+    pub(crate) fn len(&self) -> usize {
+        self.edges.len()
+    }
+
     /// `frame` and its ancestors with `ancestor_from_frame`.
     fn chain(&self, start: &str) -> Vec<(String, Iso3)> {
         let mut out = vec![(start.to_owned(), Iso3::identity())];
