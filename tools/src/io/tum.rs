@@ -9,25 +9,39 @@ use super::StampedPose;
 use nalgebra::{Quaternion, Translation3};
 use octoslam::math::{Iso3, UnitQuat};
 use octoslam::{Error, Result};
-use std::io::{BufRead, BufReader, BufWriter, Write};
+use std::io::{BufRead, BufReader, Read, Write};
 use std::path::Path;
+
+/// Longest line accepted (bytes; a TUM line is under 200).
+const MAX_LINE: usize = 4096;
 
 /// Reads a TUM trajectory.
 ///
 /// # Errors
-/// [`Error::Io`] on read failure; [`Error::Format`] (with the line number) when a line does not
-/// hold exactly 8 finite numbers or its quaternion is zero.
-pub fn read_tum(reader: impl BufRead) -> Result<Vec<StampedPose>> {
+/// [`Error::Io`] on read failure; [`Error::Format`] (with the line number) when a line is longer
+/// than 4096 bytes, not UTF-8, does not hold exactly 8 finite numbers, or its quaternion is zero
+/// or does not normalise to a unit quaternion.
+pub fn read_tum(mut reader: impl BufRead) -> Result<Vec<StampedPose>> {
     let mut poses = Vec::new();
-    for (i, line) in reader.lines().enumerate() {
-        let line = line?;
-        let text = line.trim();
+    let mut line = Vec::new();
+    for number in 1.. {
+        line.clear();
+        let n = (&mut reader)
+            .take(MAX_LINE as u64 + 1)
+            .read_until(b'\n', &mut line)?;
+        if n == 0 {
+            break;
+        }
+        let err = |e: String| Error::format(format!("TUM line {number}: {e}"));
+        if n > MAX_LINE && line.last() != Some(&b'\n') {
+            return Err(err(format!("longer than {MAX_LINE} bytes")));
+        }
+        let text = std::str::from_utf8(&line).map_err(|_| err("not UTF-8".into()))?;
+        let text = text.trim();
         if text.is_empty() || text.starts_with('#') {
             continue;
         }
-        let pose =
-            parse_line(text).map_err(|e| Error::format(format!("TUM line {}: {e}", i + 1)))?;
-        poses.push(pose);
+        poses.push(parse_line(text).map_err(err)?);
     }
     Ok(poses)
 }
@@ -47,15 +61,29 @@ fn parse_line(text: &str) -> std::result::Result<StampedPose, String> {
     if fields.next().is_some() {
         return Err("more than 8 values".into());
     }
-    let q = Quaternion::new(v[7], v[4], v[5], v[6]);
-    if q.norm() < 1e-9 {
-        return Err("zero quaternion".into());
-    }
     let pose = Iso3::from_parts(
         Translation3::new(v[1], v[2], v[3]),
-        UnitQuat::new_normalize(q),
+        unit_quaternion(v[7], v[4], v[5], v[6])?,
     );
     Ok(StampedPose::new(v[0], pose))
+}
+
+/// `w x y z` normalised; an error for a zero quaternion and for one whose norm overflows (it
+/// would normalise to zero).
+fn unit_quaternion(w: f64, x: f64, y: f64, z: f64) -> std::result::Result<UnitQuat, String> {
+    let q = Quaternion::new(w, x, y, z);
+    let norm = q.norm();
+    if norm < 1e-9 {
+        return Err("zero quaternion".into());
+    }
+    let unit = UnitQuat::new_normalize(q);
+    let unit_norm = unit.quaternion().norm();
+    if !norm.is_finite() || !unit_norm.is_finite() || (unit_norm - 1.0).abs() > 1e-9 {
+        return Err(format!(
+            "quaternion ({x} {y} {z} {w}) does not normalise (norm {norm})"
+        ));
+    }
+    Ok(unit)
 }
 
 /// Writes a TUM trajectory (no header line).
@@ -86,12 +114,12 @@ pub fn read_tum_file(path: impl AsRef<Path>) -> Result<Vec<StampedPose>> {
     read_tum(BufReader::new(std::fs::File::open(path)?))
 }
 
-/// [`write_tum`] to a file (created or truncated).
+/// [`write_tum`] to a file, atomically ([`super::write_atomic`]: a failure leaves the old file).
 ///
 /// # Errors
 /// As [`write_tum`], plus [`Error::Io`] when the file cannot be created.
 pub fn write_tum_file(path: impl AsRef<Path>, poses: &[StampedPose]) -> Result<()> {
-    write_tum(BufWriter::new(std::fs::File::create(path)?), poses)
+    super::write_atomic(path.as_ref(), |w| write_tum(w, poses))
 }
 
 #[cfg(test)]
@@ -137,10 +165,16 @@ mod tests {
             ("1 2 3 4 x 0 0 1\n", 1),
             ("1 nan 3 4 0 0 0 1\n", 1),
             ("1 2 3 4 0 0 0 0\n", 1),
+            ("1 2 3 4 0 0 1e200 1e200\n", 1),
+            ("# c\n\n1 2 3 4 0 0 1e-300 0\n", 3),
+            ("1 2 3 4 0 0 0 1\n1 2 3 4 0 0 0 1 \u{ff}\n", 2),
         ] {
             let e = read_tum(text.as_bytes()).unwrap_err().to_string();
             assert!(e.contains(&format!("line {line}")), "{text:?}: {e}");
         }
+        let long = format!("1 2 3 4 0 0 0 1\n{}\n", " ".repeat(5000));
+        let e = read_tum(long.as_bytes()).unwrap_err().to_string();
+        assert!(e.contains("line 2: longer than 4096"), "{e}");
         let bad = StampedPose::new(f64::NAN, Iso3::identity());
         assert!(matches!(
             write_tum(Vec::new(), &[bad]),
