@@ -133,7 +133,8 @@ pub(crate) fn walk_stream<R: Read + Seek>(
     wanted: &dyn Fn(&str) -> bool,
     visit: &mut Visitor<'_>,
 ) -> Result<()> {
-    let layout = read_layout(r, len).map_err(|e| located(path, "bag")(Error::Format(e)))?;
+    let layout =
+        read_layout(r, len).map_err(|e| Error::format(format!("{}: {e}", path.display())))?;
     let mut walk = Walk {
         path,
         ledger,

@@ -6,8 +6,9 @@ use std::path::PathBuf;
 
 use octoslam::octree::OcTree;
 use octoslam::{Error, Result};
+use octoslam_tools::io::Outputs;
 
-use crate::tree_file::{is_bt, write_file};
+use crate::tree_file::{is_bt, named, read_bytes, write_file};
 
 /// Arguments of `octoslam convert`.
 #[derive(clap::Args)]
@@ -24,18 +25,19 @@ pub fn run(a: &Args) -> Result<()> {
         .output
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("{}.ot", a.input.display())));
+    Outputs::new(&[&a.input]).add(&output, &[])?;
     println!("\nReading OcTree file\n===========================");
-    let bytes = std::fs::read(&a.input)?;
+    let bytes = read_bytes(&a.input)?;
     let mut tree = if is_bt(&a.input) {
-        let t = OcTree::from_bt(&bytes)?;
+        let t = OcTree::from_bt(&bytes).map_err(named(&a.input))?;
         if t.size() <= 1 {
-            return Err(Error::format(
+            return Err(named(&a.input)(Error::format(
                 "Could not detect binary OcTree format in file.",
-            ));
+            )));
         }
         t
     } else {
-        OcTree::from_ot(&bytes)?
+        OcTree::from_ot(&bytes).map_err(named(&a.input))?
     };
     if is_bt(&output) {
         eprintln!("Writing binary (BonsaiTree) file");

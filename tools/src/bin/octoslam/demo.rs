@@ -9,13 +9,14 @@
 mod files;
 mod trial;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use octoslam::config::{MapMode, MappingPolicy};
 use octoslam::{Error, Result};
 use octoslam_tools::eval::TrialSummary;
+use octoslam_tools::io::Outputs;
 use octoslam_tools::report::{text_table, trial_row, TRIAL_COLUMNS};
 use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig, World};
 use rayon::prelude::*;
@@ -50,7 +51,15 @@ pub struct Args {
     /// README) and every scan of the URG-04LX.
     #[arg(long, default_value_t = 10.0)]
     scan_rate: f64,
+    /// Most bytes the simulated flights may take in memory (all are held at once; e.g. 4G).
+    #[arg(long, default_value = "2G", value_parser = octoslam_tools::io::parse_bytes)]
+    max_memory: u64,
 }
+
+/// Most trials per world.
+pub const MAX_TRIALS: usize = 1000;
+/// Most worlds in one demo.
+const MAX_WORLDS: usize = 16;
 
 /// One row of the table: a world and a method over all trials.
 pub struct Row {
@@ -75,8 +84,22 @@ fn bar(len: usize, what: &str) -> ProgressBar {
 
 /// Checks the arguments; the laser model at the requested scan rate.
 fn check(a: &Args) -> Result<SensorModel> {
-    if a.trials == 0 {
-        return Err(Error::invalid("--trials must be at least 1"));
+    if a.trials == 0 || a.trials > MAX_TRIALS {
+        return Err(Error::invalid(format!(
+            "--trials {}: give 1 to {MAX_TRIALS}",
+            a.trials
+        )));
+    }
+    if a.seed.checked_add(a.trials as u64).is_none() {
+        return Err(Error::invalid(format!(
+            "--seed {}: seeds up to seed + trials must stay below 2^64",
+            a.seed
+        )));
+    }
+    if a.worlds.is_empty() || a.worlds.len() > MAX_WORLDS {
+        return Err(Error::invalid(format!(
+            "--worlds: give 1 to {MAX_WORLDS} worlds"
+        )));
     }
     if let Some(w) = a
         .worlds
@@ -88,7 +111,31 @@ fn check(a: &Args) -> Result<SensorModel> {
             World::NAMES.join(", ")
         )));
     }
-    a.sensor.model_at(Some(a.scan_rate))
+    let sensor = a.sensor.model_at(Some(a.scan_rate))?;
+    let flights = (a.worlds.len() * a.trials) as u64;
+    crate::sim::check_flight_memory(&sensor, a.duration, flights, a.max_memory)?;
+    check_out_dir(&a.out)?;
+    Ok(sensor)
+}
+
+/// The report folder, or the nearest existing folder above it (the report's folders are
+/// created), must be a writable directory.
+fn check_out_dir(out: &Path) -> Result<()> {
+    let mut dir = out.to_path_buf();
+    while !dir.exists() {
+        dir = match dir.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+    }
+    if !dir.is_dir() {
+        return Err(Error::invalid(format!(
+            "--out {}: {} is not a directory",
+            out.display(),
+            dir.display()
+        )));
+    }
+    Outputs::new::<&Path>(&[]).add(&dir.join("summary.md"), &[])
 }
 
 /// Simulates every (world, trial) flight in parallel.

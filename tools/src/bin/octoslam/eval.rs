@@ -34,13 +34,13 @@ pub struct Args {
     rpe_delta: f64,
 }
 
-/// Names the file in an I/O error ("x.bag: No such file or directory"); other errors pass.
+/// Names the file in an I/O error ("x.bag: No such file or directory") unless the error names
+/// it already; other errors pass.
 pub fn with_path(path: &Path) -> impl Fn(Error) -> Error + '_ {
     move |e| match e {
-        Error::Io(io) => Error::Io(std::io::Error::new(
-            io.kind(),
-            format!("{}: {io}", path.display()),
-        )),
+        Error::Io(io) if !io.to_string().contains(&path.display().to_string()) => Error::Io(
+            std::io::Error::new(io.kind(), format!("{}: {io}", path.display())),
+        ),
         other => other,
     }
 }

@@ -12,7 +12,9 @@ use octoslam::octree::pose::{Pose6D, Quaternion};
 use octoslam::octree::{InsertOptions, OcTree, OccupancyParams};
 use octoslam::{Error, Result};
 
-use crate::tree_file::write_file;
+use octoslam_tools::io::Outputs;
+
+use crate::tree_file::{named, read_bytes, write_file};
 
 /// Arguments of `octoslam graph2tree` (graph2tree's single-dash spellings are accepted).
 #[derive(clap::Args)]
@@ -150,8 +152,9 @@ pub fn run(a: &Args) -> Result<()> {
     if a.compress {
         eprintln!("Argument -compress no longer has an effect, incremental pruning is done during each insertion.");
     }
+    check_outputs(a)?;
     println!("\nReading Graph file\n===========================");
-    let mut graph = ScanGraph::from_bytes(&std::fs::read(&a.input)?)?;
+    let mut graph = ScanGraph::from_bytes(&read_bytes(&a.input)?).map_err(named(&a.input))?;
     let npoints = if a.max_scans > 0 {
         let n = num_points(&graph, (a.max_scans - 1) as u32);
         println!("\n Data points in graph up to scan {}: {n}", a.max_scans);
@@ -228,6 +231,18 @@ fn insert_scans(a: &Args, graph: &ScanGraph, tree: &mut OcTree, npoints: usize) 
         }
     }
     log
+}
+
+/// `OUT`, `OUT.ot`, `OUT_ml.ot` (and `OUT.log`) checked against the input before any work.
+fn check_outputs(a: &Args) -> Result<()> {
+    let mut outputs = Outputs::new(&[&a.input]);
+    outputs.add(&a.output, &[])?;
+    outputs.add(&with_suffix(&a.output, ".ot"), &[])?;
+    outputs.add(&with_suffix(&a.output, "_ml.ot"), &[])?;
+    if a.log {
+        outputs.add(&with_suffix(&a.output, ".log"), &[])?;
+    }
+    Ok(())
 }
 
 fn with_suffix(path: &Path, suffix: &str) -> PathBuf {

@@ -6,6 +6,7 @@
 //! `/ground_truth`) or the corrected poses (CARMEN) when there are any.
 
 mod diagnostics_csv;
+mod outputs;
 pub mod replay;
 mod summary;
 
@@ -18,9 +19,8 @@ use octoslam::scan::PlanarPose;
 use octoslam::slam::Slam;
 use octoslam::{Error, Result};
 use octoslam_tools::io::write_tum_file;
-use octoslam_tools::io::{
-    pose_at, read_carmen_file, read_sensor_log, BagTopics, CarmenOptions, StampedPose,
-};
+use octoslam_tools::io::{parse_bytes, read_sensor_log_with, replace_with, MemoryBudget};
+use octoslam_tools::io::{pose_at, read_carmen_file, BagTopics, CarmenOptions, StampedPose};
 
 use crate::eval::{carmen_reference, with_path};
 use replay::{replay, Priors, ReplayOutput, Streams};
@@ -97,6 +97,10 @@ pub struct Args {
     /// endpoints matched / used, GN steps per level, residual, mapped, stage times.
     #[arg(long, value_name = "OUT.csv")]
     diagnostics: Option<PathBuf>,
+    /// Most bytes the bag reader may hold: decoded messages plus the chunk being decompressed
+    /// (e.g. 512M, 4G; a chunk is limited to 256M).
+    #[arg(long, default_value = "2G", value_parser = parse_bytes)]
+    max_memory: u64,
 }
 
 /// Everything a replay needs, from a bag or a CARMEN log.
@@ -135,10 +139,12 @@ fn read_bag_input(a: &Args) -> Result<Input> {
         ground_truth: optional(&a.ground_truth_topic),
         base_frame: "base_link".into(),
     };
-    let log = read_sensor_log(&a.bag, &topics).map_err(|e| match a.bag.as_slice() {
-        [one] => with_path(one)(e),
-        _ => e,
-    })?;
+    let budget = MemoryBudget::new(a.max_memory);
+    let log =
+        read_sensor_log_with(&a.bag, &topics, budget).map_err(|e| match a.bag.as_slice() {
+            [one] => with_path(one)(e),
+            _ => e,
+        })?;
     let mut notes = log.notes.clone();
     if log.attitudes.is_empty() {
         notes.push(format!(
@@ -282,6 +288,7 @@ fn window(text: &str) -> std::result::Result<f64, String> {
 
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
+    outputs::check(a)?;
     let mut input = match &a.carmen {
         Some(path) => read_carmen_input(path)?,
         None => read_bag_input(a)?,
@@ -315,7 +322,7 @@ pub fn run(a: &Args) -> Result<()> {
         ));
     }
     if let Some(path) = &a.map {
-        slam.save_map(path).map_err(with_path(path))?;
+        replace_with(path, |tmp| slam.save_map(tmp)).map_err(with_path(path))?;
         input.notes.push(format!("map: {}", path.display()));
     }
     summary::print(&config, &stats, &input.notes);

@@ -4,11 +4,11 @@
 //! `/imu`, the ultrasonic altitude on `/altitude` (frame `base_link`), the true pose on
 //! `/ground_truth` (`geometry_msgs/PoseStamped` in `map`) and the laser mounting on `/tf_static`.
 
-use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
 use octoslam::{Error, Result};
-use octoslam_tools::io::{write_sensor_log, write_tum_file, BagTopics, SensorLog, StampedPose};
+use octoslam_tools::io::{parse_bytes, write_atomic, write_sensor_log, write_tum_file, Outputs};
+use octoslam_tools::io::{BagTopics, SensorLog, StampedPose};
 use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig, World};
 
 use crate::eval::with_path;
@@ -90,6 +90,38 @@ pub struct Args {
     /// Also write the ground truth as a TUM trajectory (for `octoslam eval`).
     #[arg(long, value_name = "F.tum")]
     ground_truth_tum: Option<PathBuf>,
+    /// Most bytes the flight's scans may take in memory (e.g. 512M, 4G).
+    #[arg(long, default_value = "2G", value_parser = parse_bytes)]
+    max_memory: u64,
+}
+
+/// Bytes the scans of `flights` flights of `duration_s` take (ranges and a fixed part per
+/// scan), to be refused before simulating beyond the memory budget.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] when they exceed `max_memory`.
+pub fn check_flight_memory(
+    sensor: &SensorModel,
+    duration_s: f64,
+    flights: u64,
+    max_memory: u64,
+) -> Result<()> {
+    if !(duration_s.is_finite() && duration_s >= 0.0) {
+        return Ok(()); // the simulator's own check names the bad duration
+    }
+    let laser = sensor.model();
+    let scans = (duration_s.max(0.0) * laser.rate_hz).ceil();
+    let per_scan = (laser.beams * 4 + 256) as f64;
+    let bytes = flights as f64 * scans * per_scan;
+    if !(bytes <= max_memory as f64) {
+        return Err(Error::invalid(format!(
+            "{flights} flight(s) of {duration_s} s hold about {:.0} MB of scans, over the memory \
+             budget of {:.0} MB (--max-memory)",
+            bytes / 1e6,
+            max_memory as f64 / 1e6
+        )));
+    }
+    Ok(())
 }
 
 /// `--start-time`: a finite stamp > 0.
@@ -157,6 +189,11 @@ pub fn run(a: &Args) -> Result<()> {
             World::NAMES.join(", ")
         )));
     }
+    let mut outputs = Outputs::new::<&std::path::Path>(&[]);
+    outputs.add(&a.out, &[])?;
+    if let Some(path) = &a.ground_truth_tum {
+        outputs.add(path, &[])?;
+    }
     let config = SimConfig {
         world: a.world.clone(),
         seed: a.seed,
@@ -164,12 +201,15 @@ pub fn run(a: &Args) -> Result<()> {
         duration_s: a.duration,
         ..Default::default()
     };
+    config.validate()?;
+    check_flight_memory(&config.sensor, a.duration, 1, a.max_memory)?;
     let flight = simulate(&config)?;
-    let file = std::fs::File::create(&a.out).map_err(|e| with_path(&a.out)(e.into()))?;
     let mut log = flight_to_log(&flight);
     log.shift_stamps(a.start_time);
-    let mut out = write_sensor_log(BufWriter::new(file), &log, &sim_topics())?;
-    out.flush()?;
+    write_atomic(&a.out, |w| {
+        write_sensor_log(w, &log, &sim_topics()).map(drop)
+    })
+    .map_err(with_path(&a.out))?;
     if let Some(path) = &a.ground_truth_tum {
         write_tum_file(path, &log.ground_truth).map_err(with_path(path))?;
     }

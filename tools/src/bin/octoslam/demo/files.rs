@@ -3,13 +3,14 @@
 //! every ground truth as TUM), `trials.csv` and `summary.md`.
 
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::Path;
 use std::time::Duration;
 
 use octoslam::config::{MapMode, MappingPolicy};
 use octoslam::octree::OcTree;
 use octoslam::Result;
-use octoslam_tools::io::write_tum_file;
+use octoslam_tools::io::{replace_with, write_atomic, write_tum_file};
 use octoslam_tools::report::{
     write_box_plot, write_line_plot, write_map_slice, BoxEntry, BoxGroup, BoxPlot, LinePlot,
     MapSlice, Markdown, Series,
@@ -77,7 +78,7 @@ fn box_plot(c: &Context<'_>, world: &str, path: &Path) -> Result<()> {
         plot.log_y = true;
         plot.y_label = "position RMSE (m, log scale)".into();
     }
-    write_box_plot(path, &plot, (900, 650))
+    replace_with(path, |tmp| write_box_plot(tmp, &plot, (900, 650)))
 }
 
 fn xy(poses: impl Iterator<Item = octoslam::math::Iso3>) -> Vec<(f64, f64)> {
@@ -120,7 +121,7 @@ fn error_plot(c: &Context<'_>, world: &str, seed: u64, path: &Path) -> Result<()
         series,
         equal_aspect: false,
     };
-    write_line_plot(path, &plot, (1000, 500))
+    replace_with(path, |tmp| write_line_plot(tmp, &plot, (1000, 500)))
 }
 
 /// The octree of the first trial's constant-mapping run in `mode` at [`SLICE_BAND`], with the
@@ -153,7 +154,9 @@ fn map_slice_plot(c: &Context<'_>, flight: &Flight, mode: MapMode, path: &Path) 
             },
         ],
     };
-    write_map_slice(path, &slice, (1000, 800))?;
+    replace_with(path, |tmp| {
+        write_map_slice(tmp, &slice, (1000, 800)).map(drop)
+    })?;
     Ok(true)
 }
 
@@ -170,7 +173,9 @@ fn world_plots(c: &Context<'_>, flight: &Flight, seed: u64) -> Result<Vec<String
         equal_aspect: true,
     };
     let traj = format!("plots/trajectories_{world}.png");
-    write_line_plot(&out.join(&traj), &top, (1000, 800))?;
+    replace_with(&out.join(&traj), |tmp| {
+        write_line_plot(tmp, &top, (1000, 800))
+    })?;
     let errors = format!("plots/error_{world}.png");
     error_plot(c, world, seed, &out.join(&errors))?;
     let mut written = vec![fig2, traj, errors];
@@ -198,7 +203,7 @@ fn data_files(c: &Context<'_>) -> Result<Vec<String>> {
                 r.seed,
                 method_tag(r.mode, r.mapping)
             );
-            std::fs::write(out.join(&name), bytes)?;
+            write_atomic(&out.join(&name), |w| Ok(w.write_all(bytes)?))?;
             written.push(name);
         }
         let name = format!(
@@ -238,7 +243,10 @@ fn data_files(c: &Context<'_>) -> Result<Vec<String>> {
             r.wall.as_secs_f64()
         );
     }
-    std::fs::write(out.join("trials.csv"), csv)?;
+    write_atomic(
+        &out.join("trials.csv"),
+        |w| Ok(w.write_all(csv.as_bytes())?),
+    )?;
     written.push("trials.csv".into());
     Ok(written)
 }
@@ -287,6 +295,7 @@ pub fn write_report(c: &Context<'_>) -> Result<usize> {
         plots.extend(world_plots(c, flight, *seed)?);
     }
     let data = data_files(c)?;
-    summary(c, &plots).write(&out.join("summary.md"))?;
+    let md = summary(c, &plots);
+    replace_with(&out.join("summary.md"), |tmp| md.write(tmp))?;
     Ok(plots.len() + data.len() + 1)
 }

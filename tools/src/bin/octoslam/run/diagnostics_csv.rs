@@ -1,24 +1,26 @@
 //! `octoslam run --diagnostics OUT.csv`: one line per registered scan, for finding the scans
 //! where a match went wrong (a jump in the pose, a collapsed eigenvalue, few endpoints used).
 
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::Path;
 
 use octoslam::slam::Estimate;
 use octoslam::Result;
+use octoslam_tools::io::write_atomic;
 
 const HEADER: &str = "stamp,x,y,yaw,var_x,var_y,var_yaw,eig_min,eig_mid,eig_max,\
 points_matched,points_used,steps_per_level,final_residual,mapped,filter_ms,matching_ms,mapping_ms";
 
-/// Writes `estimates` as CSV (SI units; `steps_per_level` finest level first, `;`-separated).
+/// Writes `estimates` as CSV (SI units; `steps_per_level` finest level first, `;`-separated),
+/// atomically.
 pub fn write(path: &Path, estimates: &[Estimate]) -> Result<()> {
-    let mut out = BufWriter::new(std::fs::File::create(path)?);
-    writeln!(out, "{HEADER}")?;
-    for e in estimates {
-        writeln!(out, "{}", line(e))?;
-    }
-    out.flush()?;
-    Ok(())
+    write_atomic(path, |out| {
+        writeln!(out, "{HEADER}")?;
+        for e in estimates {
+            writeln!(out, "{}", line(e))?;
+        }
+        Ok(())
+    })
 }
 
 fn line(e: &Estimate) -> String {
