@@ -1,0 +1,228 @@
+//! Every file of the committed fuzz corpus (`fuzz/corpus/TARGET/`) through the fuzz targets'
+//! own entry points (`octoslam_tools::fuzzing`), in a child process (this test binary run
+//! again) whose address space is limited with `setrlimit(RLIMIT_AS)`: no input may panic,
+//! abort or need more memory than the limit. `write_seed_corpus` (ignored) makes the seeds.
+
+#[path = "tools/hostile_bags.rs"]
+mod hostile_bags;
+
+use octoslam_tools::fuzzing::TARGETS;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Set in the child.
+const CHILD: &str = "OCTOSLAM_FUZZ_REPLAY_CHILD";
+/// The child's address-space limit (bytes).
+const LIMIT_AS: u64 = 1 << 30;
+
+fn corpus() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/corpus")
+}
+
+#[test]
+fn corpus_replays_without_panic_under_a_memory_limit() {
+    if std::env::var_os(CHILD).is_some() {
+        return;
+    }
+    let exe = std::env::current_exe().unwrap();
+    let out = Command::new(exe)
+        .args([
+            "--exact",
+            "replay_in_child",
+            "--nocapture",
+            "--test-threads=1",
+        ])
+        .env(CHILD, "1")
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success(),
+        "child failed ({:?})\n{stdout}\n{stderr}",
+        out.status
+    );
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with("replayed "))
+        .unwrap_or_default();
+    let n: usize = line
+        .split(' ')
+        .nth(1)
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(0);
+    assert!(n >= 2 * TARGETS.len(), "{stdout}");
+}
+
+/// The child's work (a no-op unless run by the test above).
+#[test]
+fn replay_in_child() {
+    if std::env::var_os(CHILD).is_none() {
+        return;
+    }
+    let limit = libc::rlimit {
+        rlim_cur: LIMIT_AS,
+        rlim_max: LIMIT_AS,
+    };
+    // SAFETY: setrlimit only reads the struct it is given.
+    assert_eq!(unsafe { libc::setrlimit(libc::RLIMIT_AS, &limit) }, 0);
+    let mut n = 0;
+    for (name, run) in TARGETS {
+        let dir = corpus().join(name);
+        let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+            .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+            .map(|e| e.unwrap().path())
+            .collect();
+        files.sort();
+        assert!(!files.is_empty(), "{}: no seeds", dir.display());
+        for f in files {
+            println!("{name}: {}", f.display());
+            run(&std::fs::read(&f).unwrap());
+            n += 1;
+        }
+    }
+    println!("replayed {n} files");
+}
+
+fn put(target: &str, name: &str, bytes: &[u8]) {
+    let dir = corpus().join(target);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join(name), bytes).unwrap();
+}
+
+fn copy(target: &str, data: &str) {
+    let from = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../tests/data")
+        .join(data);
+    put(target, data, &std::fs::read(from).unwrap());
+}
+
+/// Writes the seeds (run with `--ignored` after changing the formats).
+#[test]
+#[ignore]
+fn write_seed_corpus() {
+    use hostile_bags::*;
+    use octoslam_tools::io::msg_defs;
+    let content = scan_chunk_content(2, 8);
+    let n = content.len() as u32;
+    let index = connection(0, "/scan", msg_defs::LASER_SCAN);
+    put("bag", "none.bag", &bag(&chunk("none", n, &content), &index));
+    put(
+        "bag",
+        "bz2.bag",
+        &bag(&chunk("bz2", n, &bz2(&content)), &index),
+    );
+    put(
+        "bag",
+        "lz4.bag",
+        &bag(&chunk("lz4", n, &lz4(&content)), &index),
+    );
+    for (kind, name, data) in [
+        (0u8, "none", content.clone()),
+        (1, "bz2", bz2(&content)),
+        (2, "lz4", lz4(&content)),
+    ] {
+        let mut seed = vec![kind];
+        seed.extend(n.to_le_bytes());
+        seed.extend(data);
+        put("bag_chunk", &format!("{name}.bin"), &seed);
+    }
+    seed_messages();
+    let clf = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/mit-csail-head12.clf"),
+    )
+    .unwrap();
+    let head: String = clf
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .take(3)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    put("carmen", "head3.clf", head.as_bytes());
+    put("carmen", "odom.clf", b"ODOM 1.0 2.0 0.5 0 0 0 10.0 host 10.0\nFLASER 3 1.0 2.0 3.0 1.0 2.0 0.5 0.1 0.2 0.3 11.0 host 11.0\n");
+    put("tum", "three.tum", b"# t x y z qx qy qz qw\n1.0 0 0 0 0 0 0 1\n1.1 0.1 0 0 0 0 0.0499792 0.99875\n1.2\t0.2 0.01 0 0 0 0.0998 0.995\n");
+    put(
+        "tum",
+        "equal.tum",
+        b"5 0 0 0 0 0 0 1\n5 0 0 0 0 0 0 1\n5 1 0 0 0 0 0 1\n",
+    );
+    let cfg = octoslam::config::SlamConfig::default()
+        .to_toml_string()
+        .unwrap();
+    put("config", "default.toml", cfg.as_bytes());
+    let planar = octoslam::config::SlamConfig::for_planar_logs()
+        .to_toml_string()
+        .unwrap();
+    put("config", "planar.toml", planar.as_bytes());
+    copy("bt", "tiny.bt");
+    copy("bt", "prune_earlybreak_writeBinary.bt");
+    copy("ot", "tiny.ot");
+    copy("ot", "prune_earlybreak_after.ot");
+    copy("graph", "log2graph_example.graph");
+    let graph = std::fs::read(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/log2graph_random.graph"),
+    )
+    .unwrap();
+    put("graph", "log2graph_random.graph", &graph);
+}
+
+fn seed_messages() {
+    use octoslam_tools::io::ros_msg::*;
+    use octoslam_tools::io::RosTime;
+    let header = Header {
+        seq: 1,
+        stamp: RosTime { sec: 5, nsec: 7 },
+        frame_id: "laser".into(),
+    };
+    let scan = LaserScanMsg {
+        header: header.clone(),
+        angle_increment: 0.01,
+        range_max: 10.0,
+        ranges: vec![1.0, 2.0, f32::INFINITY],
+        intensities: vec![3.0, 4.0, 5.0],
+        ..Default::default()
+    };
+    let mut imu = ImuMsg {
+        header: header.clone(),
+        ..Default::default()
+    };
+    imu.orientation = [0.0, 0.0, 0.0, 1.0];
+    let range = RangeMsg {
+        header: header.clone(),
+        max_range: 5.0,
+        range: 1.5,
+        ..Default::default()
+    };
+    let mut odom = OdometryMsg {
+        header: header.clone(),
+        ..Default::default()
+    };
+    odom.pose.orientation = [0.0, 0.0, 0.0, 1.0];
+    let mut pose = PoseStampedMsg {
+        header: header.clone(),
+        ..Default::default()
+    };
+    pose.pose.orientation = [0.0, 0.0, 0.0, 1.0];
+    let mut t = TransformStampedMsg {
+        header,
+        child_frame_id: "base_link".into(),
+        ..Default::default()
+    };
+    t.transform.orientation = [0.0, 0.0, 0.0, 1.0];
+    let tf = TfMessageMsg {
+        transforms: vec![t],
+    };
+    let seeds = [
+        ("scan", scan.encode().unwrap()),
+        ("imu", imu.encode().unwrap()),
+        ("range", range.encode().unwrap()),
+        ("odom", odom.encode().unwrap()),
+        ("pose", pose.encode().unwrap()),
+        ("tf", tf.encode().unwrap()),
+    ];
+    for (kind, (name, bytes)) in seeds.into_iter().enumerate() {
+        let mut seed = vec![kind as u8];
+        seed.extend(bytes);
+        put("ros_msg", &format!("{name}.bin"), &seed);
+    }
+}
