@@ -10,6 +10,7 @@
 //! - [`scan`]: sensor inputs (laser scans, attitude, altitude, motion priors).
 //! - [`matching`]: Gauss–Newton scan-to-map registration on any interpolated map.
 //! - [`grid2d`]: the Hector-style 2D multi-resolution grid (the paper's baseline).
+//! - [`sdf`]: signed-distance maps (2D grid, sparse 3D volume), their registration and files.
 //! - [`config`]: the one configuration tree ([`config::SlamConfig`]), TOML load/save.
 //! - [`slam`]: the pipeline: one scan in, one 6-DoF pose out ([`slam::Slam`]).
 //! - [`error`]: the crate's error type.
@@ -31,6 +32,7 @@ pub mod matching;
 pub mod math;
 pub mod octree;
 pub mod scan;
+pub mod sdf;
 pub mod slam;
 
 pub use error::{Error, Result};
