@@ -3,7 +3,7 @@
 //! descents). 3D mode must track within 5 cm RMSE; 2D mode (the Hector baseline) is worse on
 //! the tilted walls; threshold mapping inserts fewer scans; rejected inputs change nothing.
 
-use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
+use octoslam::config::{MapKind, MapMode, MappingPolicy, SlamConfig};
 use octoslam::math::{iso3_from_xyz_rpy, Iso3, Vec3};
 use octoslam::scan::{Altitude, AltitudeKind, Attitude, LaserScan, PlanarPose};
 use octoslam::slam::Slam;
@@ -367,5 +367,27 @@ fn map_options_measured() {
                 r.rmse * 1e3
             );
         }
+    }
+}
+
+/// `map.kind = "sdf"`: the same flight registered against signed-distance maps.
+#[test]
+fn signed_distance_maps_track_the_flight() {
+    for (name, noise) in [("perfect", PERFECT), ("noisy", NOISY)] {
+        let mut c = config(MapMode::ThreeD, MappingPolicy::Constant);
+        c.map.kind = MapKind::Sdf;
+        let three = run(c, noise);
+        let mut c = config(MapMode::TwoD, MappingPolicy::Constant);
+        c.map.kind = MapKind::Sdf;
+        let two = run(c, noise);
+        println!(
+            "{name} scans, sdf: 3D RMSE {:.1} mm (match {:.1} ms + map {:.1} ms), 2D RMSE {:.1} mm",
+            three.rmse * 1e3,
+            three.ms.0,
+            three.ms.1,
+            two.rmse * 1e3
+        );
+        assert!(three.rmse < 0.05, "{name}: {} m", three.rmse);
+        assert_eq!(three.mapped, SCANS);
     }
 }

@@ -2,6 +2,8 @@
 //!
 //! Entry points: [`MapConfig`], [`MapMode`], [`MappingPolicy`].
 
+use super::MapKind;
+use crate::sdf::SdfConfig;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 
@@ -134,6 +136,13 @@ pub struct MapConfig {
     /// In mode "2d", also build the octree from the 2D-SLAM poses (the paper's Fig. 3 compares
     /// these 3D maps). Default true.
     pub octree_in_2d_mode: bool,
+
+    // Signed-distance maps (`map_kind.rs`, docs/design.md §18.9).
+    /// Registration map kind: "occupancy" (default) or "sdf".
+    pub kind: MapKind,
+    /// The signed-distance maps' settings (`[map.sdf]`; `resolution` and `levels` are taken
+    /// from `map_resolution` and `map_multi_res_levels`).
+    pub sdf: SdfConfig,
 }
 
 impl Default for MapConfig {
@@ -162,6 +171,8 @@ impl Default for MapConfig {
             free_space_stop_distance: 0.0,
             free_space_grazing_margin: 0.0,
             octree_in_2d_mode: true,
+            kind: MapKind::Occupancy,
+            sdf: SdfConfig::default(),
         }
     }
 }
@@ -222,6 +233,6 @@ impl MapConfig {
         if !positive(self.max_range) || !positive(self.no_return_clear_distance) {
             return bad("max_range and no_return_clear_distance must be finite and > 0");
         }
-        Ok(())
+        self.sdf_config().validate()
     }
 }

@@ -28,10 +28,12 @@
 pub mod altitude;
 pub mod frames;
 pub mod map;
+pub mod map_kind;
 
 pub use altitude::AltitudeConfig;
 pub use frames::{FramesConfig, MountPose};
 pub use map::{MapConfig, MapMode, MappingPolicy};
+pub use map_kind::MapKind;
 
 use crate::grid2d::GridConfig;
 use crate::matching::MatcherConfig;

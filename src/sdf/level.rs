@@ -31,6 +31,12 @@ pub trait SdfLevel: Sized {
 
     /// Distance and gradient at `point_in_map`; `None` where unknown (the grid ignores z).
     fn sample_at(&self, point_in_map: &Vec3) -> Option<SdfSample>;
+
+    /// [`SdfLevel::sample_at`], falling back to one slice where the 3D read is unknown
+    /// ([`SdfVolume::sample_or_slice`]); the grid has nothing to fall back to.
+    fn sample_or_slice(&self, point_in_map: &Vec3) -> Option<SdfSample> {
+        self.sample_at(point_in_map)
+    }
 }
 
 impl SdfLevel for SdfGrid2 {
@@ -80,5 +86,9 @@ impl SdfLevel for SdfVolume {
 
     fn sample_at(&self, point_in_map: &Vec3) -> Option<SdfSample> {
         self.sample(point_in_map)
+    }
+
+    fn sample_or_slice(&self, point_in_map: &Vec3) -> Option<SdfSample> {
+        SdfVolume::sample_or_slice(self, point_in_map)
     }
 }

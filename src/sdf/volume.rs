@@ -8,7 +8,7 @@
 use super::beam::{fuse_beam, BeamOutcome, CellStore};
 use super::block::{join_index, split_index, BlockIndex, VoxelBlock, BLOCK_VOXELS};
 use super::config::LevelParams;
-use super::interp::{trilinear_distance, SdfSample};
+use super::interp::{bilinear_distance, trilinear_distance, SdfSample};
 use super::voxel::SdfVoxel;
 use crate::math::Vec3;
 use crate::Result;
@@ -99,6 +99,23 @@ impl SdfVolume {
             };
             block.map_or((0.0, 0.0), |blk| {
                 (blk.voxels[o].distance, blk.voxels[o].weight)
+            })
+        })
+    }
+
+    /// [`SdfVolume::sample`], or where that is unknown, the bilinear read of the lower slice
+    /// around `p` (then the upper) if its four cells are known, with ∂d/∂z = 0: for matching
+    /// scans whose heights fall between a swept slice and an unswept one (docs/design.md §18.9).
+    pub fn sample_or_slice(&self, p: &Vec3) -> Option<SdfSample> {
+        if let Some(m) = self.sample(p) {
+            return Some(m);
+        }
+        let s = self.params.resolution;
+        let (k, _, _, _) = crate::matching::map_access::bilinear_cell(p.z, 0.0, s)?;
+        [k, k + 1].into_iter().find_map(|k| {
+            bilinear_distance(p.x, p.y, s, |i, j| {
+                let v = self.voxel([i, j, k]);
+                (v.distance, v.weight)
             })
         })
     }

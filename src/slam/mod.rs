@@ -30,9 +30,11 @@
 
 mod estimate;
 mod floor;
+mod free_space;
 mod known_pose;
 mod maps;
 mod projection;
+mod sdf_maps;
 mod sensors;
 
 pub use estimate::{Diagnostics, Estimate, StageTimes};

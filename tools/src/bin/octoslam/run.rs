@@ -1,5 +1,5 @@
 //! `octoslam run (--bag F | --carmen F) [topics] [--mode 3d|2d] [--mapping constant|threshold]
-//! [--config F.toml] [--trajectory out.tum] [--map out.bt] [--diagnostics out.csv]` — replays
+//! [--map-kind occupancy|sdf] [--config F.toml] [--trajectory out.tum] [--map out.bt] [--diagnostics out.csv]` — replays
 //! recorded sensor data through the SLAM with a progress bar, writes the trajectory, the map and
 //! the per-scan diagnostics, and ends with a summary: scans used and skipped by reason, beams skipped by reason, time per scan, real-time
 //! factor, where the laser transform came from, and the error against the ground truth (bag
@@ -12,7 +12,7 @@ mod summary;
 use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
-use octoslam::config::{MapMode, MappingPolicy, MountPose, SlamConfig};
+use octoslam::config::{MapKind, MapMode, MappingPolicy, MountPose, SlamConfig};
 use octoslam::math::Iso3;
 use octoslam::scan::PlanarPose;
 use octoslam::slam::Slam;
@@ -43,6 +43,15 @@ pub enum Mapping {
     Constant,
     /// Insert after 0.4 m or 0.9 rad of motion (hector_mapping).
     Threshold,
+}
+
+/// `--map-kind`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Kind {
+    /// Occupancy: the octree (3d) or the grid pyramid (2d).
+    Occupancy,
+    /// Signed distance: a sparse 3D volume (3d) or a dense 2D grid (2d).
+    Sdf,
 }
 
 /// Arguments of `octoslam run`.
@@ -81,6 +90,9 @@ pub struct Args {
     /// Mapping policy (overrides the config file).
     #[arg(long, value_enum)]
     mapping: Option<Mapping>,
+    /// Registration map kind (overrides the config file's `map.kind`).
+    #[arg(long, value_enum)]
+    map_kind: Option<Kind>,
     /// TOML configuration (see `octoslam::config`).
     #[arg(long)]
     config: Option<PathBuf>,
@@ -236,6 +248,11 @@ fn configure(a: &Args, input: &mut Input) -> Result<SlamConfig> {
     match a.mapping {
         Some(Mapping::Constant) => config.map.mapping = MappingPolicy::Constant,
         Some(Mapping::Threshold) => config.map.mapping = MappingPolicy::Threshold,
+        None => {}
+    }
+    match a.map_kind {
+        Some(Kind::Occupancy) => config.map.kind = MapKind::Occupancy,
+        Some(Kind::Sdf) => config.map.kind = MapKind::Sdf,
         None => {}
     }
     let configured = config.frames.base_from_laser != MountPose::default();
