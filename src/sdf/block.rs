@@ -3,9 +3,10 @@
 //! (docs/design.md §18.5).
 //!
 //! Entry points: [`VoxelBlock`], [`BlockIndex`], [`BLOCK_EDGE`], [`split_index`],
-//! [`join_index`].
+//! [`join_index`], [`BlockHashing`] (the block map's hash).
 
 use super::voxel::SdfVoxel;
+use std::hash::{BuildHasher, Hasher};
 
 /// Voxels per block edge.
 pub const BLOCK_EDGE: usize = 8;
@@ -57,6 +58,66 @@ pub fn join_index(block: BlockIndex, offset: usize) -> [i64; 3] {
     let e = BLOCK_EDGE;
     let l = [offset % e, (offset / e) % e, offset / (e * e)];
     std::array::from_fn(|a| i64::from(block[a]) * e as i64 + l[a] as i64)
+}
+
+/// The hash of the block map: a multiply–rotate mix of the index's words, seeded from the
+/// standard library's random state when the map is made, so that indices chosen to collide
+/// cannot be prepared in advance. Several times cheaper than SipHash on 12-byte keys, which
+/// dominated reading the map.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BlockHashing {
+    seed: u64,
+}
+
+impl Default for BlockHashing {
+    fn default() -> Self {
+        Self {
+            seed: std::collections::hash_map::RandomState::new().hash_one(0x5DF_u64) | 1,
+        }
+    }
+}
+
+impl BuildHasher for BlockHashing {
+    type Hasher = BlockHasher;
+    fn build_hasher(&self) -> BlockHasher {
+        BlockHasher { state: self.seed }
+    }
+}
+
+/// The hasher of [`BlockHashing`].
+#[derive(Debug, Clone, Copy)]
+pub struct BlockHasher {
+    state: u64,
+}
+
+impl BlockHasher {
+    #[inline]
+    fn mix(&mut self, word: u64) {
+        self.state = (self.state ^ word)
+            .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            .rotate_left(29);
+    }
+}
+
+impl Hasher for BlockHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(4) {
+            let mut word = [0u8; 4];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.mix(u64::from(u32::from_le_bytes(word)));
+        }
+    }
+
+    fn write_usize(&mut self, n: usize) {
+        self.mix(n as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        let mut x = self.state;
+        x ^= x >> 33;
+        x = x.wrapping_mul(0xFF51_AFD7_ED55_8CCD);
+        x ^ (x >> 33)
+    }
 }
 
 #[cfg(test)]

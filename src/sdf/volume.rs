@@ -6,10 +6,12 @@
 //! [`SdfVolume::sample`], [`SdfVolume::voxel`], [`SdfVolume::blocks`]).
 
 use super::beam::{fuse_beam, BeamOutcome, CellStore};
-use super::block::{join_index, split_index, BlockIndex, VoxelBlock, BLOCK_VOXELS};
+use super::block::BLOCK_VOXELS;
+use super::block::{join_index, split_index, BlockHashing, BlockIndex, VoxelBlock, BLOCK_EDGE};
 use super::config::LevelParams;
 use super::interp::{bilinear_distance, trilinear_distance, SdfSample};
 use super::voxel::SdfVoxel;
+use crate::matching::map_access::bilinear_cell;
 use crate::math::Vec3;
 use crate::Result;
 use std::collections::HashMap;
@@ -18,7 +20,7 @@ use std::collections::HashMap;
 #[derive(Debug, Clone, PartialEq)]
 pub struct SdfVolume {
     params: LevelParams,
-    blocks: HashMap<BlockIndex, Box<VoxelBlock>>,
+    blocks: HashMap<BlockIndex, Box<VoxelBlock>, BlockHashing>,
 }
 
 impl SdfVolume {
@@ -30,7 +32,7 @@ impl SdfVolume {
         params.validate()?;
         Ok(Self {
             params,
-            blocks: HashMap::new(),
+            blocks: HashMap::default(),
         })
     }
 
@@ -83,23 +85,23 @@ impl SdfVolume {
 
     /// Distance and 3D gradient at `p` (trilinear, eqs. (43)–(44)); `None` where unknown.
     pub fn sample(&self, p: &Vec3) -> Option<SdfSample> {
-        // The eight corners usually share a block: look each block up once.
-        let mut cache: Option<(BlockIndex, Option<&VoxelBlock>)> = None;
-        trilinear_distance(p, self.params.resolution, |i, j, k| {
-            let Some((b, o)) = split_index([i, j, k]) else {
-                return (0.0, 0.0);
+        let s = self.params.resolution;
+        // The block of the lowest corner holds all eight corners 67 % of the time and most of
+        // them otherwise: read those without hashing, look the others up.
+        let (i0, j0, _, _) = bilinear_cell(p.x, p.y, s)?;
+        let (k0, _, _, _) = bilinear_cell(p.z, 0.0, s)?;
+        let (b0, _) = split_index([i0, j0, k0])?;
+        let first = self.blocks.get(&b0).map(Box::as_ref);
+        let e = BLOCK_EDGE as i64;
+        let origin = b0.map(|b| i64::from(b) * e);
+        trilinear_distance(p, s, |i, j, k| {
+            let l = [i - origin[0], j - origin[1], k - origin[2]];
+            let voxel = if l.iter().all(|&v| v < e) {
+                first.map(|b| b.voxels[(l[0] + e * (l[1] + e * l[2])) as usize])
+            } else {
+                Some(self.voxel([i, j, k]))
             };
-            let block = match cache {
-                Some((cached, block)) if cached == b => block,
-                _ => {
-                    let block = self.blocks.get(&b).map(Box::as_ref);
-                    cache = Some((b, block));
-                    block
-                }
-            };
-            block.map_or((0.0, 0.0), |blk| {
-                (blk.voxels[o].distance, blk.voxels[o].weight)
-            })
+            voxel.map_or((0.0, 0.0), |v| (v.distance, v.weight))
         })
     }
 
@@ -111,7 +113,7 @@ impl SdfVolume {
             return Some(m);
         }
         let s = self.params.resolution;
-        let (k, _, _, _) = crate::matching::map_access::bilinear_cell(p.z, 0.0, s)?;
+        let (k, _, _, _) = bilinear_cell(p.z, 0.0, s)?;
         [k, k + 1].into_iter().find_map(|k| {
             bilinear_distance(p.x, p.y, s, |i, j| {
                 let v = self.voxel([i, j, k]);
