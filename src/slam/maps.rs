@@ -10,7 +10,9 @@
 //! serialise, then drop it): while it is held, the next insertion waits. Never hold a guard
 //! across a call to `process`, `reset` or `load_map` on the same thread: that deadlocks.
 
+use super::free_space::{free_space_stops, shorten_rays};
 use super::projection::StabilizedBeams;
+use super::sdf_maps::SdfMaps;
 use crate::config::{MapConfig, MapMode, SlamConfig};
 use crate::grid2d::{GridPyramid, ScanWindow};
 use crate::matching::octree_map::OctreeMap;
@@ -51,6 +53,8 @@ pub(crate) struct Maps {
     grid: Option<GridPyramid>,
     /// The scans the grid holds when it is a local map (`grid.window_scans` > 0).
     window: Option<ScanWindow>,
+    /// The registration map of `map.kind = "sdf"`.
+    sdf: Option<SdfMaps>,
     config: MapConfig,
 }
 
@@ -76,7 +80,7 @@ fn local_window(config: &SlamConfig) -> Option<ScanWindow> {
     (config.map.mode == MapMode::TwoD && n > 0).then(|| ScanWindow::new(n))
 }
 
-fn to_f32(p: Vec3) -> Point3f {
+pub(crate) fn to_f32(p: Vec3) -> Point3f {
     [p.x as f32, p.y as f32, p.z as f32]
 }
 
@@ -91,6 +95,7 @@ impl Maps {
             octree: MapHandle(Arc::new(RwLock::new(empty_octree(&config.map)?))),
             grid,
             window: local_window(config),
+            sdf: SdfMaps::new(config)?,
             config: config.map.clone(),
         })
     }
@@ -110,6 +115,9 @@ impl Maps {
         predicted: &PlanarPose,
         config: &SlamConfig,
     ) -> Result<MatchResult> {
+        if let Some(sdf) = &self.sdf {
+            return sdf.register(scan, predicted, config);
+        }
         if let Some(grid) = &self.grid {
             return match_scan(grid, scan, predicted, &config.matcher);
         }
@@ -153,9 +161,15 @@ impl Maps {
                     grid.insert_scan(&origin, &hits, &clear)?;
                 }
             }
+            if let Some(sdf) = &mut self.sdf {
+                sdf.insert(beams, pose, z)?;
+            }
             if !self.config.octree_in_2d_mode {
                 return Ok(());
             }
+        }
+        if let (Some(sdf), None) = (&mut self.sdf, &self.grid) {
+            sdf.insert(beams, pose, z)?;
         }
         insert_octree(&mut self.octree.write(), beams, pose, z, &self.config);
         Ok(())
@@ -168,6 +182,7 @@ impl Maps {
             self.grid = Some(GridPyramid::new(&config.grid)?);
         }
         self.window = local_window(config);
+        self.sdf = SdfMaps::new(config)?;
         Ok(())
     }
 
