@@ -3,7 +3,7 @@
 //!
 //! Entry point: [`for_each_cell`].
 
-use crate::octree::key_bits::floor_i64;
+use crate::math::floor_i64;
 
 /// Largest |coordinate / s| accepted, so that cell indices and their neighbours fit in i64 and
 /// the traversal's arithmetic stays exact enough.

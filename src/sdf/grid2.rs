@@ -8,8 +8,8 @@ use super::beam::{band_reach, fuse_beam, BeamOutcome, CellStore};
 use super::config::LevelParams;
 use super::interp::{bilinear_distance, SdfSample};
 use super::voxel::SdfVoxel;
+use crate::math::floor_i64;
 use crate::math::Vec2;
-use crate::octree::key_bits::floor_i64;
 use crate::{Error, Result};
 
 /// A dense 2D grid of [`SdfVoxel`]s: cell (ix, iy) covers [ix·s, (ix+1)·s) × [iy·s, (iy+1)·s).

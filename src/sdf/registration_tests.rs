@@ -33,7 +33,7 @@ fn recover<L: SdfLevel>(map: &SdfPyramid<L>, scene: &Scene, truth: &Shot) -> Vec
         points_in_stabilized: &pts,
         z: truth.z,
     };
-    let config = MatcherConfig::robust();
+    let config = MatcherConfig::default();
     OFFSETS
         .iter()
         .map(|&(dx, dy, dyaw)| {
@@ -90,7 +90,7 @@ fn rejected_starts_change_neither_pose_nor_map() {
         points_in_stabilized: &pts,
         z: 1.0,
     };
-    let config = MatcherConfig::robust();
+    let config = MatcherConfig::default();
     let nan = PlanarPose::new(f64::NAN, 0.0, 0.0);
     assert!(match_scan_sdf(&map, &scan, &nan, &config).is_err());
     let empty = StabilizedScan {
@@ -106,6 +106,6 @@ fn rejected_starts_change_neither_pose_nor_map() {
     assert_eq!(map, before);
     // A scan far from anything the map knows leaves the start where it was.
     let far = PlanarPose::new(500.0, 500.0, 0.0);
-    let r = match_scan_sdf(&map, &scan, &far, &MatcherConfig::robust()).unwrap();
+    let r = match_scan_sdf(&map, &scan, &far, &MatcherConfig::default()).unwrap();
     assert_eq!((r.pose, r.points_used), (far, 0));
 }

@@ -10,7 +10,6 @@
 //! serialise, then drop it): while it is held, the next insertion waits. Never hold a guard
 //! across a call to `process`, `reset` or `load_map` on the same thread: that deadlocks.
 
-use super::free_space::{free_space_stops, shorten_rays};
 use super::projection::StabilizedBeams;
 use super::sdf_maps::SdfMaps;
 use crate::config::{MapConfig, MapMode, SlamConfig};

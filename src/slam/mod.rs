@@ -30,7 +30,6 @@
 
 mod estimate;
 mod floor;
-mod free_space;
 mod known_pose;
 mod maps;
 mod projection;

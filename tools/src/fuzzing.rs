@@ -11,7 +11,7 @@ use crate::io::ros_msg::{
 use crate::io::{read_carmen, read_sensor_log_bytes, read_tum, BagTopics};
 use crate::io::{CarmenOptions, MemoryBudget};
 use octoslam::config::SlamConfig;
-use octoslam::octree::io::graph::ScanGraph;
+use octoslam::octree::io::ScanGraph;
 use octoslam::octree::OcTree;
 
 /// Budget of the bag readers under fuzzing (bytes).
