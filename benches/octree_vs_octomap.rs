@@ -288,8 +288,11 @@ fn parallel_insert(res: f64, scans: &[(Point3f, Vec<Point3f>)], threads: usize) 
 
 /// (p): the parallel path on 1 and 2 threads; "ratio" is the 2-thread speedup, and both trees
 /// are checked byte-identical to the serial path's.
-fn parallel_workloads(cloud: &[(Point3f, Vec<Point3f>)], stream: &[(Point3f, Vec<Point3f>)]) {
-    let cases: [(&str, f64, &[(Point3f, Vec<Point3f>)]); 2] =
+/// Scans as (sensor origin, endpoints), all in the map frame (m).
+type Scans = [(Point3f, Vec<Point3f>)];
+
+fn parallel_workloads(cloud: &Scans, stream: &Scans) {
+    let cases: [(&str, f64, &Scans); 2] =
         [("scan.dat", 0.05, cloud), ("UTM-30LX stream", 0.05, stream)];
     println!("    (p) rows: 'ours' = 2 threads, 'OctoMap' column = 1 thread, ratio = speedup");
     for (what, res, scans) in cases {

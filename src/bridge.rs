@@ -1,12 +1,12 @@
 //! The `#[cxx::bridge]` behind the C++ facade `include/octoslam.hpp` (feature `cxx`).
 //!
 //! This file is the bridge declaration only; the Rust side of each concept lives in
-//! [`status`] (the panic boundary and the error encoding), [`config`], [`octree`], [`slam`],
-//! [`map_reader`] and [`sync`]; the C++ side in `cpp/facade/*.cc`, which hides every `rust::`
+//! `status` (the panic boundary and the error encoding), `config`, `octree`, `slam`,
+//! `map_reader` and `sync`; the C++ side in `cpp/facade/*.cc`, which hides every `rust::`
 //! type behind std and Eigen types.
 //!
 //! Rules of the boundary:
-//! - every function runs inside [`status::guard`] (a `catch_unwind`): a panic becomes an error
+//! - every function runs inside `status::guard` (a `catch_unwind`): a panic becomes an error
 //!   with status `OCTOSLAM_STATUS_PANIC` and never reaches cxx (which would abort the process);
 //!   a handle that panicked while being changed is poisoned (`OCTOSLAM_STATUS_POISONED`);
 //! - errors reach C++ as `rust::Error` whose message is `"<status>|<text>"`, `<status>` the

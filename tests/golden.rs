@@ -76,6 +76,8 @@ fn unit_test_sphere() -> Vec<[f32; 3]> {
     use octoslam::octree::octomath::Vector3;
     let origin = [0.01f32, 0.01, 0.02];
     let mut on_surface = [2.01f32, 0.01, 0.01];
+    // OctoMap's DEG2RAD literal, digit for digit.
+    #[allow(clippy::excessive_precision)]
     let deg = 1.0 * 0.017_453_292_519_943_295_75;
     let mut out = Vec::with_capacity(360 * 360);
     for _ in 0..360 {
@@ -160,6 +162,8 @@ fn test_scans_golden() {
     use octoslam::octree::octomath::Vector3;
     // test_scans: rotate_IP of (4.01, 0.01, 0.01) by pitch i·0.5°, yaw j·0.5°, i, j in -50..=50,
     // inserted in global coordinates from (1, 0, -0.5) at 0.05 m, then writeBinary.
+    // OctoMap's DEG2RAD literal, digit for digit.
+    #[allow(clippy::excessive_precision)]
     let deg = 0.017_453_292_519_943_295_75;
     let mut cloud = Vec::with_capacity(101 * 101);
     for i in -50..=50 {

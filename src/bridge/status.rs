@@ -1,8 +1,8 @@
 //! The cxx bridge's side of the panic boundary: the catch, the failure and the poison flag are
 //! the C ABI's (`crate::ffi::failure`); this module only encodes a failure for C++.
 //!
-//! Entry points: [`guard`] (a bridge function's body), [`guard_read`] / [`guard_change`]
-//! (bodies on a handle's [`Guarded`] value: a poisoned handle is refused, a panic while
+//! Entry points: `guard` (a bridge function's body), `guard_read` / `guard_change`
+//! (bodies on a handle's `Guarded` value: a poisoned handle is refused, a panic while
 //! changing it poisons it), [`BridgeError`] (`"<status>|<text>"`, parsed back by
 //! `cpp/facade/error.cc`), [`debug_force_panic`] (test hook).
 
@@ -43,7 +43,7 @@ pub(crate) fn guard<T>(body: impl FnOnce() -> crate::Result<T>) -> BridgeResult<
     boundary(|| Ok(body()?))
 }
 
-/// [`guard`] for a body that reads a handle's value; a poisoned handle is refused
+/// `guard` for a body that reads a handle's value; a poisoned handle is refused
 /// (`OCTOSLAM_STATUS_POISONED`).
 pub(crate) fn guard_read<H, T>(
     handle: &Guarded<H>,
@@ -52,7 +52,7 @@ pub(crate) fn guard_read<H, T>(
     boundary(|| Ok(body(handle.get()?)?))
 }
 
-/// [`guard`] for a body that changes a handle's value: a poisoned handle is refused, and a
+/// `guard` for a body that changes a handle's value: a poisoned handle is refused, and a
 /// panic in `body` poisons it (its state may be half changed).
 pub(crate) fn guard_change<H, T>(
     handle: &mut Guarded<H>,
@@ -61,7 +61,7 @@ pub(crate) fn guard_change<H, T>(
     boundary(|| handle.update(|value| Ok(body(value)?)))
 }
 
-/// Panics inside [`guard`] with `what` (for the tests that show a panic becomes a C++
+/// Panics inside `guard` with `what` (for the tests that show a panic becomes a C++
 /// exception; not part of the facade).
 pub fn debug_force_panic(what: &[u8]) -> BridgeResult<()> {
     guard(|| -> crate::Result<()> {

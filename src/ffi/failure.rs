@@ -6,7 +6,7 @@
 //! - [`Failure`]: the status of `include/octoslam.h` and a detail (built from an
 //!   [`crate::Error`], or by [`Failure::new`], [`Failure::invalid`], [`Failure::null`]);
 //! - [`catch_panic`]: runs a body under `catch_unwind`; a panic becomes a `PANIC` failure
-//!   whose detail is "internal panic: <payload>";
+//!   whose detail is `"internal panic: <payload>"`;
 //! - [`Guarded`]: a handle's value with a poison flag. A mutation that panics leaves the flag
 //!   set, so later calls get `POISONED` instead of a value whose invariants may be broken.
 //!   That is why the `AssertUnwindSafe` in [`catch_panic`] is sound.

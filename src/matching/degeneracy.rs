@@ -15,7 +15,7 @@ use nalgebra::SymmetricEigen;
 const YAW_LENGTH_M: f64 = 1.0;
 
 /// `step` (over x, y, ψ) with its components along the eigenvectors of the data Hessian
-/// `hessian` whose eigenvalues (ψ scaled by [`YAW_LENGTH_M`]) are below `ratio` × the largest
+/// `hessian` whose eigenvalues (ψ scaled by `YAW_LENGTH_M`) are below `ratio` × the largest
 /// replaced by those of `to_prior` (T₀ − T): along a direction the scan constrains much less
 /// than the best one the pose moves to the prediction. `ratio` ≤ 0 returns `step` unchanged.
 pub fn remap_step(hessian: &Mat3, step: &Vec3, to_prior: &Vec3, ratio: f64) -> Vec3 {

@@ -24,7 +24,7 @@
 //! so the tracking error grows; `SlamConfig` leaves it off by default.
 //!
 //! The cells read are cached for the life of the `OctreeMap`, fetched from the tree 64 at a
-//! time ([`super::brick_cache`]).
+//! time (`super::brick_cache`).
 
 use super::brick_cache::{pack, BrickCache, PackedMap};
 use super::map_access::{bilinear, bilinear_cell, bilinear_sample, sample_lattice};

@@ -25,7 +25,7 @@ pub fn coord(r: &mut StdRng, res: f64, span: f32) -> f32 {
         2 => {
             // one ULP either side of a cell border
             let c = (r.random_range(-20..20) as f64 * res) as f32;
-            [c.next_down(), c, c.next_up()][r.random_range(0..3)]
+            [ulp_step(c, false), c, ulp_step(c, true)][r.random_range(0..3)]
         }
         _ => r.random_range(-span..span),
     }
@@ -115,4 +115,15 @@ pub fn max_range(r: &mut StdRng) -> f64 {
         1 => r.random_range(0.05..3.0),
         _ => -1.0,
     }
+}
+
+/// The neighbouring f32 of a finite `c` towards +∞ (`up`) or −∞: `f32::next_up` / `next_down`,
+/// which need a newer Rust than the crate's MSRV (1.80).
+fn ulp_step(c: f32, up: bool) -> f32 {
+    if c == 0.0 {
+        let tiny = f32::from_bits(1);
+        return if up { tiny } else { -tiny };
+    }
+    let bits = c.to_bits();
+    f32::from_bits(if (c > 0.0) == up { bits + 1 } else { bits - 1 })
 }

@@ -17,9 +17,12 @@ use octoslam::octree::OcTree;
 /// Budget of the bag readers under fuzzing (bytes).
 pub const FUZZ_BUDGET: u64 = 64 << 20;
 
+/// One fuzz entry point: it takes the fuzzer's bytes and must not panic.
+pub type Target = fn(&[u8]);
+
 /// Every target: its name (a `fuzz/fuzz_targets/NAME.rs` and a `fuzz/corpus/NAME/` folder) and
 /// its function.
-pub const TARGETS: [(&str, fn(&[u8])); 9] = [
+pub const TARGETS: [(&str, Target); 9] = [
     ("bag", bag),
     ("bag_chunk", bag_chunk),
     ("ros_msg", ros_msg),

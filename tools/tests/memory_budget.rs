@@ -24,6 +24,8 @@ struct Run {
 }
 
 /// Runs the binary and reaps it with `wait4` to read its peak resident set.
+// The child is reaped by `libc::wait4` below (which also reads its peak RSS), not by `wait()`.
+#[allow(clippy::zombie_processes)]
 fn octoslam(args: &[&str]) -> Run {
     let started = Instant::now();
     let mut child = Command::new(env!("CARGO_BIN_EXE_octoslam"))

@@ -48,7 +48,7 @@ pub fn message(id: u32, time: RosTime, data: &[u8]) -> Vec<u8> {
     let mut t = time.sec.to_le_bytes().to_vec();
     t.extend_from_slice(&time.nsec.to_le_bytes());
     field(&mut header, "time", &t);
-    record(&header, &data)
+    record(&header, data)
 }
 
 /// A chunk record announcing `size` bytes of decompressed data.

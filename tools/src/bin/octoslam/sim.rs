@@ -138,7 +138,7 @@ pub fn check_flight_memory(
     let scans = (duration_s.max(0.0) * laser.rate_hz).ceil();
     let per_scan = (laser.beams * 4 + 256) as f64;
     let bytes = flights as f64 * scans * per_scan;
-    if !(bytes <= max_memory as f64) {
+    if bytes.is_nan() || bytes > max_memory as f64 {
         return Err(Error::invalid(format!(
             "{flights} flight(s) of {duration_s} s hold about {:.0} MB of scans, over the memory \
              budget of {:.0} MB (--max-memory)",
