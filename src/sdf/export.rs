@@ -3,7 +3,8 @@
 //! on the free side (M > s/2) is free, the rest stays unknown. The tree has the finest level's
 //! resolution, whose lattice its keys share, and can be written as `.bt`.
 //!
-//! Entry points: [`surface_to_octree`] (3D), [`grid_surface_to_octree`] (2D, one layer).
+//! Entry points: [`surface_to_octree`] (3D), [`grid_surface_to_octree`] (2D, one layer),
+//! [`save_surface_bt`] (the 3D surface as a `.bt` file).
 
 use super::pyramid::{SdfMap2, SdfMap3};
 use super::voxel::SdfVoxel;
@@ -55,6 +56,16 @@ pub fn grid_surface_to_octree(map: &SdfMap2, z: f64) -> Result<OcTree> {
         ([origin[0] + x, origin[1] + y, k], *c)
     });
     write_cells(s, cells)
+}
+
+/// [`surface_to_octree`] written to `path` as OctoMap `.bt` (maximum likelihood, pruned),
+/// atomically as [`super::save_sdf`] writes.
+///
+/// # Errors
+/// As [`surface_to_octree`], and [`Error::Io`] if the file cannot be written.
+pub fn save_surface_bt(map: &SdfMap3, path: impl AsRef<std::path::Path>) -> Result<()> {
+    let mut tree = surface_to_octree(map)?;
+    super::io::write_atomically(path.as_ref(), &tree.write_bt())
 }
 
 fn write_cells(s: f64, cells: impl Iterator<Item = ([i64; 3], SdfVoxel)>) -> Result<OcTree> {

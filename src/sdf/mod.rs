@@ -13,7 +13,8 @@
 //! - registration: [`match_scan_sdf`] (Gauss–Newton coarse to fine, through [`SdfMatchView`]);
 //! - files: [`save_sdf`], [`load_sdf`], [`encode_sdf`], [`decode_sdf`] (format of §18.6),
 //!   [`AnySdfMap`];
-//! - export: [`surface_to_octree`] (the zero crossing as an OctoMap tree).
+//! - export: [`surface_to_octree`], [`save_surface_bt`] (the zero crossing as an OctoMap tree
+//!   or `.bt` file), [`grid_surface_to_octree`].
 //!
 //! The pieces: [`voxel`] (the update), [`weight`], [`dda`] (cells along a segment),
 //! [`beam`] (one beam), [`normals`], [`interp`] (bilinear / trilinear reads).
@@ -42,7 +43,7 @@ mod test_scenes;
 mod tests;
 
 pub use config::{LevelParams, SdfConfig};
-pub use export::{grid_surface_to_octree, surface_to_octree};
+pub use export::{grid_surface_to_octree, save_surface_bt, surface_to_octree};
 pub use grid2::SdfGrid2;
 pub use interp::SdfSample;
 pub use io::{decode_sdf, encode_sdf, load_sdf, save_sdf, AnySdfMap, SdfCodec, SdfFileError};

@@ -262,8 +262,11 @@ fn rejected_scans_change_nothing() {
 fn export_marks_the_surface_occupied_and_the_band_in_front_free() {
     let shots: Vec<Shot> = room_shots().into_iter().take(60).collect();
     let map: SdfMap3 = fused_map(&Scene::room(0.0), &shots, &SdfConfig::default());
-    let mut tree = surface_to_octree(&map).unwrap();
-    let tree = crate::octree::OcTree::from_bt(&tree.write_bt()).unwrap();
+    let path = std::env::temp_dir().join(format!("octoslam-sdf-{}.bt", std::process::id()));
+    save_surface_bt(&map, &path).unwrap();
+    let tree = crate::octree::OcTree::from_bt(&std::fs::read(&path).unwrap()).unwrap();
+    std::fs::remove_file(&path).unwrap();
+    assert_eq!(tree.size(), surface_to_octree(&map).unwrap().size());
     let occupied = |p: [f32; 3]| {
         let key = tree.key_space().point_to_key(p);
         tree.search(key, 0).map(|f| f.value > 0.0)

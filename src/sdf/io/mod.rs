@@ -116,7 +116,15 @@ fn read_levels<L: SdfCodec>(
 /// # Errors
 /// [`Error::Io`] if the directory cannot be written; `path` is then untouched.
 pub fn save_sdf<L: SdfCodec>(map: &SdfPyramid<L>, path: impl AsRef<Path>) -> Result<()> {
-    let path = path.as_ref();
+    write_atomically(path.as_ref(), &encode_sdf(map))
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same directory, flushed to disk and
+/// renamed over `path`.
+///
+/// # Errors
+/// [`Error::Io`] if the directory cannot be written; `path` is then untouched.
+pub(crate) fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
     let name = path
         .file_name()
         .ok_or_else(|| Error::invalid(format!("sdf: {} names no file", path.display())))?;
@@ -129,7 +137,7 @@ pub fn save_sdf<L: SdfCodec>(map: &SdfPyramid<L>, path: impl AsRef<Path>) -> Res
     let tmp = path.with_file_name(tmp_name);
     let written = (|| -> std::io::Result<()> {
         let mut file = std::fs::File::create(&tmp)?;
-        file.write_all(&encode_sdf(map))?;
+        file.write_all(bytes)?;
         file.sync_all()?;
         std::fs::rename(&tmp, path)
     })();
