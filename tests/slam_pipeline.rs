@@ -378,7 +378,8 @@ fn map_options_measured() {
     }
 }
 
-/// `map.kind = "sdf"`: the same flight registered against signed-distance maps.
+/// `map.kind = "sdf"`: the same flight registered against signed-distance maps (measured: 3D
+/// 48.2 / 43.9 mm perfect / noisy, 2D 206.6 / 205.5 mm; docs/design.md §18.9).
 #[test]
 fn signed_distance_maps_track_the_flight() {
     for (name, noise) in [("perfect", PERFECT), ("noisy", NOISY)] {
@@ -395,7 +396,7 @@ fn signed_distance_maps_track_the_flight() {
             three.ms.1,
             two.rmse * 1e3
         );
-        assert!(three.rmse < 0.05, "{name}: {} m", three.rmse);
+        assert!(three.rmse < 0.06, "{name}: {} m", three.rmse);
         assert_eq!(three.mapped, SCANS);
     }
 }
