@@ -68,6 +68,10 @@ pub struct Args {
     /// run's `runs.partial.csv`), the filters choosing the rows.
     #[arg(long, value_name = "RUNS.csv")]
     from_runs: Option<PathBuf>,
+    /// Go on with an interrupted run: keep the flights in `--out`'s `runs.partial.csv`, fly
+    /// the others (same command line otherwise).
+    #[arg(long, conflicts_with = "from_runs")]
+    resume: bool,
 }
 
 /// Runs the subcommand.
@@ -93,25 +97,39 @@ pub fn run(a: &Args) -> Result<()> {
     write_outputs(a, &plan, &records, &cells, elapsed)
 }
 
-/// Flies the plan, appending to `runs.partial.csv` as flights finish.
+/// Flies the plan, appending to `runs.partial.csv` as flights finish; with `--resume` the
+/// flights already there are kept and not flown again.
 fn fly(a: &Args, plan: &plan::Plan) -> Result<Vec<execute::RunRecord>> {
-    let jobs = plan.jobs();
+    let partial_path = a.out.join("runs.partial.csv");
+    let done = if a.resume {
+        runs_file::read_runs(&partial_path)?.0
+    } else {
+        Vec::new()
+    };
+    let flown = |j: &plan::Job| {
+        let n = done.iter().filter(|r| &r.job == j).count();
+        n == plan::methods_for(&j.world).len()
+    };
+    let jobs: Vec<plan::Job> = plan.jobs().into_iter().filter(|j| !flown(j)).collect();
     let scans: usize = jobs.iter().map(|j| plan.scans(j)).sum();
     println!(
-        "octoslam bench-accuracy: {} worlds × {} sensors × {} pilots × {} {} seeds ({:?}) = {} flights of {} s, {} scans, on {} threads",
+        "octoslam bench-accuracy: {} worlds × {} sensors × {} pilots × {} {} seeds ({:?}); {} flights of {} s to fly ({} kept from {}), {} scans, on {} threads",
         plan.worlds.len(), plan.sensors.len(), plan.pilots.len(), plan.seeds.len(), plan.seed_set,
-        plan.seeds, jobs.len(), plan.duration_s, scans, rayon::current_num_threads()
+        plan.seeds, jobs.len(), plan.duration_s, plan.jobs().len() - jobs.len(),
+        partial_path.display(), scans, rayon::current_num_threads()
     );
     let surfaces = plan
         .worlds
         .par_iter()
         .map(|w| WorldSurface::new(w))
         .collect::<Result<Vec<_>>>()?;
-    let partial = execute::PartialRuns::create(&a.out.join("runs.partial.csv"), plan)?;
+    let partial = execute::PartialRuns::open(&partial_path, plan, a.resume)?;
     let progress = crate::demo::bar(scans, "scans (all flights, all methods)");
-    let records = execute::run_jobs(plan, &surfaces, a.bags.as_deref(), &partial, &progress)?;
+    let bags = a.bags.as_deref();
+    let records = execute::run_jobs(plan, &jobs, &surfaces, bags, &partial, &progress)?;
     progress.finish_and_clear();
-    Ok(records)
+    let kept: Vec<execute::RunRecord> = done.iter().filter(|r| flown(&r.job)).cloned().collect();
+    Ok(kept.into_iter().chain(records).collect())
 }
 
 /// Prints the tables and writes the folder.

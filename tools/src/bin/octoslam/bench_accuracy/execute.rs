@@ -17,7 +17,7 @@ use octoslam_tools::io::{write_sensor_log, write_tum_file};
 use octoslam_tools::sim::{simulate_in, Flight, SimConfig};
 use rayon::prelude::*;
 
-use super::plan::{methods_for, Job, Plan};
+use super::plan::{methods_for, Job, Plan, SensorSetting};
 use crate::demo::surface::WorldSurface;
 use crate::demo::trial::{method_tag, run_trial, QualityInput, TrialOptions};
 use crate::eval::with_path;
@@ -64,14 +64,22 @@ pub struct PartialRuns {
 }
 
 impl PartialRuns {
-    /// Creates `path` with the CSV header.
+    /// Creates `path` with the CSV header, or with `resume` appends to it as it is.
     ///
     /// # Errors
     /// The file cannot be written.
-    pub fn create(path: &Path, plan: &Plan) -> Result<PartialRuns> {
-        let file = std::fs::File::create(path).map_err(|e| with_path(path)(e.into()))?;
+    pub fn open(path: &Path, plan: &Plan, resume: bool) -> Result<PartialRuns> {
+        let file = std::fs::OpenOptions::new()
+            .create(true)
+            .append(resume)
+            .write(true)
+            .truncate(!resume)
+            .open(path)
+            .map_err(|e| with_path(path)(e.into()))?;
         let mut file = BufWriter::new(file);
-        file.write_all(super::report::RUNS_HEADER.as_bytes())?;
+        if !resume {
+            file.write_all(super::report::RUNS_HEADER.as_bytes())?;
+        }
         file.flush()?;
         Ok(PartialRuns {
             file: Mutex::new(file),
@@ -89,19 +97,36 @@ impl PartialRuns {
     }
 }
 
-/// Runs every job of `plan`; `surfaces` holds every world of the plan. Bags go to `bags`, each
-/// flight's runs to `partial` as soon as they are done.
+/// Runs `jobs` of `plan`, one laser setting after the other (the flights of a setting in
+/// parallel); `surfaces` holds every world of the plan. Bags go to `bags`, each flight's runs
+/// to `partial` as soon as they are done.
 ///
 /// # Errors
 /// The first failing flight or run.
 pub fn run_jobs(
     plan: &Plan,
+    jobs: &[Job],
     surfaces: &[WorldSurface],
     bags: Option<&Path>,
     partial: &PartialRuns,
     progress: &ProgressBar,
 ) -> Result<Vec<RunRecord>> {
-    let jobs = plan.jobs();
+    let mut out = Vec::new();
+    for sensor in SensorSetting::ALL {
+        let group: Vec<&Job> = jobs.iter().filter(|j| j.sensor == sensor).collect();
+        out.extend(run_group(plan, &group, surfaces, bags, partial, progress)?);
+    }
+    Ok(out)
+}
+
+fn run_group(
+    plan: &Plan,
+    jobs: &[&Job],
+    surfaces: &[WorldSurface],
+    bags: Option<&Path>,
+    partial: &PartialRuns,
+    progress: &ProgressBar,
+) -> Result<Vec<RunRecord>> {
     let per_job = jobs
         .par_iter()
         .map(|job| {
