@@ -137,7 +137,10 @@ fn write_outputs(
     }
     let write = |name: &str, text: String| {
         let path = a.out.join(name);
-        std::fs::write(&path, text).map_err(|e| with_path(&path)(e.into()))
+        octoslam_tools::io::write_atomic(&path, |w| {
+            Ok(std::io::Write::write_all(w, text.as_bytes())?)
+        })
+        .map_err(with_path(&path))
     };
     write("runs.csv", report::runs_csv(plan, records))?;
     write("cells.csv", report::cells_csv(plan, cells))?;
@@ -169,7 +172,7 @@ fn write_outputs(
     for p in &plots {
         md.image(p, p);
     }
-    md.write(&a.out.join("summary.md"))?;
+    octoslam_tools::io::replace_with(&a.out.join("summary.md"), |tmp| md.write(tmp))?;
     println!(
         "\n{}: summary.md, runs.csv, cells.csv, {} plots; table ready after {elapsed_s:.1} s",
         a.out.display(),

@@ -194,9 +194,8 @@ fn write_bag(dir: &Path, job: &Job, flight: &Flight) -> Result<()> {
     let path = dir.join(format!("{stem}.bag"));
     let mut log = flight_to_log(flight);
     log.shift_stamps(1.0);
-    let file = std::fs::File::create(&path).map_err(|e| with_path(&path)(e.into()))?;
-    let mut out = write_sensor_log(BufWriter::new(file), &log, &sim_topics())?;
-    out.flush()?;
+    let bag = |w: &mut BufWriter<std::fs::File>| write_sensor_log(w, &log, &sim_topics()).map(drop);
+    octoslam_tools::io::write_atomic(&path, bag).map_err(with_path(&path))?;
     let tum = dir.join(format!("{stem}_ground_truth.tum"));
     write_tum_file(&tum, &log.ground_truth).map_err(with_path(&tum))
 }

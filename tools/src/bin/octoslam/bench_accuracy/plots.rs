@@ -81,6 +81,7 @@ fn plot(
         figure.y_label = "position RMSE (m, log scale)".into();
     }
     let width = 260 + 170 * figure.groups.len() as u32;
-    write_box_plot(path, &figure, (width.max(700), 650))?;
+    let size = (width.max(700), 650);
+    octoslam_tools::io::replace_with(path, |tmp| write_box_plot(tmp, &figure, size))?;
     Ok(true)
 }
