@@ -18,7 +18,14 @@
 //! same, except in logs whose odometry is rebased at each keyframe (the corrected Intel / ACES /
 //! FR079 logs): there the `ODOM` right after a scan repeats the scan's pose with a stamp that does
 //! not advance (0 or garbage), and that pose starts the next increment. Such rebase lines are not
-//! part of [`CarmenLog::odometry`].
+//! part of [`CarmenLog::odometry`]. With [`OdometrySource::None`] no scan gets a prior.
+//!
+//! **Corrected logs without `ODOM` lines.** Their laser lines' odometry fields hold the corrected
+//! poses (the reference), a raw log's (MIT CSAIL) its odometry, and the two cannot be told
+//! apart: [`OdometrySource::Auto`] then falls back to [`OdometrySource::None`] with a
+//! [`CarmenLog::warnings`] entry; [`OdometrySource::LaserLines`] asked for explicitly is used,
+//! with a warning and [`CarmenLog::prior_is_reference`] set (the caller must not score against
+//! those poses).
 //!
 //! Entry points: [`read_carmen`], [`read_carmen_file`], [`CarmenLog`], [`CarmenOptions`].
 
@@ -35,13 +42,16 @@ use std::path::Path;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum OdometrySource {
     /// `OdomLines` when the log has rebase lines, else `LaserLines` when every scan line carries
-    /// odometry, else `OdomLines`.
+    /// odometry (`None` when that odometry equals the lines' poses, see the module docs), else
+    /// `OdomLines`.
     #[default]
     Auto,
     /// The `ODOM` lines (last one before each scan, honouring rebase lines).
     OdomLines,
     /// The odometry field of the laser lines (FLASER `odom_*`, ROBOTLASER1 `robot_*`).
     LaserLines,
+    /// No odometry: no scan gets a prior (every match starts from the last pose).
+    None,
 }
 
 /// Options for [`read_carmen`].
@@ -78,6 +88,11 @@ pub struct CarmenLog {
     pub base_from_laser: Iso2,
     /// The odometry source that was used (never `Auto`).
     pub odometry_source: OdometrySource,
+    /// What the reader decided on the caller's behalf (e.g. a fallback to no odometry).
+    pub warnings: Vec<String>,
+    /// The prior comes from the laser lines' odometry and that equals their poses: the poses are
+    /// then no independent reference (a raw log's odometry, or a corrected log's poses fed back).
+    pub prior_is_reference: bool,
 }
 
 /// Reads a CARMEN log from a file (plain or gzip).
@@ -171,9 +186,7 @@ impl Parsed {
         let Some(pose) = entry.line.pose else {
             return false;
         };
-        let same = (pose.translation.vector - odom.translation.vector).norm() < 1e-9
-            && wrap_angle(pose.rotation.angle() - odom.rotation.angle()).abs() < 1e-9;
-        let rebase = same && (stamp < entry.line.scan.stamp || stamp.is_nan());
+        let rebase = same_pose(&pose, odom) && (stamp < entry.line.scan.stamp || stamp.is_nan());
         if rebase {
             entry.rebase = Some(*odom);
         }
@@ -184,7 +197,9 @@ impl Parsed {
         if self.scans.is_empty() {
             return Err(Error::format("CARMEN log holds no laser scan"));
         }
-        let source = self.resolve_source(options.odometry_source);
+        let (source, warnings) = self.checked_source(options.odometry_source);
+        let prior_is_reference =
+            source == OdometrySource::LaserLines && self.laser_odometry_is_pose();
         let no_return = options
             .no_return_range
             .or_else(|| detect_no_return(&self.scans));
@@ -193,6 +208,7 @@ impl Parsed {
         for entry in self.scans {
             let (odom, next_start) = match source {
                 OdometrySource::LaserLines => (entry.line.odom, entry.line.odom),
+                OdometrySource::None => (None, None),
                 _ => (entry.odom_before, entry.rebase.or(entry.odom_before)),
             };
             let prior = start.zip(odom).map(|(a, b)| increment(&a, &b));
@@ -214,6 +230,39 @@ impl Parsed {
             odometry: self.odometry,
             base_from_laser,
             odometry_source: source,
+            warnings,
+            prior_is_reference,
+        })
+    }
+
+    /// The resolved source and the warnings about it. Laser-line odometry equal to the lines'
+    /// poses is either a raw log's odometry (the poses are odometry) or a corrected log's
+    /// reference: `Auto` does not pick it (no odometry then), asked for explicitly it is used and
+    /// [`CarmenLog::prior_is_reference`] is set.
+    fn checked_source(&self, wanted: OdometrySource) -> (OdometrySource, Vec<String>) {
+        let source = self.resolve_source(wanted);
+        if source != OdometrySource::LaserLines || !self.laser_odometry_is_pose() {
+            return (source, Vec::new());
+        }
+        let what = "the laser lines' odometry fields equal their poses";
+        if wanted == OdometrySource::LaserLines {
+            let warning = format!(
+                "{what}: used as odometry as asked; the poses are then no reference to score against"
+            );
+            return (source, vec![warning]);
+        }
+        let warning = format!(
+            "{what} (in a corrected log they are the reference): replaying WITHOUT a motion prior; \
+             for a raw log whose poses are odometry, ask for them with --odometry laser-lines"
+        );
+        (OdometrySource::None, vec![warning])
+    }
+
+    /// Whether every laser line has a pose and an odometry field, and they are equal.
+    fn laser_odometry_is_pose(&self) -> bool {
+        self.scans.iter().all(|s| match (s.line.pose, s.line.odom) {
+            (Some(pose), Some(odom)) => same_pose(&pose, &odom),
+            _ => false,
         })
     }
 
@@ -229,6 +278,12 @@ impl Parsed {
             OdometrySource::OdomLines
         }
     }
+}
+
+/// Equal to 1e-9 m and rad.
+fn same_pose(a: &Iso2, b: &Iso2) -> bool {
+    (a.translation.vector - b.translation.vector).norm() < 1e-9
+        && wrap_angle(a.rotation.angle() - b.rotation.angle()).abs() < 1e-9
 }
 
 /// The largest FLASER reading if it occurs at least twice (a clamp value), else `None`.

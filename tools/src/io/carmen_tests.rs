@@ -2,7 +2,7 @@
 //! two fixtures in tests/data (Intel corrected log excerpt, MIT CSAIL raw log excerpt).
 
 use super::*;
-use std::io::Write;
+use std::io::{Read, Write};
 
 fn fixture(name: &str) -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -172,11 +172,75 @@ fn intel_excerpt_fixture() {
 fn mit_csail_excerpt_fixture() {
     let log = read_carmen_file(fixture("mit-csail-head12.clf"), &Default::default()).unwrap();
     assert_eq!(log.scans.len(), 9);
-    assert_eq!(log.odometry_source, OdometrySource::LaserLines);
+    // The raw log's poses are its odometry: Auto does not take them as the prior …
+    assert_eq!(log.odometry_source, OdometrySource::None);
+    assert!(log.scans[1].prior.is_none() && !log.warnings.is_empty());
+    // … asked for, they are.
+    let opts = CarmenOptions {
+        odometry_source: OdometrySource::LaserLines,
+        ..Default::default()
+    };
+    let log = read_carmen_file(fixture("mit-csail-head12.clf"), &opts).unwrap();
+    assert!(log.prior_is_reference);
     let s = &log.scans[0].scan;
     assert_eq!((s.ranges.len(), s.range_max), (361, 81.91));
     assert!((s.beam_angle(360) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
     assert_eq!(s.ranges[24], f32::INFINITY);
     assert_eq!(s.ranges[0], 1.40);
     assert!(log.scans[1].prior.is_some());
+}
+
+/// The Intel excerpt without its ODOM lines: laser lines whose odometry is the corrected pose.
+fn intel_excerpt_without_odom_lines() -> String {
+    let file = std::fs::File::open(fixture("intel-corrected-head300.log.gz")).unwrap();
+    let mut text = String::new();
+    flate2::read::GzDecoder::new(file)
+        .read_to_string(&mut text)
+        .unwrap();
+    text.lines()
+        .filter(|l| !l.starts_with("ODOM"))
+        .map(|l| format!("{l}\n"))
+        .collect()
+}
+
+#[test]
+fn laser_line_odometry_equal_to_the_poses_is_not_picked_by_auto() {
+    let text = intel_excerpt_without_odom_lines();
+    let with = |source| {
+        let opts = CarmenOptions {
+            odometry_source: source,
+            ..Default::default()
+        };
+        read_carmen(text.as_bytes(), &opts)
+    };
+    // Auto falls back to no odometry, and says so.
+    let auto = with(OdometrySource::Auto).unwrap();
+    assert_eq!(auto.odometry_source, OdometrySource::None);
+    assert!(auto.scans.iter().all(|s| s.prior.is_none()));
+    assert!(
+        auto.warnings[0].contains("equal their poses"),
+        "{:?}",
+        auto.warnings
+    );
+    assert!(!auto.prior_is_reference);
+    // Asked for, it is used, flagged as no reference to score against.
+    let asked = with(OdometrySource::LaserLines).unwrap();
+    assert!(asked.prior_is_reference && asked.scans[1].prior.is_some());
+    assert!(
+        asked.warnings[0].contains("no reference"),
+        "{:?}",
+        asked.warnings
+    );
+    // None gives no prior even where ODOM lines exist.
+    let opts = CarmenOptions {
+        odometry_source: OdometrySource::None,
+        ..Default::default()
+    };
+    let none = read_carmen_file(fixture("intel-corrected-head300.log.gz"), &opts).unwrap();
+    assert!(none.scans.iter().all(|s| s.prior.is_none()) && none.warnings.is_empty());
+    // Raw logs (odometry differs from the poses) keep the laser-line prior, without warning.
+    let mut raw = flaser("1 2 3", 3, (9.0, 9.0, 0.0), (1.0, 2.0, 0.0), 1.0);
+    raw += &flaser("1 2 4", 3, (9.0, 9.0, 0.0), (1.0, 3.0, 0.5), 2.0);
+    let log = read_carmen(raw.as_bytes(), &CarmenOptions::default()).unwrap();
+    assert!(log.warnings.is_empty() && log.scans[1].prior.is_some());
 }

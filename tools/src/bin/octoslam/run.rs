@@ -1,16 +1,18 @@
-//! `octoslam run (--bag F | --carmen F) [topics] [--mode 3d|2d] [--mapping constant|threshold]
-//! [--map-kind occupancy|sdf] [--config F.toml] [--trajectory out.tum] [--map out.bt] [--diagnostics out.csv]` — replays
+//! `octoslam run (--bag F | --carmen F [--odometry none|auto|odom-lines|laser-lines]) [topics]
+//! [--mode 3d|2d] [--mapping constant|threshold] [--map-kind occupancy|sdf] [--config F.toml]
+//! [--trajectory out.tum] [--map out.bt] [--diagnostics out.csv]` — replays
 //! recorded sensor data through the SLAM with a progress bar, writes the trajectory, the map and
 //! the per-scan diagnostics, and ends with a summary: scans used and skipped by reason, beams skipped by reason, time per scan, real-time
 //! factor, where the laser transform came from, and the error against the ground truth (bag
 //! `/ground_truth`) or the corrected poses (CARMEN) when there are any.
 
+mod carmen_input;
 mod diagnostics_csv;
 mod outputs;
 pub mod replay;
 mod summary;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use octoslam::config::{MapKind, MapMode, MappingPolicy, MountPose, SlamConfig};
@@ -20,9 +22,10 @@ use octoslam::slam::Slam;
 use octoslam::{Error, Result};
 use octoslam_tools::io::write_tum_file;
 use octoslam_tools::io::{parse_bytes, read_sensor_log_with, replace_with, MemoryBudget};
-use octoslam_tools::io::{pose_at, read_carmen_file, BagTopics, CarmenOptions, StampedPose};
+use octoslam_tools::io::{pose_at, BagTopics, StampedPose};
 
-use crate::eval::{carmen_reference, with_path};
+use crate::eval::with_path;
+use carmen_input::{read_carmen_input, Odometry};
 use replay::{replay, Priors, ReplayOutput, Streams};
 
 /// `--mode`.
@@ -81,6 +84,11 @@ pub struct Args {
     /// `nav_msgs/Odometry` topic for the motion prior (default: the IMU's yaw rate).
     #[arg(long)]
     odom_topic: Option<String>,
+    /// CARMEN odometry for the motion prior: `auto` (the ODOM lines, else the laser lines'
+    /// odometry fields unless they equal the laser poses, as in the corrected logs), `odom-lines`,
+    /// `laser-lines` (refused when they equal the laser poses) or `none` (no prior).
+    #[arg(long, value_enum, default_value_t = Odometry::Auto)]
+    odometry: Odometry,
     /// Ground-truth `geometry_msgs/PoseStamped` topic, scored at the end when present.
     #[arg(long, default_value = "/ground_truth")]
     ground_truth_topic: String,
@@ -188,34 +196,6 @@ fn read_bag_input(a: &Args) -> Result<Input> {
     })
 }
 
-fn read_carmen_input(path: &Path) -> Result<Input> {
-    let carmen = read_carmen_file(path, &CarmenOptions::default()).map_err(with_path(path))?;
-    let t = carmen.base_from_laser.translation.vector;
-    let log = octoslam_tools::io::SensorLog {
-        scans: carmen.scans.iter().map(|s| s.scan.clone()).collect(),
-        base_from_laser: Some(crate::eval::iso2_to_iso3(&carmen.base_from_laser)),
-        laser_frame: "laser".into(),
-        ..Default::default()
-    };
-    let notes = vec![format!(
-        "CARMEN: {} scans, {} odometry readings ({:?}), laser at x = {:.3} m, y = {:.3} m",
-        carmen.scans.len(),
-        carmen.odometry.len(),
-        carmen.odometry_source,
-        t.x,
-        t.y
-    )];
-    let priors = Priors::PerScan(carmen.scans.iter().map(|s| s.prior).collect());
-    let reference = carmen_reference(&carmen);
-    Ok(Input {
-        log,
-        priors,
-        reference,
-        notes,
-        carmen: true,
-    })
-}
-
 /// A transform as the config's mount pose.
 pub fn mount_pose(t: &Iso3) -> MountPose {
     let (roll, pitch, yaw) = t.rotation.euler_angles();
@@ -307,7 +287,7 @@ fn window(text: &str) -> std::result::Result<f64, String> {
 pub fn run(a: &Args) -> Result<()> {
     outputs::check(a)?;
     let mut input = match &a.carmen {
-        Some(path) => read_carmen_input(path)?,
+        Some(path) => read_carmen_input(path, a.odometry)?,
         None => read_bag_input(a)?,
     };
     let config = configure(a, &mut input)?;
