@@ -4,26 +4,32 @@
 //!
 //! Entry points: [`match_scan`] (the whole match), [`MatcherConfig`], [`MatchResult`],
 //! [`StabilizedScan`]; maps plug in through [`InterpolatedMap`] (see [`map_access`] for the
-//! lattice helpers); the pieces: [`gauss_newton`] (one level), [`covariance`].
+//! lattice helpers); the pieces: [`gauss_newton`] (one level), [`covariance`], [`correlative`]
+//! (the search that can start Gauss–Newton), [`quality`] (how well a pose fits the map). The
+//! search, the residuals and the fit all read the map through [`InterpolatedMap::sample`].
 //!
 //! The octree and the 2D grid ([`crate::grid2d::GridPyramid`]) both implement
 //! [`InterpolatedMap`]; the matcher never knows which one it is registering against.
 
 mod brick_cache;
+pub mod correlative;
 pub mod covariance;
 pub mod degeneracy;
 pub mod gauss_newton;
 pub mod map_access;
 mod multires;
 pub mod octree_map;
+pub mod quality;
 
 pub use crate::scan::PlanarPose;
 pub use map_access::{
     bilinear, bilinear_sample, sample_lattice, CellLattice, InterpolatedMap, MapSample,
 };
 pub use multires::match_scan;
+pub use quality::OccupancyFit;
 
 use crate::math::{Mat3, Vec3};
+use std::f64::consts::PI;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 
@@ -98,6 +104,38 @@ pub struct MatcherConfig {
     /// are replaced by the pull to the prediction; 0 = off (hector). Default 0: on the
     /// simulated flights it fixes some corridor flights and breaks others (docs/design.md §10).
     pub degeneracy_ratio: f64,
+
+    // Correlative start and match-quality check ([`correlative`], [`quality`]).
+    /// When a correlative search over (x, y, ψ) around the prediction picks the start of
+    /// Gauss–Newton (see [`CorrelativeStart`]). `Off` = hector.
+    pub correlative_start: CorrelativeStart,
+    /// ± translation of that search in x and in y (m).
+    pub correlative_window_translation: f64,
+    /// ± rotation of that search (rad).
+    pub correlative_window_rotation: f64,
+    /// With [`CorrelativeStart::WhenPoor`]: search when the match from the prediction ends with
+    /// fewer than this fraction of its known endpoints on occupied cells ([`quality`]).
+    pub correlative_poor_fraction: f64,
+    /// Used by [`crate::slam::Slam`]: a match that ends with fewer than this fraction of its
+    /// known endpoints on occupied cells is rejected (the predicted pose is kept and the scan
+    /// is not mapped). 0 = off (hector).
+    pub reject_below_fraction: f64,
+    /// The known endpoints a match needs before [`MatcherConfig::reject_below_fraction`] or
+    /// [`MatcherConfig::correlative_poor_fraction`] judges it (fewer: never judged poor).
+    pub quality_min_known: usize,
+}
+
+/// When [`match_scan`] runs the correlative search ([`correlative`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CorrelativeStart {
+    /// Never: Gauss–Newton starts from the prediction.
+    #[default]
+    Off,
+    /// Before every match: the search's best candidate starts Gauss–Newton.
+    Always,
+    /// Only when the match from the prediction fits poorly; the better fit of the two is kept.
+    WhenPoor,
 }
 
 impl Default for MatcherConfig {
@@ -135,6 +173,12 @@ impl MatcherConfig {
             min_points_per_level: 0,
             constant_velocity: false,
             degeneracy_ratio: 0.0,
+            correlative_start: CorrelativeStart::Off,
+            correlative_window_translation: 0.5,
+            correlative_window_rotation: 20f64.to_radians(),
+            correlative_poor_fraction: 0.5,
+            reject_below_fraction: 0.0,
+            quality_min_known: 20,
         }
     }
 }
@@ -166,6 +210,17 @@ impl MatcherConfig {
         if !(self.degeneracy_ratio.is_finite() && (0.0..1.0).contains(&self.degeneracy_ratio)) {
             return bad("degeneracy_ratio must be in [0, 1)");
         }
+        let window = [
+            self.correlative_window_translation,
+            self.correlative_window_rotation,
+        ];
+        if !window.iter().all(|&v| v.is_finite() && v >= 0.0) || window[1] > PI {
+            return bad("correlative windows must be finite, >= 0 and the rotation <= pi");
+        }
+        let fraction = |v: f64| v.is_finite() && (0.0..=1.0).contains(&v);
+        if !fraction(self.correlative_poor_fraction) || !fraction(self.reject_below_fraction) {
+            return bad("correlative_poor_fraction and reject_below_fraction must be in [0, 1]");
+        }
         Ok(())
     }
 }
@@ -187,6 +242,11 @@ pub struct MatchResult {
     pub eigenvalues: Vec3,
     /// Endpoints that carried information (sampled, non-zero gradient) at the returned pose.
     pub points_used: usize,
+    /// How many endpoints land on known and on occupied cells at the returned pose.
+    pub fit: OccupancyFit,
+    /// Whether Gauss–Newton started from a correlative-search candidate other than the
+    /// prediction (and that result was kept).
+    pub started_from_search: bool,
 }
 
 #[cfg(test)]

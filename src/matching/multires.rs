@@ -1,8 +1,12 @@
 //! Coarse-to-fine matching over the map's L levels (hector's pyramid; in the octree, depths
 //! 16 − (L − 1), …, 16), each level starting from the previous result.
 //!
-//! Entry point: [`match_scan`].
+//! Entry point: [`match_scan`]: the correlative start ([`super::correlative`]) when configured,
+//! then Gauss–Newton coarse to fine.
 
+use super::correlative::{correlative_search, SearchWindow};
+use super::quality::occupancy_fit;
+use super::CorrelativeStart;
 use super::covariance::{covariance_from_hessian, hessian_eigenvalues, residual_variance};
 use super::gauss_newton::{normal_equations, refine_on_level, regularised_cost, LevelOutcome};
 use super::{InterpolatedMap, MatchResult, MatcherConfig, PlanarPose, StabilizedScan};
@@ -24,6 +28,46 @@ pub fn match_scan<M: InterpolatedMap + ?Sized>(
 ) -> Result<MatchResult> {
     config.validate()?;
     check_input(map, scan, initial)?;
+    let window = SearchWindow {
+        translation: config.correlative_window_translation,
+        rotation: config.correlative_window_rotation,
+    };
+    let search = || correlative_search(map, scan, initial, &window).map(|c| c.pose);
+    let from = |start: &PlanarPose| {
+        let mut result = gauss_newton_match(map, scan, start, config);
+        result.started_from_search = start != initial;
+        result
+    };
+    Ok(match config.correlative_start {
+        CorrelativeStart::Off => from(initial),
+        CorrelativeStart::Always => from(&search().unwrap_or(*initial)),
+        CorrelativeStart::WhenPoor => {
+            let first = from(initial);
+            let poor = first
+                .fit
+                .is_poor(config.correlative_poor_fraction, config.quality_min_known);
+            match search().filter(|start| poor && start != initial) {
+                Some(start) => {
+                    let second = from(&start);
+                    if second.fit.fraction() > first.fit.fraction() {
+                        second
+                    } else {
+                        first
+                    }
+                }
+                None => first,
+            }
+        }
+    })
+}
+
+/// Gauss–Newton coarse to fine from `initial` (also the centre of the prior term).
+fn gauss_newton_match<M: InterpolatedMap + ?Sized>(
+    map: &M,
+    scan: &StabilizedScan<'_>,
+    initial: &PlanarPose,
+    config: &MatcherConfig,
+) -> MatchResult {
     let levels = map.levels();
     let mut iterations_per_level = vec![0; levels];
     let mut pose = *initial;
@@ -50,14 +94,16 @@ pub fn match_scan<M: InterpolatedMap + ?Sized>(
     } else {
         (eq.sum_squared_residual / eq.points_sampled as f64).sqrt()
     };
-    Ok(MatchResult {
+    MatchResult {
         pose,
         covariance: covariance_from_hessian(&eq.hessian, sigma2),
         iterations_per_level,
         final_residual,
         eigenvalues: hessian_eigenvalues(&eq.hessian),
         points_used: eq.points_informative,
-    })
+        fit: occupancy_fit(map, scan, &pose, 0),
+        started_from_search: false,
+    }
 }
 
 /// A level's result is kept unless `level_checks` finds too little support or a higher cost.

@@ -44,6 +44,12 @@ pub struct Diagnostics {
     pub eigenvalues: Vec3,
     /// Whether this scan was inserted into the map.
     pub mapped: bool,
+    /// Whether the match was rejected by the quality check (the pose is the prediction).
+    pub rejected: bool,
+    /// Gauss–Newton started from a correlative-search candidate other than the prediction.
+    pub started_from_search: bool,
+    /// Fraction of the endpoints on known cells that land on occupied ones, at the match.
+    pub occupied_fraction: f64,
     /// Wall-clock time per stage.
     pub times: StageTimes,
 }
@@ -61,7 +67,12 @@ pub struct StageTimes {
 
 impl Diagnostics {
     /// The figures of one step.
-    pub fn new(scan: &PreparedScan, matched: MatchResult, mapped: bool, times: StageTimes) -> Self {
+    pub fn new(
+        scan: &PreparedScan,
+        matched: MatchResult,
+        (mapped, rejected): (bool, bool),
+        times: StageTimes,
+    ) -> Self {
         let beams = &scan.beams;
         Self {
             points_matched: scan.matched().points_in_stabilized.len(),
@@ -72,6 +83,9 @@ impl Diagnostics {
             final_residual: matched.final_residual,
             eigenvalues: matched.eigenvalues,
             mapped,
+            rejected,
+            started_from_search: matched.started_from_search,
+            occupied_fraction: matched.fit.fraction(),
             times,
         }
     }

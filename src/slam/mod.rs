@@ -144,10 +144,16 @@ impl Slam {
         // Gauss–Newton, coarse to fine: ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)],
         // H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [∇M ∂(T⊗dᵢ)/∂T], ∇M interpolated bilinearly (docs/design.md
         // §6.2, eq. (18); ∇M: §5.1, eqs. (11)–(12)).
-        let matched = self
+        let mut matched = self
             .maps
             .register(&prepared.matched(), &predicted, &self.config)?;
         let matching = clock.lap();
+        // A match that puts its endpoints in free space is rejected: keep the prediction and
+        // do not map the scan (docs/design.md, "Match quality").
+        let rejected = self.rejects(&matched);
+        if rejected {
+            matched.pose = predicted;
+        }
         // Constant mapping inserts every scan, threshold mapping only after enough motion
         // (docs/design.md §11, eq. (31)).
         let here = MappedAt {
@@ -156,7 +162,7 @@ impl Slam {
             roll: attitude.roll,
             pitch: attitude.pitch,
         };
-        let mapped = self.wants_map(&here);
+        let mapped = !rejected && self.wants_map(&here);
         if mapped {
             let (beams, z) = (&prepared.beams, prepared.z);
             self.maps.insert(beams, &matched.pose, z, &self.config)?;
@@ -172,7 +178,7 @@ impl Slam {
             map_from_base: matched.pose.map_from_base(prepared.z, attitude),
             pose: matched.pose,
             covariance: matched.covariance,
-            diagnostics: Diagnostics::new(&prepared, matched, mapped, times),
+            diagnostics: Diagnostics::new(&prepared, matched, (mapped, rejected), times),
         })
     }
 
@@ -211,6 +217,15 @@ impl Slam {
             )));
         }
         Ok((prepared, floor))
+    }
+
+    /// Whether the match is rejected by [`crate::matching::MatcherConfig::reject_below_fraction`].
+    fn rejects(&self, matched: &MatchResult) -> bool {
+        let m = &self.config.matcher;
+        m.reject_below_fraction > 0.0
+            && matched
+                .fit
+                .is_poor(m.reject_below_fraction, m.quality_min_known)
     }
 
     /// Constant: always. Threshold: on the first scan, then after moving more than
@@ -358,3 +373,5 @@ fn moved_in_3d(here: &MappedAt, last: &MappedAt, map: &MapConfig) -> bool {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod quality_tests;

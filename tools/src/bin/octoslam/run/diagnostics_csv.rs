@@ -9,7 +9,8 @@ use octoslam::Result;
 use octoslam_tools::io::write_atomic;
 
 const HEADER: &str = "stamp,x,y,yaw,var_x,var_y,var_yaw,eig_min,eig_mid,eig_max,\
-points_matched,points_used,steps_per_level,final_residual,mapped,filter_ms,matching_ms,mapping_ms";
+points_matched,points_used,steps_per_level,final_residual,mapped,filter_ms,matching_ms,mapping_ms,\
+occupied_fraction,searched,rejected";
 
 /// Writes `estimates` as CSV (SI units; `steps_per_level` finest level first, `;`-separated),
 /// atomically.
@@ -32,7 +33,7 @@ fn line(e: &Estimate) -> String {
         .collect();
     let ms = |t: std::time::Duration| t.as_secs_f64() * 1e3;
     format!(
-        "{:.9},{:.6},{:.6},{:.6},{:.3e},{:.3e},{:.3e},{:.4e},{:.4e},{:.4e},{},{},{},{:.5},{},{:.3},{:.3},{:.3}",
+        "{:.9},{:.6},{:.6},{:.6},{:.3e},{:.3e},{:.3e},{:.4e},{:.4e},{:.4e},{},{},{},{:.5},{},{:.3},{:.3},{:.3},{:.4},{},{}",
         e.stamp,
         e.pose.x,
         e.pose.y,
@@ -51,5 +52,8 @@ fn line(e: &Estimate) -> String {
         ms(d.times.filter),
         ms(d.times.matching),
         ms(d.times.mapping),
+        d.occupied_fraction,
+        u8::from(d.started_from_search),
+        u8::from(d.rejected),
     )
 }

@@ -65,6 +65,10 @@ pub struct ReplayStats {
     pub beams_total: usize,
     /// Scans inserted into the map.
     pub mapped: usize,
+    /// Matches rejected by the quality check (pose = prediction, not mapped).
+    pub rejected: usize,
+    /// Matches that started Gauss–Newton from a correlative-search candidate.
+    pub searched: usize,
     /// Wall-clock time of every used scan's `process` call.
     pub scan_times: Vec<Duration>,
     /// Stamp of the last scan minus the first (s).
@@ -193,6 +197,8 @@ pub fn replay(slam: &mut Slam, streams: &Streams<'_>, on_scan: &dyn Fn()) -> Rep
                 stats.scan_times.push(t0.elapsed());
                 stats.used += 1;
                 stats.mapped += usize::from(estimate.diagnostics.mapped);
+                stats.rejected += usize::from(estimate.diagnostics.rejected);
+                stats.searched += usize::from(estimate.diagnostics.started_from_search);
                 add_skips(&mut stats.beams, &estimate.diagnostics.skipped);
                 stats.beams_total += scan.ranges.len();
                 trajectory.push(StampedPose::new(scan.stamp, estimate.map_from_base));

@@ -84,6 +84,10 @@ pub fn print(config: &SlamConfig, stats: &ReplayStats, notes: &[String]) {
         "scans: {} total, {} used, {} skipped; {} inserted into the map",
         stats.scans, stats.used, skipped, stats.mapped
     );
+    println!(
+        "matches: {} started from a correlative-search candidate, {} rejected by the quality check",
+        stats.searched, stats.rejected
+    );
     for (reason, n) in &stats.skipped {
         let example = stats.examples.get(reason).map_or("", String::as_str);
         println!("  skipped {n}: {example}");
