@@ -32,7 +32,9 @@ fn walls() -> Vec<(Vec2, Vec2)> {
     all.extend(ring(&pillar));
     // On 5 cm cell centres, so that the map's optimum is the true pose (no quantization bias).
     let on_centres = Vec2::new(0.025, 0.025);
-    all.iter().map(|(a, b)| (a + on_centres, b + on_centres)).collect()
+    all.iter()
+        .map(|(a, b)| (a + on_centres, b + on_centres))
+        .collect()
 }
 
 /// Range from `origin` along the unit `dir` to the nearest wall.
@@ -84,7 +86,10 @@ fn room_grid() -> GridPyramid {
 }
 
 fn error(a: &PlanarPose, b: &PlanarPose) -> (f64, f64) {
-    ((a.x - b.x).hypot(a.y - b.y), wrap_angle(a.yaw - b.yaw).abs())
+    (
+        (a.x - b.x).hypot(a.y - b.y),
+        wrap_angle(a.yaw - b.yaw).abs(),
+    )
 }
 
 const TRUTH: PlanarPose = PlanarPose {
@@ -99,7 +104,11 @@ fn far_starts() -> Vec<PlanarPose> {
         .map(|i| {
             let a = f64::from(i / 2) * std::f64::consts::PI / 8.0;
             let dyaw = if i % 2 == 0 { 20f64 } else { -20.0 }.to_radians();
-            PlanarPose::new(TRUTH.x + 0.5 * a.cos(), TRUTH.y + 0.5 * a.sin(), TRUTH.yaw + dyaw)
+            PlanarPose::new(
+                TRUTH.x + 0.5 * a.cos(),
+                TRUTH.y + 0.5 * a.sin(),
+                TRUTH.yaw + dyaw,
+            )
         })
         .collect()
 }
@@ -121,6 +130,8 @@ fn search_recovers_half_a_metre_and_twenty_degrees_where_gauss_newton_alone_does
     let window = SearchWindow {
         translation: 0.6,
         rotation: 25f64.to_radians(),
+        candidates: 4,
+        tie: 0.005,
     };
     let robust = MatcherConfig::robust();
     let searched = MatcherConfig {
@@ -139,10 +150,16 @@ fn search_recovers_half_a_metre_and_twenty_degrees_where_gauss_newton_alone_does
         gn_failures += usize::from(!recovered(&gn.pose));
         let both = match_scan(&grid, &scan, &start, &searched).unwrap();
         assert!(recovered(&both.pose), "from {start:?}: {:?}", both.pose);
-        assert!(both.started_from_search && both.fit.fraction() > 0.9, "{both:?}");
+        assert!(
+            both.started_from_search && both.fit.fraction() > 0.9,
+            "{both:?}"
+        );
     }
     // Gauss–Newton alone (the robust matcher, 20 cm coarsest cells) fails from 23 of the 32.
-    assert!(gn_failures >= 20, "Gauss–Newton alone failed from {gn_failures} of 32");
+    assert!(
+        gn_failures >= 20,
+        "Gauss–Newton alone failed from {gn_failures} of 32"
+    );
 }
 
 #[test]
@@ -156,6 +173,8 @@ fn search_keeps_a_good_prediction_and_poor_mode_runs_only_when_needed() {
     let window = SearchWindow {
         translation: 0.5,
         rotation: 20f64.to_radians(),
+        candidates: 4,
+        tie: 0.005,
     };
     // From the truth the search stays within a fraction of a coarse cell.
     let c = correlative_search(&grid, &scan, &TRUTH, &window).unwrap();
@@ -198,9 +217,16 @@ fn occupancy_fit_tells_a_registered_scan_from_a_diverged_one() {
     let none = occupancy_fit(&empty, &scan, &TRUTH, 0);
     assert_eq!((none.known, none.fraction()), (0, 1.0));
     assert!(!none.is_poor(0.99, 0));
-    assert!(correlative_search(&empty, &scan, &TRUTH, &SearchWindow {
-        translation: 0.5,
-        rotation: 0.3,
-    })
+    assert!(correlative_search(
+        &empty,
+        &scan,
+        &TRUTH,
+        &SearchWindow {
+            translation: 0.5,
+            rotation: 0.3,
+            candidates: 1,
+            tie: 0.0,
+        }
+    )
     .is_some_and(|c| c.pose == TRUTH));
 }

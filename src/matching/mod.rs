@@ -29,9 +29,9 @@ pub use multires::match_scan;
 pub use quality::OccupancyFit;
 
 use crate::math::{Mat3, Vec3};
-use std::f64::consts::PI;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
 
 /// One scan ready for matching: endpoints `d'ᵢ` in the stabilized frame (see
 /// [`crate::scan::points_in_stabilized`]) and the base height z in the map frame.
@@ -105,23 +105,40 @@ pub struct MatcherConfig {
     /// simulated flights it fixes some corridor flights and breaks others (docs/design.md §10).
     pub degeneracy_ratio: f64,
 
-    // Correlative start and match-quality check ([`correlative`], [`quality`]).
+    // Correlative start and match-quality check ([`correlative`], [`quality`]); figures in
+    // docs/experiments.md §8.
     /// When a correlative search over (x, y, ψ) around the prediction picks the start of
-    /// Gauss–Newton (see [`CorrelativeStart`]). `Off` = hector.
+    /// Gauss–Newton ([`CorrelativeStart`]). `Off` by default because no mode helped across the
+    /// test beds: it lowers the Intel log's error without odometry (first 150 keyframes 0.669 →
+    /// 0.124 m) but raises it with odometry (0.0286 → 0.0715 m) and on the brisk URG flights.
     pub correlative_start: CorrelativeStart,
-    /// ± translation of that search in x and in y (m).
+    /// ± translation of that search in x and in y (m); 0.5 m covers a 10 Hz scanner's motion at
+    /// 5 m/s (the CARMEN keyframes without odometry need 1 m: their steps reach 1.16 m).
     pub correlative_window_translation: f64,
-    /// ± rotation of that search (rad).
+    /// ± rotation of that search (rad); 20° covers a 10 Hz scanner turning at 3.5 rad/s (the
+    /// CARMEN keyframes without odometry need 35°: their turns reach 35.5°).
     pub correlative_window_rotation: f64,
+    /// The best coarse candidates of that search refined down to the finest level; 4 lets the
+    /// true basin win where the coarsest level ranks a wrong one first (the synthetic room's
+    /// starts 0.5 m / 20° off: 32 of 32 recovered).
+    pub correlative_candidates: usize,
+    /// Candidates whose mean occupancy is within this of the best tie, and the one nearest the
+    /// prediction wins; 0.005 (Intel without odometry, first 150 keyframes: 0.124 m at 0.005,
+    /// 0.145 at 0, 0.166 at 0.001, 0.180 at 0.02).
+    pub correlative_score_tie: f64,
     /// With [`CorrelativeStart::WhenPoor`]: search when the match from the prediction ends with
-    /// fewer than this fraction of its known endpoints on occupied cells ([`quality`]).
+    /// fewer than this fraction of its known endpoints on occupied cells ([`quality`]); 0.5, the
+    /// occupancy threshold's own midpoint (0.7 was no better: Intel without odometry, first 150
+    /// keyframes 0.286 against 0.319 m, both far from `Both`'s 0.124 m).
     pub correlative_poor_fraction: f64,
     /// Used by [`crate::slam::Slam`]: a match that ends with fewer than this fraction of its
     /// known endpoints on occupied cells is rejected (the predicted pose is kept and the scan
-    /// is not mapped). 0 = off (hector).
+    /// is not mapped). 0 = off (hector), the default: at 0.3 the brisk URG flights read 3.14 m
+    /// against 2.90 m off (3D, tilted wall, seeds 11–15), and no CARMEN match was rejected.
     pub reject_below_fraction: f64,
     /// The known endpoints a match needs before [`MatcherConfig::reject_below_fraction`] or
-    /// [`MatcherConfig::correlative_poor_fraction`] judges it (fewer: never judged poor).
+    /// [`MatcherConfig::correlative_poor_fraction`] judges it (fewer: never poor); 20, so that
+    /// the first scans on a nearly empty map are not judged on a handful of cells.
     pub quality_min_known: usize,
 }
 
@@ -134,8 +151,12 @@ pub enum CorrelativeStart {
     Off,
     /// Before every match: the search's best candidate starts Gauss–Newton.
     Always,
-    /// Only when the match from the prediction fits poorly; the better fit of the two is kept.
+    /// Only when the match from the prediction fits poorly (its occupied fraction is below
+    /// `correlative_poor_fraction`); the result with the lower RMS residual is kept.
     WhenPoor,
+    /// Before every match, Gauss–Newton from both the candidate and the prediction; the result
+    /// with the lower RMS residual is kept.
+    Both,
 }
 
 impl Default for MatcherConfig {
@@ -176,6 +197,8 @@ impl MatcherConfig {
             correlative_start: CorrelativeStart::Off,
             correlative_window_translation: 0.5,
             correlative_window_rotation: 20f64.to_radians(),
+            correlative_candidates: 4,
+            correlative_score_tie: 0.005,
             correlative_poor_fraction: 0.5,
             reject_below_fraction: 0.0,
             quality_min_known: 20,
@@ -218,6 +241,9 @@ impl MatcherConfig {
             return bad("correlative windows must be finite, >= 0 and the rotation <= pi");
         }
         let fraction = |v: f64| v.is_finite() && (0.0..=1.0).contains(&v);
+        if self.correlative_candidates == 0 || !fraction(self.correlative_score_tie) {
+            return bad("correlative_candidates must be >= 1 and correlative_score_tie in [0, 1]");
+        }
         if !fraction(self.correlative_poor_fraction) || !fraction(self.reject_below_fraction) {
             return bad("correlative_poor_fraction and reject_below_fraction must be in [0, 1]");
         }
@@ -277,6 +303,22 @@ mod tests {
         assert!(with(|c| c.max_rotation_step = 0.0).is_err());
         assert!(with(|c| c.max_translation_step = Some(f64::NAN)).is_err());
         assert!(with(|c| c.residual_sigma = Some(0.0)).is_err());
+        assert!(with(|c| c.correlative_window_rotation = 4.0).is_err());
+        assert!(with(|c| c.correlative_window_translation = -0.1).is_err());
+        assert!(with(|c| c.correlative_candidates = 0).is_err());
+        assert!(with(|c| c.reject_below_fraction = 1.5).is_err());
+        assert!(with(|c| c.correlative_poor_fraction = f64::NAN).is_err());
+        let cs: MatcherConfig =
+            toml::from_str("correlative_start = \"when_poor\"\nreject_below_fraction = 0.3")
+                .unwrap();
+        assert_eq!(
+            (cs.correlative_start, cs.reject_below_fraction),
+            (CorrelativeStart::WhenPoor, 0.3)
+        );
+        assert_eq!(
+            MatcherConfig::robust().correlative_start,
+            CorrelativeStart::Off
+        );
         let t: MatcherConfig = toml::from_str("max_translation_step = 0.3").unwrap();
         assert_eq!(t.max_translation_step, Some(0.3));
         assert_eq!(

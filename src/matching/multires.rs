@@ -5,10 +5,10 @@
 //! then Gauss–Newton coarse to fine.
 
 use super::correlative::{correlative_search, SearchWindow};
-use super::quality::occupancy_fit;
-use super::CorrelativeStart;
 use super::covariance::{covariance_from_hessian, hessian_eigenvalues, residual_variance};
 use super::gauss_newton::{normal_equations, refine_on_level, regularised_cost, LevelOutcome};
+use super::quality::occupancy_fit;
+use super::CorrelativeStart;
 use super::{InterpolatedMap, MatchResult, MatcherConfig, PlanarPose, StabilizedScan};
 use crate::math::wrap_angle;
 use crate::{Error, Result};
@@ -31,6 +31,8 @@ pub fn match_scan<M: InterpolatedMap + ?Sized>(
     let window = SearchWindow {
         translation: config.correlative_window_translation,
         rotation: config.correlative_window_rotation,
+        candidates: config.correlative_candidates,
+        tie: config.correlative_score_tie,
     };
     let search = || correlative_search(map, scan, initial, &window).map(|c| c.pose);
     let from = |start: &PlanarPose| {
@@ -38,23 +40,28 @@ pub fn match_scan<M: InterpolatedMap + ?Sized>(
         result.started_from_search = start != initial;
         result
     };
+    // The lower RMS residual 1 − M on the finest level (unknown endpoints count 0.5).
+    let better = |a: MatchResult, b: MatchResult| {
+        if b.final_residual < a.final_residual {
+            b
+        } else {
+            a
+        }
+    };
     Ok(match config.correlative_start {
         CorrelativeStart::Off => from(initial),
         CorrelativeStart::Always => from(&search().unwrap_or(*initial)),
+        CorrelativeStart::Both => match search().filter(|start| start != initial) {
+            Some(start) => better(from(initial), from(&start)),
+            None => from(initial),
+        },
         CorrelativeStart::WhenPoor => {
             let first = from(initial);
             let poor = first
                 .fit
                 .is_poor(config.correlative_poor_fraction, config.quality_min_known);
             match search().filter(|start| poor && start != initial) {
-                Some(start) => {
-                    let second = from(&start);
-                    if second.fit.fraction() > first.fit.fraction() {
-                        second
-                    } else {
-                        first
-                    }
-                }
+                Some(start) => better(first, from(&start)),
                 None => first,
             }
         }

@@ -1,5 +1,5 @@
 //! How well a pose fits the map: the endpoints that land on known cells, and of those the ones
-//! on occupied cells (M > 0.5), on the finest level (docs/design.md, "Match quality").
+//! on occupied cells (M > 0.5), on the finest level (docs/design.md §8.5).
 //!
 //! Entry points: [`occupancy_fit`] → [`OccupancyFit`].
 //!

@@ -149,7 +149,7 @@ impl Slam {
             .register(&prepared.matched(), &predicted, &self.config)?;
         let matching = clock.lap();
         // A match that puts its endpoints in free space is rejected: keep the prediction and
-        // do not map the scan (docs/design.md, "Match quality").
+        // do not map the scan (docs/design.md §8.5).
         let rejected = self.rejects(&matched);
         if rejected {
             matched.pose = predicted;
@@ -372,6 +372,6 @@ fn moved_in_3d(here: &MappedAt, last: &MappedAt, map: &MapConfig) -> bool {
 }
 
 #[cfg(test)]
-mod tests;
-#[cfg(test)]
 mod quality_tests;
+#[cfg(test)]
+mod tests;

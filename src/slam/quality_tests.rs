@@ -40,7 +40,10 @@ fn a_scan_that_lands_in_free_space_is_rejected_and_not_mapped() {
             for k in 0..3 {
                 let e = s.process(&scan(0.1 * f64::from(k), 3.0), &level, &altitude, None);
                 let d = e.unwrap().diagnostics;
-                assert!(!d.rejected && d.mapped && d.occupied_fraction > 0.9, "{d:?}");
+                assert!(
+                    !d.rejected && d.mapped && d.occupied_fraction > 0.9,
+                    "{d:?}"
+                );
             }
             let (mapped, before) = (s.scans_mapped(), s.pose());
             // The room has shrunk to half its size: every endpoint falls in known free space.
@@ -49,9 +52,15 @@ fn a_scan_that_lands_in_free_space_is_rejected_and_not_mapped() {
                 dy: 0.0,
                 dyaw: 0.0,
             });
-            let e = s.process(&scan(0.4, 1.5), &level, &altitude, prior).unwrap();
+            let e = s
+                .process(&scan(0.4, 1.5), &level, &altitude, prior)
+                .unwrap();
             let d = &e.diagnostics;
-            assert_eq!((d.rejected, d.mapped), (rejects, !rejects), "{mode:?} {d:?}");
+            assert_eq!(
+                (d.rejected, d.mapped),
+                (rejects, !rejects),
+                "{mode:?} {d:?}"
+            );
             assert!(d.occupied_fraction < 0.5, "{d:?}");
             if rejects {
                 assert_eq!(s.scans_mapped(), mapped);

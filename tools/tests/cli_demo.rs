@@ -305,6 +305,59 @@ fn carmen_replay_scored_by_keyframe_error() {
 }
 
 #[test]
+fn carmen_replay_without_odometry() {
+    use std::io::Read;
+    let dir = scratch("carmen_none");
+    let log = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/data/intel-corrected-head300.log.gz"
+    );
+    // --odometry none: no prior even though the log has ODOM lines.
+    let stdout = ok(&["run", "--carmen", log, "--odometry", "none"]);
+    assert!(
+        stdout.contains("prior from None") && stdout.contains("11 total, 11 used"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("keyframe relative error over 10 pairs"),
+        "{stdout}"
+    );
+    // Without its ODOM lines the laser lines' odometry is the corrected pose: auto refuses it
+    // as the prior, loudly, and replays without one.
+    let mut text = String::new();
+    let file = std::fs::File::open(log).unwrap();
+    flate2::read::GzDecoder::new(file)
+        .read_to_string(&mut text)
+        .unwrap();
+    let stripped: String = text
+        .lines()
+        .filter(|l| !l.starts_with("ODOM"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let plain = dir.join("no-odom.log");
+    std::fs::write(&plain, stripped).unwrap();
+    let out = octoslam(&["run", "--carmen", s(&plain)]);
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    assert!(out.status.success(), "{stdout}\n{stderr}");
+    assert!(
+        stderr.contains("WARNING") && stderr.contains("WITHOUT a motion prior"),
+        "{stderr}"
+    );
+    assert!(stdout.contains("prior from None"), "{stdout}");
+    // Asked for, they are used, and the run does not score against them.
+    let stdout = ok(&["run", "--carmen", s(&plain), "--odometry", "laser-lines"]);
+    assert!(
+        stdout.contains("prior from LaserLines") && stdout.contains("no score"),
+        "{stdout}"
+    );
+    assert!(!stdout.contains("keyframe relative error"), "{stdout}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
 fn scan_rate_keeps_every_nth_scan_and_refuses_more_than_the_laser_gives() {
     let dir = scratch("scan_rate");
     let bag = dir.join("f.bag");
