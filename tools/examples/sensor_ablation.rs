@@ -10,7 +10,8 @@
 //! Perfect attitude and altitude are the true roll, pitch and z at each scan stamp; otherwise
 //! the last IMU and altimeter readings at or before the stamp are used (`octoslam run`
 //! interpolates instead). `--max-tilt-deg` limits the pilot's roll and pitch (a level flight
-//! sees only horizontal slices). `--print-every N` prints the error of every N-th scan.
+//! sees only horizontal slices). `--brisk` flies fast (2–3 m/s, 1.5 rad/s turns, ±0.7 m
+//! climbs). `--print-every N` prints the error of every N-th scan.
 
 use clap::Parser;
 use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
@@ -62,6 +63,10 @@ struct Args {
     /// Largest roll / pitch the pilot flies with (deg).
     #[arg(long)]
     max_tilt_deg: Option<f64>,
+    /// Brisk flights: cruise 2–3 m/s, accelerations 2–4 m/s², turns at 1.5 rad/s, heights
+    /// 0.8–2.2 m (climbs of ±0.7 m), 25° tilt (instead of 0.3–1 m/s, 0.8 rad/s, 0.5–2.5 m).
+    #[arg(long)]
+    brisk: bool,
     /// Start from this configuration (TOML) instead of the defaults.
     #[arg(long)]
     config: Option<std::path::PathBuf>,
@@ -93,6 +98,11 @@ fn flight(args: &Args, seed: u64) -> octoslam::Result<Flight> {
     }
     if let Some(deg) = args.imu_bias_deg {
         config.imu.bias_max = deg.to_radians();
+    }
+    if args.brisk {
+        let t = &mut config.trajectory;
+        (t.speed, t.accel, t.yaw_rate) = ((2.0, 3.0), (2.0, 4.0), 1.5);
+        (t.altitude, t.max_tilt, t.max_corner_accel) = ((0.8, 2.2), 25f64.to_radians(), 4.0);
     }
     if let Some(deg) = args.max_tilt_deg {
         config.trajectory.max_tilt = deg.to_radians();
