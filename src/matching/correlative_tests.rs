@@ -133,12 +133,12 @@ fn search_recovers_half_a_metre_and_twenty_degrees_where_gauss_newton_alone_does
         candidates: 4,
         tie: 0.005,
     };
-    let robust = MatcherConfig::robust();
+    let robust = MatcherConfig::default();
     let searched = MatcherConfig {
         correlative_start: CorrelativeStart::Always,
         correlative_window_translation: window.translation,
         correlative_window_rotation: window.rotation,
-        ..MatcherConfig::robust()
+        ..MatcherConfig::default()
     };
     let mut gn_failures = 0;
     for start in far_starts() {
@@ -155,7 +155,7 @@ fn search_recovers_half_a_metre_and_twenty_degrees_where_gauss_newton_alone_does
             "{both:?}"
         );
     }
-    // Gauss–Newton alone (the robust matcher, 20 cm coarsest cells) fails from 23 of the 32.
+    // Gauss–Newton alone (the default matcher, 20 cm coarsest cells) fails from 23 of the 32.
     assert!(
         gn_failures >= 20,
         "Gauss–Newton alone failed from {gn_failures} of 32"
@@ -182,13 +182,13 @@ fn search_keeps_a_good_prediction_and_poor_mode_runs_only_when_needed() {
     assert!(dt < 0.1 && dr < 0.03, "{:?}", c.pose);
     let poor = MatcherConfig {
         correlative_start: CorrelativeStart::WhenPoor,
-        ..MatcherConfig::robust()
+        ..MatcherConfig::default()
     };
     let near = PlanarPose::new(TRUTH.x + 0.05, TRUTH.y, TRUTH.yaw);
     let r = match_scan(&grid, &scan, &near, &poor).unwrap();
     assert!(!r.started_from_search && recovered(&r.pose), "{r:?}");
     // From far starts: the search runs exactly where Gauss–Newton alone ends poorly.
-    let robust = MatcherConfig::robust();
+    let robust = MatcherConfig::default();
     for start in far_starts() {
         let alone = match_scan(&grid, &scan, &start, &robust).unwrap();
         let r = match_scan(&grid, &scan, &start, &poor).unwrap();

@@ -316,7 +316,7 @@ mod tests {
             (CorrelativeStart::WhenPoor, 0.3)
         );
         assert_eq!(
-            MatcherConfig::robust().correlative_start,
+            MatcherConfig::default().correlative_start,
             CorrelativeStart::Off
         );
         let t: MatcherConfig = toml::from_str("max_translation_step = 0.3").unwrap();
