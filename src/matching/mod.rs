@@ -4,28 +4,34 @@
 //!
 //! Entry points: [`match_scan`] (the whole match), [`MatcherConfig`], [`MatchResult`],
 //! [`StabilizedScan`]; maps plug in through [`InterpolatedMap`] (see [`map_access`] for the
-//! lattice helpers); the pieces: [`gauss_newton`] (one level), [`covariance`].
+//! lattice helpers); the pieces: [`gauss_newton`] (one level), [`covariance`], [`correlative`]
+//! (the search that can start Gauss–Newton), [`quality`] (how well a pose fits the map). The
+//! search, the residuals and the fit all read the map through [`InterpolatedMap::sample`].
 //!
 //! The octree and the 2D grid ([`crate::grid2d::GridPyramid`]) both implement
 //! [`InterpolatedMap`]; the matcher never knows which one it is registering against.
 
 mod brick_cache;
+pub mod correlative;
 pub mod covariance;
 pub mod degeneracy;
 pub mod gauss_newton;
 pub mod map_access;
 mod multires;
 pub mod octree_map;
+pub mod quality;
 
 pub use crate::scan::PlanarPose;
 pub use map_access::{
     bilinear, bilinear_sample, sample_lattice, CellLattice, InterpolatedMap, MapSample,
 };
 pub use multires::match_scan;
+pub use quality::OccupancyFit;
 
 use crate::math::{Mat3, Vec3};
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
 
 /// One scan ready for matching: endpoints `d'ᵢ` in the stabilized frame (see
 /// [`crate::scan::points_in_stabilized`]) and the base height z in the map frame.
@@ -98,6 +104,59 @@ pub struct MatcherConfig {
     /// are replaced by the pull to the prediction; 0 = off (hector). Default 0: on the
     /// simulated flights it fixes some corridor flights and breaks others (docs/design.md §10).
     pub degeneracy_ratio: f64,
+
+    // Correlative start and match-quality check ([`correlative`], [`quality`]); figures in
+    // docs/experiments.md §8.
+    /// When a correlative search over (x, y, ψ) around the prediction picks the start of
+    /// Gauss–Newton ([`CorrelativeStart`]). `Off` by default because no mode helped across the
+    /// test beds: it lowers the Intel log's error without odometry (first 150 keyframes 0.669 →
+    /// 0.124 m) but raises it with odometry (0.0286 → 0.0715 m) and on the brisk URG flights.
+    pub correlative_start: CorrelativeStart,
+    /// ± translation of that search in x and in y (m); 0.5 m covers a 10 Hz scanner's motion at
+    /// 5 m/s (the CARMEN keyframes without odometry need 1 m: their steps reach 1.16 m).
+    pub correlative_window_translation: f64,
+    /// ± rotation of that search (rad); 20° covers a 10 Hz scanner turning at 3.5 rad/s (the
+    /// CARMEN keyframes without odometry need 35°: their turns reach 35.5°).
+    pub correlative_window_rotation: f64,
+    /// The best coarse candidates of that search refined down to the finest level; 4 lets the
+    /// true basin win where the coarsest level ranks a wrong one first (the synthetic room's
+    /// starts 0.5 m / 20° off: 32 of 32 recovered).
+    pub correlative_candidates: usize,
+    /// Candidates whose mean occupancy is within this of the best tie, and the one nearest the
+    /// prediction wins; 0.005 (Intel without odometry, first 150 keyframes: 0.124 m at 0.005,
+    /// 0.145 at 0, 0.166 at 0.001, 0.180 at 0.02).
+    pub correlative_score_tie: f64,
+    /// With [`CorrelativeStart::WhenPoor`]: search when the match from the prediction ends with
+    /// fewer than this fraction of its known endpoints on occupied cells ([`quality`]); 0.5, the
+    /// occupancy threshold's own midpoint (0.7 was no better: Intel without odometry, first 150
+    /// keyframes 0.286 against 0.319 m, both far from `Both`'s 0.124 m).
+    pub correlative_poor_fraction: f64,
+    /// Used by [`crate::slam::Slam`]: a match that ends with fewer than this fraction of its
+    /// known endpoints on occupied cells is rejected (the predicted pose is kept and the scan
+    /// is not mapped). 0 = off (hector), the default: at 0.3 the brisk URG flights read 3.14 m
+    /// against 2.90 m off (3D, tilted wall, seeds 11–15), and no CARMEN match was rejected.
+    pub reject_below_fraction: f64,
+    /// The known endpoints a match needs before [`MatcherConfig::reject_below_fraction`] or
+    /// [`MatcherConfig::correlative_poor_fraction`] judges it (fewer: never poor); 20, so that
+    /// the first scans on a nearly empty map are not judged on a handful of cells.
+    pub quality_min_known: usize,
+}
+
+/// When [`match_scan`] runs the correlative search ([`correlative`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CorrelativeStart {
+    /// Never: Gauss–Newton starts from the prediction.
+    #[default]
+    Off,
+    /// Before every match: the search's best candidate starts Gauss–Newton.
+    Always,
+    /// Only when the match from the prediction fits poorly (its occupied fraction is below
+    /// `correlative_poor_fraction`); the result with the lower RMS residual is kept.
+    WhenPoor,
+    /// Before every match, Gauss–Newton from both the candidate and the prediction; the result
+    /// with the lower RMS residual is kept.
+    Both,
 }
 
 impl Default for MatcherConfig {
@@ -135,6 +194,14 @@ impl MatcherConfig {
             min_points_per_level: 0,
             constant_velocity: false,
             degeneracy_ratio: 0.0,
+            correlative_start: CorrelativeStart::Off,
+            correlative_window_translation: 0.5,
+            correlative_window_rotation: 20f64.to_radians(),
+            correlative_candidates: 4,
+            correlative_score_tie: 0.005,
+            correlative_poor_fraction: 0.5,
+            reject_below_fraction: 0.0,
+            quality_min_known: 20,
         }
     }
 }
@@ -166,6 +233,20 @@ impl MatcherConfig {
         if !(self.degeneracy_ratio.is_finite() && (0.0..1.0).contains(&self.degeneracy_ratio)) {
             return bad("degeneracy_ratio must be in [0, 1)");
         }
+        let window = [
+            self.correlative_window_translation,
+            self.correlative_window_rotation,
+        ];
+        if !window.iter().all(|&v| v.is_finite() && v >= 0.0) || window[1] > PI {
+            return bad("correlative windows must be finite, >= 0 and the rotation <= pi");
+        }
+        let fraction = |v: f64| v.is_finite() && (0.0..=1.0).contains(&v);
+        if self.correlative_candidates == 0 || !fraction(self.correlative_score_tie) {
+            return bad("correlative_candidates must be >= 1 and correlative_score_tie in [0, 1]");
+        }
+        if !fraction(self.correlative_poor_fraction) || !fraction(self.reject_below_fraction) {
+            return bad("correlative_poor_fraction and reject_below_fraction must be in [0, 1]");
+        }
         Ok(())
     }
 }
@@ -187,6 +268,11 @@ pub struct MatchResult {
     pub eigenvalues: Vec3,
     /// Endpoints that carried information (sampled, non-zero gradient) at the returned pose.
     pub points_used: usize,
+    /// How many endpoints land on known and on occupied cells at the returned pose.
+    pub fit: OccupancyFit,
+    /// Whether Gauss–Newton started from a correlative-search candidate other than the
+    /// prediction (and that result was kept).
+    pub started_from_search: bool,
 }
 
 #[cfg(test)]
@@ -217,6 +303,22 @@ mod tests {
         assert!(with(|c| c.max_rotation_step = 0.0).is_err());
         assert!(with(|c| c.max_translation_step = Some(f64::NAN)).is_err());
         assert!(with(|c| c.residual_sigma = Some(0.0)).is_err());
+        assert!(with(|c| c.correlative_window_rotation = 4.0).is_err());
+        assert!(with(|c| c.correlative_window_translation = -0.1).is_err());
+        assert!(with(|c| c.correlative_candidates = 0).is_err());
+        assert!(with(|c| c.reject_below_fraction = 1.5).is_err());
+        assert!(with(|c| c.correlative_poor_fraction = f64::NAN).is_err());
+        let cs: MatcherConfig =
+            toml::from_str("correlative_start = \"when_poor\"\nreject_below_fraction = 0.3")
+                .unwrap();
+        assert_eq!(
+            (cs.correlative_start, cs.reject_below_fraction),
+            (CorrelativeStart::WhenPoor, 0.3)
+        );
+        assert_eq!(
+            MatcherConfig::default().correlative_start,
+            CorrelativeStart::Off
+        );
         let t: MatcherConfig = toml::from_str("max_translation_step = 0.3").unwrap();
         assert_eq!(t.max_translation_step, Some(0.3));
         assert_eq!(
