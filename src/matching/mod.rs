@@ -99,6 +99,11 @@ pub struct MatcherConfig {
     /// 1 m/s has moved 10 cm between scans at 10 Hz, which the prediction takes out of the
     /// match.
     pub constant_velocity: bool,
+    /// Used by [`crate::slam::Slam`] with `constant_velocity`: the prediction also applies the
+    /// horizontal acceleration a multirotor's tilt implies, `g·Rz(ψ)·(tan θ, −tan φ/cos θ)`
+    /// (docs/design.md §8.1, eqs. (47)–(49)); `false` = constant velocity (a ground robot, a
+    /// handheld box: their tilt is not an acceleration).
+    pub tilt_acceleration: bool,
     /// Degenerate directions (see [`degeneracy`]): a step's components along eigenvectors of
     /// the data Hessian H with eigenvalues below this ratio × H's largest (ψ counted at 1 m)
     /// are replaced by the pull to the prediction; 0 = off (hector). Default 0: on the
@@ -193,6 +198,7 @@ impl MatcherConfig {
             level_checks: false,
             min_points_per_level: 0,
             constant_velocity: false,
+            tilt_acceleration: false,
             degeneracy_ratio: 0.0,
             correlative_start: CorrelativeStart::Off,
             correlative_window_translation: 0.5,

@@ -36,6 +36,10 @@ pub struct FilterConfig {
     pub laser_z_max_value: f64,
     /// Keep every n-th beam. Default 1: every beam, as the scanner gives them.
     pub beam_decimation: usize,
+    /// Endpoints lower than this above the surface under the vehicle (m; a downward range
+    /// sensor's reading) are floor hits: they are not registered (3D) and not down-projected
+    /// (2D) (docs/design.md §3.4, eq. (50)). 0 = every endpoint is registered (hector).
+    pub floor_clearance: f64,
 }
 
 impl Default for FilterConfig {
@@ -46,6 +50,7 @@ impl Default for FilterConfig {
             laser_z_min_value: -1.0,
             laser_z_max_value: 1.0,
             beam_decimation: 1,
+            floor_clearance: 0.0,
         }
     }
 }
@@ -69,6 +74,12 @@ impl FilterConfig {
         if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
             return Err(Error::Config(format!(
                 "scan: need laser_z_min_value <= laser_z_max_value (finite), got {lo} / {hi}"
+            )));
+        }
+        if !(self.floor_clearance.is_finite() && self.floor_clearance >= 0.0) {
+            return Err(Error::Config(format!(
+                "scan: floor_clearance must be finite and >= 0, got {}",
+                self.floor_clearance
             )));
         }
         if self.beam_decimation == 0 {

@@ -44,7 +44,7 @@ impl Slam {
         self.track.floor = floor;
         self.track.pose = *pose;
         self.track.stamp = Some(scan.stamp);
-        self.track.velocity = None;
+        self.track.kinematics = Default::default();
         self.track.last_mapped = Some(MappedAt {
             pose: *pose,
             z: prepared.z,

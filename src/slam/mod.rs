@@ -32,6 +32,7 @@ mod estimate;
 mod floor;
 mod known_pose;
 mod maps;
+pub mod motion;
 mod projection;
 mod sdf_maps;
 mod sensors;
@@ -51,6 +52,7 @@ use crate::{Error, Result};
 use estimate::Stopwatch;
 use floor::FloorTrack;
 use maps::Maps;
+use motion::{displaced, tilt_acceleration, Kinematics};
 use std::path::Path;
 
 /// The tracked state between scans.
@@ -60,8 +62,8 @@ struct Track {
     stamp: Option<f64>,
     last_mapped: Option<MappedAt>,
     scans_mapped: usize,
-    /// Estimated (ẋ, ẏ) in the map frame (m/s), from the last two registered poses.
-    velocity: Option<(f64, f64)>,
+    /// Estimated (ẋ, ẏ) in the map frame (m/s) and the last acceleration (motion model).
+    kinematics: Kinematics,
     /// Floor steps under the downward range sensor.
     floor: FloorTrack,
 }
@@ -133,13 +135,10 @@ impl Slam {
         let dt = last_stamp.map_or(0.0, |last| scan.stamp - last);
         let mut predicted = sensors::predict(&self.track.pose, prior.as_ref(), dt);
         let odometry = matches!(prior, Some(MotionPrior::OdometryIncrement { .. }));
-        if let (true, false, Some((vx, vy))) = (
-            self.config.matcher.constant_velocity,
-            odometry,
-            self.track.velocity,
-        ) {
-            predicted.x += vx * dt;
-            predicted.y += vy * dt;
+        let acceleration = self.acceleration(attitude, predicted.yaw);
+        if self.config.matcher.constant_velocity && !odometry {
+            let moved = self.track.kinematics.predict(acceleration, dt);
+            predicted = displaced(&predicted, moved);
         }
         // Gauss–Newton, coarse to fine: ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)],
         // H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [∇M ∂(T⊗dᵢ)/∂T], ∇M interpolated bilinearly (docs/design.md
@@ -172,7 +171,7 @@ impl Slam {
             matching,
             mapping: clock.lap(),
         };
-        self.commit(scan.stamp, &matched, mapped.then_some(here), floor);
+        self.commit(scan.stamp, &matched, mapped.then_some(here), (floor, acceleration));
         Ok(Estimate {
             stamp: scan.stamp,
             map_from_base: matched.pose.map_from_base(prepared.z, attitude),
@@ -204,8 +203,9 @@ impl Slam {
             AltitudeKind::Z => (h, self.track.floor),
         };
         let filter = &self.config.filter;
+        let below = (altitude.kind == AltitudeKind::DownwardRange).then_some(-h);
         let prepared = PreparedScan {
-            beams: StabilizedBeams::new(&beams, attitude, &self.base_from_laser, filter),
+            beams: StabilizedBeams::new(&beams, attitude, &self.base_from_laser, filter, below),
             z,
             skipped: beams.skipped,
             mode: self.config.map.mode,
@@ -217,6 +217,16 @@ impl Slam {
             )));
         }
         Ok((prepared, floor))
+    }
+
+    /// The motion model's horizontal acceleration at this scan (docs/design.md §8.1, eq. (47)):
+    /// from the tilt with [`crate::matching::MatcherConfig::tilt_acceleration`], else 0.
+    fn acceleration(&self, attitude: &Attitude, yaw: f64) -> (f64, f64) {
+        if self.config.matcher.tilt_acceleration {
+            tilt_acceleration(attitude, yaw)
+        } else {
+            (0.0, 0.0)
+        }
     }
 
     /// Whether the match is rejected by [`crate::matching::MatcherConfig::reject_below_fraction`].
@@ -252,20 +262,14 @@ impl Slam {
         stamp: f64,
         matched: &MatchResult,
         mapped: Option<MappedAt>,
-        floor: FloorTrack,
+        (floor, acceleration): (FloorTrack, (f64, f64)),
     ) {
         self.track.floor = floor;
         let dt = self.track.stamp.map_or(0.0, |last| stamp - last);
         if dt > 0.0 && self.track.stamp.is_some() {
             let last = self.track.pose;
-            let v = (
-                (matched.pose.x - last.x) / dt,
-                (matched.pose.y - last.y) / dt,
-            );
-            self.track.velocity = Some(match self.track.velocity {
-                Some((vx, vy)) => (0.5 * (vx + v.0), 0.5 * (vy + v.1)),
-                None => v,
-            });
+            let moved = (matched.pose.x - last.x, matched.pose.y - last.y);
+            self.track.kinematics = self.track.kinematics.update(moved, acceleration, dt);
         }
         self.track.pose = matched.pose;
         self.track.stamp = Some(stamp);
@@ -286,7 +290,7 @@ impl Slam {
             return Err(Error::invalid(format!("initial pose {pose:?}")));
         }
         self.track.pose = pose;
-        self.track.velocity = None;
+        self.track.kinematics = Kinematics::default();
         Ok(())
     }
 

@@ -38,25 +38,33 @@ impl PreparedScan {
 pub struct StabilizedBeams {
     /// Ry(θ) · Rx(φ) · base_from_laser.
     pub stabilized_from_laser: Iso3,
-    /// Every endpoint d'ᵢ.
+    /// Every endpoint d'ᵢ (all of them are mapped in 3D).
     pub points: Vec<Vec3>,
-    /// The endpoints inside the z band, flattened to z = 0 (the 2D baseline's points).
+    /// The endpoints registered in 3D: `points` without the floor hits
+    /// ([`FilterConfig::floor_clearance`]).
+    pub registered_points: Vec<Vec3>,
+    /// The endpoints inside the z band and above the floor clearance, flattened to z = 0 (the
+    /// 2D baseline's points).
     pub flat_points: Vec<Vec3>,
     /// Unit directions of the beams without a return.
     pub no_return_directions: Vec<Vec3>,
 }
 
 impl StabilizedBeams {
-    /// Rotates the filtered beams by roll and pitch and moves them by the laser's mounting.
+    /// Rotates the filtered beams by roll and pitch and moves them by the laser's mounting;
+    /// `surface_below` is the height (m) of the surface under the vehicle relative to the base
+    /// (−h for a downward range h; `None` when unknown), below which the floor hits lie.
     pub fn new(
         beams: &FilteredScan,
         attitude: &Attitude,
         base_from_laser: &Iso3,
         filter: &FilterConfig,
+        surface_below: Option<f64>,
     ) -> Self {
         let stabilized_from_laser = stabilized_from_laser(attitude, base_from_laser);
         let points = points_in_stabilized(&beams.points_in_laser, attitude, base_from_laser);
-        let flat_points = down_project(&points, &stabilized_from_laser, filter);
+        let registered_points = above_floor(&points, surface_below, filter.floor_clearance);
+        let flat_points = down_project(&registered_points, &stabilized_from_laser, filter);
         let no_return_directions = beams
             .no_return_directions
             .iter()
@@ -65,15 +73,17 @@ impl StabilizedBeams {
         Self {
             stabilized_from_laser,
             points,
+            registered_points,
             flat_points,
             no_return_directions,
         }
     }
 
-    /// The endpoints registered in `mode`: all of them in 3D, the flattened band in 2D.
+    /// The endpoints registered in `mode`: all but the floor hits in 3D, the flattened band in
+    /// 2D.
     pub fn matched_points(&self, mode: MapMode) -> &[Vec3] {
         match mode {
-            MapMode::ThreeD => &self.points,
+            MapMode::ThreeD => &self.registered_points,
             MapMode::TwoD => &self.flat_points,
         }
     }
@@ -102,6 +112,22 @@ impl StabilizedBeams {
     }
 }
 
+/// The points more than `clearance` above `surface_below` (all of them when the surface is
+/// unknown or the clearance is 0). A horizontal floor is the same under every (x, y, ψ): its
+/// hits constrain nothing the match solves for, yet where the floor is mapped only in patches
+/// (a tilted scanner sweeps it ahead of the vehicle) the patch edges pull them back to where
+/// the floor was seen before (docs/design.md §3.4, eq. (50)).
+fn above_floor(points: &[Vec3], surface_below: Option<f64>, clearance: f64) -> Vec<Vec3> {
+    match surface_below {
+        Some(floor) if clearance > 0.0 => points
+            .iter()
+            .filter(|d| d.z > floor + clearance)
+            .copied()
+            .collect(),
+        _ => points.to_vec(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -120,7 +146,7 @@ mod tests {
             ..Default::default()
         };
         let mount = iso3_from_xyz_rpy(0.1, 0.0, 0.2, 0.0, 0.0, 0.0);
-        let s = StabilizedBeams::new(&beams, &attitude, &mount, &FilterConfig::default());
+        let s = StabilizedBeams::new(&beams, &attitude, &mount, &FilterConfig::default(), None);
         assert_eq!(s.points.len(), 2);
         assert_eq!(s.matched_points(MapMode::TwoD).len(), 2);
         let clear = s.clear_points(4.0);

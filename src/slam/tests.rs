@@ -152,8 +152,9 @@ fn a_step_under_the_range_sensor_holds_z_and_a_rejected_scan_keeps_the_floor() {
     empty.ranges = vec![f64::NAN as f32; 400];
     assert!(s.process(&empty, &level, &altitude(3.0), None).is_err());
     assert!((z_at(&mut s, 0.2, 0.75) - 1.55).abs() < 1e-12);
-    // Off the crate again, and a z reading is taken as is.
-    assert!((z_at(&mut s, 0.3, 1.55) - 1.55).abs() < 1e-12);
+    // Off the crate again: z follows the climb the last two scans showed (2.5 cm over 0.1 s
+    // at 0.25 m/s), and a z reading is taken as is.
+    assert!((z_at(&mut s, 0.3, 1.55) - 1.575).abs() < 1e-12);
     let z = Altitude {
         kind: AltitudeKind::Z,
         ..altitude(0.9)

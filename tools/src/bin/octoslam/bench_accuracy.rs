@@ -72,6 +72,14 @@ pub struct Args {
     /// the others (same command line otherwise).
     #[arg(long, conflicts_with = "from_runs")]
     resume: bool,
+    /// The SLAM settings every run starts from (a TOML file as `octoslam run --config` reads;
+    /// each method then sets its map mode and mapping policy). Default: the defaults.
+    #[arg(long, value_name = "FILE.toml")]
+    pub config: Option<PathBuf>,
+    /// Only these methods, comma separated (`2d_threshold`, `3d_threshold`, `2d_constant`,
+    /// `3d_constant`); default: every method the world is flown with.
+    #[arg(long, value_delimiter = ',')]
+    pub methods: Vec<String>,
 }
 
 /// Runs the subcommand.
@@ -108,7 +116,7 @@ fn fly(a: &Args, plan: &plan::Plan) -> Result<Vec<execute::RunRecord>> {
     };
     let flown = |j: &plan::Job| {
         let n = done.iter().filter(|r| &r.job == j).count();
-        n == plan::methods_for(&j.world).len()
+        n == plan.methods_for(&j.world).len()
     };
     let jobs: Vec<plan::Job> = plan.jobs().into_iter().filter(|j| !flown(j)).collect();
     let scans: usize = jobs.iter().map(|j| plan.scans(j)).sum();

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use octoslam::config::{MapMode, MappingPolicy};
+use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
 use octoslam::{Error, Result};
 use octoslam_tools::eval::TrialSummary;
 use octoslam_tools::io::Outputs;
@@ -201,6 +201,7 @@ fn run_all(a: &Args, flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult
         .map(|(_, _, f)| f.scans.len() * METHODS.len())
         .sum();
     let progress = bar(scans, "scans (all trials, all methods)");
+    let base = SlamConfig::default();
     let results = jobs
         .par_iter()
         .map(|&(f, m)| {
@@ -215,6 +216,7 @@ fn run_all(a: &Args, flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult
                 record_octree: true,
                 keep_bt: *trial == 0,
                 quality,
+                base: &base,
             };
             run_trial(flight, *trial, *seed, METHODS[m], &options, &|| {
                 progress.inc(1)

@@ -10,7 +10,7 @@ use octoslam::Result;
 use octoslam_tools::eval::TrialSummary;
 
 use super::execute::RunRecord;
-use super::plan::{methods_for, Plan, SensorSetting};
+use super::plan::{Plan, SensorSetting};
 use crate::demo::surface::QualityMean;
 use crate::sim::Pilot;
 
@@ -64,7 +64,7 @@ pub fn cells(plan: &Plan, records: &[RunRecord]) -> Result<Vec<Cell>> {
     for world in &plan.worlds {
         for &sensor in &plan.sensors {
             for &pilot in &plan.pilots {
-                for (mode, mapping) in methods_for(world) {
+                for (mode, mapping) in plan.methods_for(world) {
                     let mut runs: Vec<&RunRecord> = records
                         .iter()
                         .filter(|r| {

@@ -17,7 +17,7 @@ use octoslam_tools::io::{write_sensor_log, write_tum_file};
 use octoslam_tools::sim::{simulate_in, Flight, SimConfig};
 use rayon::prelude::*;
 
-use super::plan::{methods_for, Job, Plan, SensorSetting};
+use super::plan::{Job, Plan, SensorSetting};
 use crate::demo::surface::WorldSurface;
 use crate::demo::trial::{method_tag, run_trial, QualityInput, TrialOptions};
 use crate::eval::with_path;
@@ -170,9 +170,10 @@ fn run_job(
             world: &surface.world,
             reference: &reference,
         }),
+        base: &plan.config,
     };
     let stats = flight_stats(&flight);
-    methods_for(&job.world)
+    plan.methods_for(&job.world)
         .par_iter()
         .map(|&method| {
             let r = run_trial(&flight, 0, job.seed, method, &options, &|| progress.inc(1))?;

@@ -4,12 +4,13 @@
 //!
 //! Entry points: [`Plan::from_args`], [`Plan::jobs`], [`methods_for`], [`SensorSetting`].
 
-use octoslam::config::{MapMode, MappingPolicy};
+use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
 use octoslam::{Error, Result};
 use octoslam_tools::sim::{SensorModel, World};
 
 use super::Args;
-use crate::demo::trial::METHODS;
+use crate::demo::trial::{method_tag, METHODS};
+use crate::eval::with_path;
 use crate::sim::{Pilot, Sensor};
 
 /// Seeds to tune on: settings may be chosen by looking at these.
@@ -102,11 +103,15 @@ pub struct Plan {
     pub seed_set: &'static str,
     /// Flight length (s).
     pub duration_s: f64,
+    /// The settings every run starts from (`--config`, else the defaults).
+    pub config: SlamConfig,
+    /// Method tags to keep (`--methods`, e.g. `3d_constant`); empty = all.
+    pub methods: Vec<String>,
 }
 
 /// The methods every flight of `world` is fed to: 3D map with constant mapping and 2D map with
 /// threshold mapping (hector_mapping's default), all four on the demo's worlds.
-pub fn methods_for(world: &str) -> Vec<(MapMode, MappingPolicy)> {
+fn all_methods_for(world: &str) -> Vec<(MapMode, MappingPolicy)> {
     if DEMO_WORLDS.contains(&world) {
         METHODS.to_vec()
     } else {
@@ -175,6 +180,17 @@ impl Plan {
                 "no seed to fly, or --duration not in (0, 3600] s",
             ));
         }
+        let config = match &a.config {
+            Some(path) => SlamConfig::load(path).map_err(with_path(path))?,
+            None => SlamConfig::default(),
+        };
+        let known: Vec<String> = METHODS.iter().map(|&(m, p)| method_tag(m, p)).collect();
+        if let Some(m) = a.methods.iter().find(|m| !known.contains(m)) {
+            let known = known.join(", ");
+            return Err(Error::invalid(format!(
+                "unknown method {m:?}; choose from {known}"
+            )));
+        }
         Ok(Plan {
             worlds,
             sensors,
@@ -182,7 +198,18 @@ impl Plan {
             seeds,
             seed_set,
             duration_s,
+            config,
+            methods: a.methods.clone(),
         })
+    }
+
+    /// The methods every flight of `world` is fed to ([`all_methods_for`]), kept to
+    /// `--methods` when given.
+    pub fn methods_for(&self, world: &str) -> Vec<(MapMode, MappingPolicy)> {
+        all_methods_for(world)
+            .into_iter()
+            .filter(|&(m, p)| self.methods.is_empty() || self.methods.contains(&method_tag(m, p)))
+            .collect()
     }
 
     /// Every flight, one laser setting after the other in [`SensorSetting::ALL`] order (the
@@ -215,6 +242,6 @@ impl Plan {
     /// Scans `job` feeds through the SLAM, all methods together.
     pub fn scans(&self, job: &Job) -> usize {
         let per_flight = (self.duration_s * job.sensor.rate_hz()).ceil() as usize;
-        per_flight * methods_for(&job.world).len()
+        per_flight * self.methods_for(&job.world).len()
     }
 }

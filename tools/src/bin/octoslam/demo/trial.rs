@@ -96,18 +96,22 @@ pub struct TrialOptions<'a> {
     /// Score the octree against the true surface (needs the octree: in a 2D-map run only with
     /// `record_octree`).
     pub quality: Option<QualityInput<'a>>,
+    /// The settings every method starts from (its map mode, mapping policy, laser mounting and
+    /// initial pose are then set per trial); the defaults unless the user gave a file.
+    pub base: &'a SlamConfig,
 }
 
-/// The configuration of a method, starting at the flight's first true pose (x, y, ψ) with the
-/// flight's laser mounting. A 2D-map run records its octree (the paper's Fig. 3 map) only when
+/// The configuration of a method: `base` with the method's map mode and policy, starting at the
+/// flight's first true pose (x, y, ψ) with the flight's laser mounting. A 2D-map run records its octree (the paper's Fig. 3 map) only when
 /// `record_octree`: the 2D poses do not depend on it, and it is a third of such a run's time.
 pub fn config_for(
+    base: &SlamConfig,
     flight: &Flight,
     mode: MapMode,
     mapping: MappingPolicy,
     record_octree: bool,
 ) -> SlamConfig {
-    let mut config = SlamConfig::default();
+    let mut config = base.clone();
     config.map.mode = mode;
     config.map.mapping = mapping;
     config.map.octree_in_2d_mode = record_octree;
@@ -132,7 +136,13 @@ pub fn run_trial(
     on_scan: &dyn Fn(),
 ) -> Result<TrialResult> {
     let (mode, mapping) = method;
-    let mut slam = Slam::new(config_for(flight, mode, mapping, options.record_octree))?;
+    let mut slam = Slam::new(config_for(
+        options.base,
+        flight,
+        mode,
+        mapping,
+        options.record_octree,
+    ))?;
     let streams = Streams {
         scans: &flight.scans,
         attitudes: &flight.attitudes,

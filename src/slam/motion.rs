@@ -1,0 +1,148 @@
+//! The motion model between scans (docs/design.md §8.1, eqs. (47)–(49)): the prediction that
+//! starts each match and the velocity carried from scan to scan.
+//!
+//! A multirotor accelerates by tilting its thrust: with the thrust along the body z axis and
+//! no drag, the horizontal acceleration in the map frame is
+//! `a = g · Rz(ψ) · (tan θ, −tan φ / cos θ)` (eq. (47)), so the IMU's roll φ and pitch θ tell
+//! how the velocity changes while the vehicle flies briskly. Without that model (a ground
+//! robot, a handheld box) `a = 0` and the prediction is the constant-velocity one.
+//!
+//! Entry points: [`tilt_acceleration`], [`Kinematics`] (the velocity and the last
+//! acceleration, [`Kinematics::predict`], [`Kinematics::update`]).
+
+use crate::scan::{Attitude, PlanarPose};
+
+/// Standard gravity (m/s²).
+pub const GRAVITY: f64 = 9.80665;
+
+/// The largest horizontal acceleration the model takes from a tilt (m/s², 1 g: a tilt of 45°).
+const MAX_ACCELERATION: f64 = GRAVITY;
+
+/// Eq. (47): the horizontal acceleration (m/s², map frame) of a multirotor at `attitude` and
+/// yaw `yaw` (rad), capped at 1 g.
+pub fn tilt_acceleration(attitude: &Attitude, yaw: f64) -> (f64, f64) {
+    let (roll, pitch) = (attitude.roll, attitude.pitch);
+    let forward = GRAVITY * pitch.tan();
+    let left = -GRAVITY * roll.tan() / pitch.cos();
+    let (s, c) = yaw.sin_cos();
+    let (ax, ay) = (c * forward - s * left, s * forward + c * left);
+    let norm = ax.hypot(ay);
+    if norm > MAX_ACCELERATION && norm.is_finite() {
+        let k = MAX_ACCELERATION / norm;
+        (ax * k, ay * k)
+    } else if norm.is_finite() {
+        (ax, ay)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
+/// The horizontal velocity (m/s, map frame) at the last scan and the acceleration (m/s²) the
+/// model gave there.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Kinematics {
+    /// (ẋ, ẏ) at the last registered scan; `None` before two scans.
+    pub velocity: Option<(f64, f64)>,
+    /// The acceleration at the last scan (0 without the tilt model).
+    pub acceleration: (f64, f64),
+}
+
+impl Kinematics {
+    /// Eq. (48): the displacement (m) over `dt` (s) from the last scan, with `acceleration` at
+    /// the new scan: `v·dt + ½·ā·dt²`, `ā` the mean of the two scans' accelerations.
+    pub fn predict(&self, acceleration: (f64, f64), dt: f64) -> (f64, f64) {
+        let Some((vx, vy)) = self.velocity else {
+            return (0.0, 0.0);
+        };
+        let (ax, ay) = self.mean_acceleration(acceleration);
+        (vx * dt + 0.5 * ax * dt * dt, vy * dt + 0.5 * ay * dt * dt)
+    }
+
+    /// Eq. (49): the velocity after a registered move `moved` (m) over `dt` (s): the mean of
+    /// the model's `v + ā·dt` and the measured `moved / dt + ā·dt/2` (the measured mean
+    /// velocity carried to the interval's end); the first move is taken as measured.
+    pub fn update(&self, moved: (f64, f64), acceleration: (f64, f64), dt: f64) -> Self {
+        let (ax, ay) = self.mean_acceleration(acceleration);
+        let measured = (
+            moved.0 / dt + 0.5 * ax * dt,
+            moved.1 / dt + 0.5 * ay * dt,
+        );
+        let velocity = match self.velocity {
+            Some((vx, vy)) => (
+                0.5 * (vx + ax * dt + measured.0),
+                0.5 * (vy + ay * dt + measured.1),
+            ),
+            None => measured,
+        };
+        Self {
+            velocity: Some(velocity),
+            acceleration,
+        }
+    }
+
+    fn mean_acceleration(&self, now: (f64, f64)) -> (f64, f64) {
+        (
+            0.5 * (self.acceleration.0 + now.0),
+            0.5 * (self.acceleration.1 + now.1),
+        )
+    }
+}
+
+/// The pose `moved` (m) from `pose`, yaw unchanged.
+pub fn displaced(pose: &PlanarPose, moved: (f64, f64)) -> PlanarPose {
+    PlanarPose::new(pose.x + moved.0, pose.y + moved.1, pose.yaw)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tilted(roll: f64, pitch: f64) -> Attitude {
+        Attitude {
+            roll,
+            pitch,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn pitch_forward_accelerates_along_the_heading() {
+        let pitch = 10f64.to_radians();
+        let (ax, ay) = tilt_acceleration(&tilted(0.0, pitch), std::f64::consts::FRAC_PI_2);
+        assert!(ax.abs() < 1e-12 && (ay - GRAVITY * pitch.tan()).abs() < 1e-12);
+        // A positive roll (right side down) accelerates to the right, −y in the base frame.
+        let (ax, ay) = tilt_acceleration(&tilted(0.1, 0.0), 0.0);
+        assert!(ax.abs() < 1e-12 && (ay + GRAVITY * 0.1f64.tan()).abs() < 1e-12);
+        let (ax, ay) = tilt_acceleration(&tilted(1.4, 1.4), 0.3);
+        assert!((ax.hypot(ay) - GRAVITY).abs() < 1e-9);
+        assert_eq!(tilt_acceleration(&tilted(f64::NAN, 0.0), 0.0), (0.0, 0.0));
+    }
+
+    #[test]
+    fn without_acceleration_the_model_is_constant_velocity() {
+        let k = Kinematics::default().update((0.2, -0.1), (0.0, 0.0), 0.1);
+        assert_eq!(k.velocity, Some((2.0, -1.0)));
+        let (dx, dy) = k.predict((0.0, 0.0), 0.1);
+        assert!((dx - 0.2).abs() < 1e-12 && (dy + 0.1).abs() < 1e-12);
+        // The old blend: v = ½ (v_last + moved / dt).
+        let k2 = k.update((0.4, 0.0), (0.0, 0.0), 0.1);
+        assert_eq!(k2.velocity, Some((0.5 * (2.0 + 4.0), 0.5 * (-1.0 + 0.0))));
+    }
+
+    #[test]
+    fn a_constant_acceleration_is_followed_exactly() {
+        // x(t) = ½ a t², sampled every dt: the prediction after the first two moves is exact.
+        let (a, dt) = (2.5, 0.1);
+        let x = |k: f64| 0.5 * a * (k * dt).powi(2);
+        let mut state = Kinematics {
+            velocity: Some((0.0, 0.0)),
+            acceleration: (a, 0.0),
+        };
+        for k in 1..20 {
+            let (dx, _) = state.predict((a, 0.0), dt);
+            let truth = x(k as f64) - x(k as f64 - 1.0);
+            assert!((dx - truth).abs() < 1e-12, "scan {k}: {dx} vs {truth}");
+            state = state.update((truth, 0.0), (a, 0.0), dt);
+        }
+    }
+}
