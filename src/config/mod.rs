@@ -87,7 +87,8 @@ impl SlamConfig {
     /// cells for the larger motion between keyframes), 12 fine / 8 coarse Gauss–Newton steps,
     /// a stronger pull towards the odometry prediction (200 instead of 40) and a local grid of
     /// the last 20 mapped scans (`grid.window_scans`); together they lowered the keyframe error
-    /// on the Intel, ACES and FR079 logs (docs/experiments.md §5).
+    /// on the Intel, ACES and FR079 logs (docs/experiments.md §5). A ground robot does not
+    /// accelerate by tilting: the multirotor model is off (`matcher.tilt_acceleration`).
     pub fn for_planar_logs() -> Self {
         let mut config = Self::default();
         config.map.mode = MapMode::TwoD;
@@ -97,6 +98,7 @@ impl SlamConfig {
         config.matcher.coarse_iterations = 8;
         config.matcher.prior_weight_translation = 200.0;
         config.matcher.prior_weight_rotation = 200.0;
+        config.matcher.tilt_acceleration = false;
         config.grid.window_scans = 20;
         config
     }

@@ -102,8 +102,20 @@ pub struct MatcherConfig {
     /// Used by [`crate::slam::Slam`] with `constant_velocity`: the prediction also applies the
     /// horizontal acceleration a multirotor's tilt implies, `g·Rz(ψ)·(tan θ, −tan φ/cos θ)`
     /// (docs/design.md §8.1, eqs. (47)–(49)); `false` = constant velocity (a ground robot, a
-    /// handheld box: their tilt is not an acceleration).
+    /// handheld box: their tilt is not an acceleration; the planar-log preset). Default true,
+    /// the vehicle octoslam is made for: a brisk pilot's 15° of tilt is 2.6 m/s², 2.6 cm per
+    /// 10 Hz scan that the constant-velocity start misses (docs/experiments.md §9).
     pub tilt_acceleration: bool,
+    /// Used by [`crate::slam::Slam`]: λ_ψ (1/rad²) in place of `prior_weight_rotation` when the
+    /// predicted yaw comes from an integrated yaw rate (a gyro), eq. (51). Default 1e6: a
+    /// MEMS gyro's yaw over a 10 Hz scan interval is good to about 0.02°, the residual variance
+    /// of a match about 0.15, and 0.15 / (0.02°)² ≈ 1e6 (docs/design.md §8.2).
+    pub yaw_rate_prior_weight: f64,
+    /// Used by [`crate::slam::Slam`]: λₜ (1/m²) in place of `prior_weight_translation` when the
+    /// prediction applies the multirotor model (`tilt_acceleration`), eq. (51). Default 4000:
+    /// 0.15 / (6 mm)², the model's error over a 10 Hz interval with a 1° tilt error and the
+    /// velocity re-estimated from every match (docs/design.md §8.2).
+    pub tilt_prior_weight: f64,
     /// Degenerate directions (see [`degeneracy`]): a step's components along eigenvectors of
     /// the data Hessian H with eigenvalues below this ratio × H's largest (ψ counted at 1 m)
     /// are replaced by the pull to the prediction; 0 = off (hector). Default 0: on the
@@ -174,6 +186,9 @@ impl Default for MatcherConfig {
             level_checks: true,
             min_points_per_level: 10,
             constant_velocity: true,
+            tilt_acceleration: true,
+            yaw_rate_prior_weight: 1e6,
+            tilt_prior_weight: 4000.0,
             ..Self::hector()
         }
     }
@@ -199,6 +214,8 @@ impl MatcherConfig {
             min_points_per_level: 0,
             constant_velocity: false,
             tilt_acceleration: false,
+            yaw_rate_prior_weight: 0.0,
+            tilt_prior_weight: 0.0,
             degeneracy_ratio: 0.0,
             correlative_start: CorrelativeStart::Off,
             correlative_window_translation: 0.5,
@@ -213,6 +230,20 @@ impl MatcherConfig {
 }
 
 impl MatcherConfig {
+    /// The settings for one match (eq. (51)): the prior weights of the prediction's sources —
+    /// `yaw_rate_prior_weight` for a yaw integrated from a gyro, `tilt_prior_weight` for the
+    /// multirotor model's translation — where they are set (> 0), the general ones otherwise.
+    pub fn for_prediction(&self, yaw_from_gyro: bool, tilt_model: bool) -> MatcherConfig {
+        let mut m = self.clone();
+        if yaw_from_gyro && self.yaw_rate_prior_weight > 0.0 {
+            m.prior_weight_rotation = self.yaw_rate_prior_weight;
+        }
+        if tilt_model && self.tilt_prior_weight > 0.0 {
+            m.prior_weight_translation = self.tilt_prior_weight;
+        }
+        m
+    }
+
     /// Checks the settings.
     ///
     /// # Errors
@@ -233,7 +264,13 @@ impl MatcherConfig {
         if !positive(self.max_translation_step) || !positive(self.residual_sigma) {
             return bad("max_translation_step and residual_sigma must be finite and > 0");
         }
-        if !nonneg(self.prior_weight_translation) || !nonneg(self.prior_weight_rotation) {
+        let weights = [
+            self.prior_weight_translation,
+            self.prior_weight_rotation,
+            self.yaw_rate_prior_weight,
+            self.tilt_prior_weight,
+        ];
+        if !weights.iter().all(|&w| nonneg(w)) {
             return bad("prior weights must be finite and >= 0");
         }
         if !(self.degeneracy_ratio.is_finite() && (0.0..1.0).contains(&self.degeneracy_ratio)) {

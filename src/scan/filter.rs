@@ -39,6 +39,8 @@ pub struct FilterConfig {
     /// Endpoints lower than this above the surface under the vehicle (m; a downward range
     /// sensor's reading) are floor hits: they are not registered (3D) and not down-projected
     /// (2D) (docs/design.md §3.4, eq. (50)). 0 = every endpoint is registered (hector).
+    /// Default 0.2 m: a 1° roll/pitch error moves a floor hit 5 m away by 9 cm, and what
+    /// stands on the floor lower than that carries little of a scan's information.
     pub floor_clearance: f64,
 }
 
@@ -50,7 +52,7 @@ impl Default for FilterConfig {
             laser_z_min_value: -1.0,
             laser_z_max_value: 1.0,
             beam_decimation: 1,
-            floor_clearance: 0.0,
+            floor_clearance: 0.2,
         }
     }
 }

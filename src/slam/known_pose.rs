@@ -22,7 +22,8 @@ impl Slam {
     ) -> Result<MatchResult> {
         sensors::check_inputs(scan.stamp, self.track.stamp, attitude, altitude, None)?;
         let (prepared, _) = self.prepare(scan, attitude, altitude)?;
-        self.maps.register(&prepared.matched(), start, &self.config)
+        self.maps
+            .register(&prepared.matched(), start, &self.config.matcher)
     }
 
     /// Inserts `scan` at `pose` (whatever the mapping policy says) and makes `pose` the tracked

@@ -15,7 +15,7 @@ use super::sdf_maps::SdfMaps;
 use crate::config::{MapConfig, MapMode, SlamConfig};
 use crate::grid2d::{GridPyramid, ScanWindow};
 use crate::matching::octree_map::OctreeMap;
-use crate::matching::{match_scan, MatchResult, StabilizedScan};
+use crate::matching::{match_scan, MatchResult, MatcherConfig, StabilizedScan};
 use crate::math::{Vec2, Vec3};
 use crate::octree::io::{BT_MAGIC, OT_MAGIC};
 use crate::octree::{InsertOptions, OcTree, Point3f};
@@ -112,13 +112,13 @@ impl Maps {
         &self,
         scan: &StabilizedScan<'_>,
         predicted: &PlanarPose,
-        config: &SlamConfig,
+        matcher: &MatcherConfig,
     ) -> Result<MatchResult> {
         if let Some(sdf) = &self.sdf {
-            return sdf.register(scan, predicted, config);
+            return sdf.register(scan, predicted, matcher);
         }
         if let Some(grid) = &self.grid {
-            return match_scan(grid, scan, predicted, &config.matcher);
+            return match_scan(grid, scan, predicted, matcher);
         }
         let tree = self.octree.read();
         let levels = self.config.map_multi_res_levels;
@@ -128,7 +128,7 @@ impl Maps {
         if self.config.widen_unknown_space {
             map = map.with_widening(self.config.unknown_space_max_level);
         }
-        match_scan(&map, scan, predicted, &config.matcher)
+        match_scan(&map, scan, predicted, matcher)
     }
 
     /// Inserts the scan at `pose`, base height `z`: the grid first (it may refuse, all or

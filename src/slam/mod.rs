@@ -136,16 +136,21 @@ impl Slam {
         let mut predicted = sensors::predict(&self.track.pose, prior.as_ref(), dt);
         let odometry = matches!(prior, Some(MotionPrior::OdometryIncrement { .. }));
         let acceleration = self.acceleration(attitude, predicted.yaw);
-        if self.config.matcher.constant_velocity && !odometry {
+        let velocity_model = self.config.matcher.constant_velocity && !odometry;
+        if velocity_model {
             let moved = self.track.kinematics.predict(acceleration, dt);
             predicted = displaced(&predicted, moved);
         }
+        // The pull towards the prediction weighs each source by how good it is (eq. (51)).
+        let gyro = matches!(prior, Some(MotionPrior::YawRate(_)));
+        let tilt_model = velocity_model && self.config.matcher.tilt_acceleration;
+        let matcher = self.config.matcher.for_prediction(gyro, tilt_model);
         // Gauss–Newton, coarse to fine: ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)],
         // H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [∇M ∂(T⊗dᵢ)/∂T], ∇M interpolated bilinearly (docs/design.md
         // §6.2, eq. (18); ∇M: §5.1, eqs. (11)–(12)).
         let mut matched = self
             .maps
-            .register(&prepared.matched(), &predicted, &self.config)?;
+            .register(&prepared.matched(), &predicted, &matcher)?;
         let matching = clock.lap();
         // A match that puts its endpoints in free space is rejected: keep the prediction and
         // do not map the scan (docs/design.md §8.5).
@@ -171,7 +176,12 @@ impl Slam {
             matching,
             mapping: clock.lap(),
         };
-        self.commit(scan.stamp, &matched, mapped.then_some(here), (floor, acceleration));
+        self.commit(
+            scan.stamp,
+            &matched,
+            mapped.then_some(here),
+            (floor, acceleration),
+        );
         Ok(Estimate {
             stamp: scan.stamp,
             map_from_base: matched.pose.map_from_base(prepared.z, attitude),

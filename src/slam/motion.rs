@@ -63,10 +63,7 @@ impl Kinematics {
     /// velocity carried to the interval's end); the first move is taken as measured.
     pub fn update(&self, moved: (f64, f64), acceleration: (f64, f64), dt: f64) -> Self {
         let (ax, ay) = self.mean_acceleration(acceleration);
-        let measured = (
-            moved.0 / dt + 0.5 * ax * dt,
-            moved.1 / dt + 0.5 * ay * dt,
-        );
+        let measured = (moved.0 / dt + 0.5 * ax * dt, moved.1 / dt + 0.5 * ay * dt);
         let velocity = match self.velocity {
             Some((vx, vy)) => (
                 0.5 * (vx + ax * dt + measured.0),

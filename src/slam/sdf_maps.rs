@@ -7,7 +7,7 @@
 
 use super::projection::StabilizedBeams;
 use crate::config::{MapKind, MapMode, SlamConfig};
-use crate::matching::{MatchResult, StabilizedScan};
+use crate::matching::{MatchResult, MatcherConfig, StabilizedScan};
 use crate::math::Vec3;
 use crate::scan::PlanarPose;
 use crate::sdf::{SdfMap2, SdfMap3, SdfMatchView};
@@ -39,17 +39,13 @@ impl SdfMaps {
         &self,
         scan: &StabilizedScan<'_>,
         predicted: &PlanarPose,
-        config: &SlamConfig,
+        matcher: &MatcherConfig,
     ) -> Result<MatchResult> {
         match self {
-            SdfMaps::TwoD(map) => {
-                SdfMatchView::new(map).match_scan(scan, predicted, &config.matcher)
-            }
-            SdfMaps::ThreeD(map) => SdfMatchView::new(map).with_slice_fallback(true).match_scan(
-                scan,
-                predicted,
-                &config.matcher,
-            ),
+            SdfMaps::TwoD(map) => SdfMatchView::new(map).match_scan(scan, predicted, matcher),
+            SdfMaps::ThreeD(map) => SdfMatchView::new(map)
+                .with_slice_fallback(true)
+                .match_scan(scan, predicted, matcher),
         }
     }
 
