@@ -222,7 +222,7 @@ impl Slam {
         };
         if prepared.matched().points_in_stabilized.is_empty() {
             return Err(Error::Rejected(format!(
-                "scan at {} s has no usable beams",
+                "scan at {} s has no usable beams (none returned, or all outside the 2D z band or floor hits)",
                 scan.stamp
             )));
         }

@@ -100,9 +100,18 @@ fn two_d_mode_rejects_a_scan_with_nothing_in_the_z_band() {
     ahead.ranges.truncate(20);
     let r = s.process(&ahead, &steep, &altitude(1.0), None);
     assert!(matches!(r, Err(Error::Rejected(_))), "{r:?}");
+    // In 3D every endpoint is registered while the floor is unknown (a z reading) …
+    let z = Altitude {
+        kind: AltitudeKind::Z,
+        ..altitude(1.0)
+    };
     assert!(slam(MapMode::ThreeD)
-        .process(&ahead, &steep, &altitude(1.0), None)
+        .process(&ahead, &steep, &z, None)
         .is_ok());
+    // … but below the floor a downward range sees (0.36 m under the base) they are floor
+    // hits, left out of the match (docs/design.md §3.4): nothing is left to register.
+    let r = slam(MapMode::ThreeD).process(&ahead, &steep, &altitude(1.0), None);
+    assert!(matches!(r, Err(Error::Rejected(_))), "{r:?}");
 }
 
 #[test]
