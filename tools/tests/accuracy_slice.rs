@@ -1,12 +1,11 @@
 //! A slice of the accuracy matrix for CI: short flights (20 s, tuning seed 1001) through the real
 //! `octoslam bench-accuracy`, both lasers at 10 Hz, the normal pilot in three worlds and the brisk
-//! pilot in the tilted-wall room, with bounds on the position RMSE and the largest position error
-//! of OctoSLAM's 3D map (constant mapping) that a divergence would break.
+//! pilot in the tilted-wall room and the long hall, with bounds on the position RMSE and the
+//! largest position error of OctoSLAM's 3D map (constant mapping) that a divergence would break.
 //!
 //! The bounds come from the values measured at the commit that added this test (in the comments,
 //! RMSE / max error in m), with margin: RMSE ≤ 1.5 × measured + 0.03 m, max error ≤ 0.5 m (the
-//! matrix's divergence threshold; every measured max error here is ≤ 0.40 m). The flights that
-//! diverge today are `#[ignore]`d with their measured values.
+//! matrix's divergence threshold; every measured max error here is ≤ 0.34 m).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -56,8 +55,7 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// Asserts the 3D-constant run of `world` / `sensor` within the bounds built from `reference`
-/// = (RMSE, max error) (m): the measured values for the flights that hold, the UTM-30LX
-/// tilted-wall flight's for the ignored ones.
+/// = (RMSE, max error) (m), the values measured for that flight.
 fn check(
     rows: &[std::collections::HashMap<String, String>],
     world: &str,
@@ -96,12 +94,12 @@ fn normal_pilot_both_lasers_three_worlds() {
         ],
     );
     assert_eq!(rows.len(), 4 * 2 + 2 * 2 + 2 * 2);
-    check(&rows, "tilted_wall", "urg04lx-10hz", (0.1464, 0.3406));
-    check(&rows, "tilted_wall", "utm30lx-10hz", (0.0605, 0.1092));
-    check(&rows, "long_hall", "urg04lx-10hz", (0.2930, 0.3898));
-    check(&rows, "long_hall", "utm30lx-10hz", (0.1517, 0.1991));
-    check(&rows, "mezzanine", "urg04lx-10hz", (0.0894, 0.1360));
-    check(&rows, "mezzanine", "utm30lx-10hz", (0.0405, 0.0631));
+    check(&rows, "tilted_wall", "urg04lx-10hz", (0.1303, 0.2145));
+    check(&rows, "tilted_wall", "utm30lx-10hz", (0.0275, 0.0610));
+    check(&rows, "long_hall", "urg04lx-10hz", (0.1964, 0.2663));
+    check(&rows, "long_hall", "utm30lx-10hz", (0.1202, 0.1562));
+    check(&rows, "mezzanine", "urg04lx-10hz", (0.0713, 0.1031));
+    check(&rows, "mezzanine", "utm30lx-10hz", (0.0367, 0.0522));
 }
 
 #[test]
@@ -117,11 +115,10 @@ fn brisk_pilot_utm_tilted_wall() {
             "brisk",
         ],
     );
-    check(&rows, "tilted_wall", "utm30lx-10hz", (0.1558, 0.3571));
+    check(&rows, "tilted_wall", "utm30lx-10hz", (0.0589, 0.2159));
 }
 
 #[test]
-#[ignore = "diverges today: tilted_wall / URG-04LX 10 Hz / brisk, 3D constant RMSE 1.568 m, max error 2.452 m"]
 fn brisk_pilot_urg_tilted_wall() {
     let rows = bench(
         "brisk_urg_tilted",
@@ -134,11 +131,10 @@ fn brisk_pilot_urg_tilted_wall() {
             "brisk",
         ],
     );
-    check(&rows, "tilted_wall", "urg04lx-10hz", (0.1558, 0.3571));
+    check(&rows, "tilted_wall", "urg04lx-10hz", (0.1571, 0.2864));
 }
 
 #[test]
-#[ignore = "diverges today: long_hall / brisk, 3D constant RMSE 0.859 m, max error 1.253 m (URG-04LX 10 Hz) and 0.777 m, 1.159 m (UTM-30LX 10 Hz)"]
 fn brisk_pilot_long_hall() {
     let rows = bench(
         "brisk_long_hall",
@@ -151,6 +147,6 @@ fn brisk_pilot_long_hall() {
             "brisk",
         ],
     );
-    check(&rows, "long_hall", "urg04lx-10hz", (0.1558, 0.3571));
-    check(&rows, "long_hall", "utm30lx-10hz", (0.1558, 0.3571));
+    check(&rows, "long_hall", "urg04lx-10hz", (0.2746, 0.3344));
+    check(&rows, "long_hall", "utm30lx-10hz", (0.1517, 0.1947));
 }
