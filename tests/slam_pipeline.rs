@@ -187,6 +187,9 @@ fn config(mode: MapMode, mapping: MappingPolicy) -> SlamConfig {
     c.map.mode = mode;
     c.map.mapping = mapping;
     c.initial_pose = world::truth(0.0).0;
+    // The scripted flight rolls and pitches by ±10° at 0.3–0.7 m/s, as a handheld box does: its
+    // tilt is not a multirotor's acceleration (docs/design.md §8.1), so the model is off.
+    c.matcher.tilt_acceleration = false;
     // The 3D map that 2D mode also records (paper Fig. 3) does not change the track: skip it.
     c.map.octree_in_2d_mode = mode == MapMode::ThreeD;
     c
