@@ -28,10 +28,11 @@ find_package(octoslam REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(OCTOSLAM_ROS_DEPS roscpp nodelet pluginlib std_msgs std_srvs sensor_msgs nav_msgs
-    geometry_msgs tf2 tf2_ros)
+    geometry_msgs tf2 tf2_ros octomap_msgs)
 # The stamp matching is the core's (octoslam::SensorSync, unit-tested in octoslam itself).
 set(OCTOSLAM_ROS_SOURCES src/slam_ros.cpp src/slam_ros_services.cpp src/params.cpp
-    src/msg_convert.cpp src/map_publisher.cpp)
+    src/msg_convert.cpp src/map_publisher.cpp src/octomap_msg.cpp src/octomap_publisher.cpp
+    src/hector_interface.cpp)
 
 if(DEFINED CATKIN_DEVEL_PREFIX OR CATKIN_TOPLEVEL)
   set(OCTOSLAM_ROS_CATKIN ON)

@@ -26,6 +26,8 @@
   <depend>geometry_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <!-- octomap_msgs: an installed package, else ros/octomap_msgs of octoslam (types only). -->
+  <depend>octomap_msgs</depend>
   <depend>eigen</depend>
   <!-- octoslam itself (find_package(octoslam), the CMake package of the Rust crate with the
        C++ facade) has no rosdep key: build and install it first (see README.md). -->

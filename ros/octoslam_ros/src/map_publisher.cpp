@@ -15,6 +15,7 @@ MapPublisher::MapPublisher(ros::NodeHandle nh, const MapPublisherConfig& config,
     : config_(config), source_(std::move(source)) {
   cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>(config_.cloud_topic, 1, true);
   grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>(config_.grid_topic, 1, true);
+  metadata_pub_ = nh.advertise<nav_msgs::MapMetaData>(config_.metadata_topic, 1, true);
   if (config_.period > 0) thread_ = std::thread(&MapPublisher::run, this);
 }
 
@@ -43,7 +44,8 @@ void MapPublisher::run() {
 
 void MapPublisher::publishOnce() {
   const bool want_cloud = cloud_pub_.getNumSubscribers() > 0;
-  const bool want_grid = grid_pub_.getNumSubscribers() > 0;
+  const bool want_grid =
+      grid_pub_.getNumSubscribers() > 0 || metadata_pub_.getNumSubscribers() > 0;
   if (!want_cloud && !want_grid) return;
   std::unique_ptr<octoslam::MapReader> reader = source_();
   if (!reader) return;
@@ -61,6 +63,7 @@ void MapPublisher::publishOnce() {
     grid.header.frame_id = config_.map_frame;
     grid.info.map_load_time = now;
     grid_pub_.publish(grid);
+    metadata_pub_.publish(grid.info);
   }
 }
 

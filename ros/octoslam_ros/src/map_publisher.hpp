@@ -1,6 +1,6 @@
 // MapPublisher: a thread that publishes the live map every `map_pub_period` seconds as
 // sensor_msgs/PointCloud2 (occupied voxel centres) and nav_msgs/OccupancyGrid (the slice
-// z ± slice_thickness / 2 around the current altitude), both latched, without blocking scan
+// z ± slice_thickness / 2 around the current altitude, with its nav_msgs/MapMetaData), latched, without blocking scan
 // processing: it reads the map through an octoslam::MapReader, never through the Slam. A
 // topic without subscribers costs nothing.
 //
@@ -23,6 +23,7 @@ namespace octoslam_ros {
 struct MapPublisherConfig {
   std::string map_frame = "map";
   std::string cloud_topic = "octomap_point_cloud_centers", grid_topic = "map";
+  std::string metadata_topic = "map_metadata";  ///< nav_msgs/MapMetaData of the grid
   double period = 2.0;           ///< s
   double slice_thickness = 0.3;  ///< m
 };
@@ -46,7 +47,7 @@ class MapPublisher {
 
   MapPublisherConfig config_;
   ReaderSource source_;
-  ros::Publisher cloud_pub_, grid_pub_;
+  ros::Publisher cloud_pub_, grid_pub_, metadata_pub_;
   std::atomic<double> altitude_{0.0};
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -24,6 +24,7 @@ MapPublisherConfig mapPublisherConfig(const Params& p) {
   c.map_frame = p.map_frame;
   c.cloud_topic = p.cloud_topic;
   c.grid_topic = p.grid_topic;
+  c.metadata_topic = p.grid_topic + "_metadata";
   c.period = p.map_pub_period;
   c.slice_thickness = p.slice_thickness;
   return c;
@@ -59,13 +60,26 @@ SlamRos::SlamRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   map_publisher_.reset(new MapPublisher(nh_, mapPublisherConfig(params_), [this] {
     return mapReader();
   }));
+  octomap_publisher_.reset(new OctomapPublisher(
+      nh_,
+      OctomapPublisherConfig::load(pnh_, params_.map_frame, params_.map_pub_period,
+                                   params_.slam.map_resolution),
+      [this] { return mapReader(); }));
+  HectorHooks hooks;
+  hooks.reset = [this] { resetSlam(); };
+  hooks.set_pose = [this](double x, double y, double yaw) { return setPose(x, y, yaw); };
+  hooks.reader = [this] { return mapReader(); };
+  hector_.reset(new HectorInterface(
+      nh_, HectorInterfaceConfig::load(pnh_, params_.map_frame, params_.slice_thickness),
+      std::move(hooks)));
   ROS_INFO("octoslam %s: %s mode, %.3f m, scans on %s (queue %d)", octoslam::version().c_str(),
            params_.slam.mode == octoslam::MapMode::Map3D ? "3d" : "2d",
            params_.slam.map_resolution, scan_sub_.getTopic().c_str(), q);
 }
 
 SlamRos::~SlamRos() {
-  map_publisher_.reset();  // joins the map thread before the Slam goes
+  octomap_publisher_.reset();  // joins the map threads before the Slam goes
+  map_publisher_.reset();
   reportStats();
 }
 
@@ -258,6 +272,7 @@ void SlamRos::publish(const octoslam::Estimate& estimate, const std_msgs::Header
   if (std::isfinite(roll_pitch_variance_)) variances.roll_pitch = roll_pitch_variance_;
   fillPoseCovariance(estimate.covariance, variances, &pose.pose.covariance);
   pose_pub_.publish(pose);
+  hector_->publishPose(pose);
   map_publisher_->setAltitude(estimate.map_from_base.translation().z());
   if (!params_.pub_map_odom_transform) return;
   geometry_msgs::TransformStamped tf;

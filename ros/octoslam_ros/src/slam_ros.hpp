@@ -3,7 +3,9 @@
 // topics, matches the readings to every scan stamp (octoslam::SensorSync: the core's stamp
 // matching, with the rules of `octoslam run`), runs octoslam::Slam, and publishes the pose (with
 // the core's covariance), tf map → base_frame (or map → odom), and — from MapPublisher's thread,
-// through a MapReader — the map as a point cloud and an occupancy grid slice. Services: save_map (octoslam_ros/SaveMap), reset (std_srvs/Trigger).
+// through a MapReader — the map as a point cloud and an occupancy grid slice, and (OctomapPublisher)
+// as octomap_msgs/Octomap; hector_mapping's interface (HectorInterface). Services: save_map (octoslam_ros/SaveMap), reset (std_srvs/Trigger),
+// octomap_binary / octomap_full (octomap_msgs/GetOctomap).
 //
 // Threads: every callback runs on the node handle's callback queue, one at a time (the
 // nodelet uses its single-threaded handle); only the map thread runs beside it.
@@ -30,7 +32,9 @@
 #include <string>
 #include <vector>
 
+#include "hector_interface.hpp"
 #include "map_publisher.hpp"
+#include "octomap_publisher.hpp"
 #include "params.hpp"
 
 // Counts a skipped scan and warns, throttled per call site (ROS_WARN_THROTTLE), so that each
@@ -70,6 +74,8 @@ class SlamRos {
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
   bool onSaveMap(octoslam_ros::SaveMap::Request& req, octoslam_ros::SaveMap::Response& res);
   bool onReset(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  void resetSlam();                               ///< map, pose and stamp matching back to start
+  bool setPose(double x, double y, double yaw);  ///< the pose the next scan is matched from
 
   bool acceptScanStamp(const sensor_msgs::LaserScan& msg);
   void warnPush(octoslam::PushResult result, const char* what);
@@ -113,6 +119,8 @@ class SlamRos {
   ros::Publisher pose_pub_;
   ros::ServiceServer save_srv_, reset_srv_;
   std::unique_ptr<MapPublisher> map_publisher_;
+  std::unique_ptr<OctomapPublisher> octomap_publisher_;  ///< octomap_msgs topics and services
+  std::unique_ptr<HectorInterface> hector_;              ///< hector_mapping's topics and services
 };
 
 }  // namespace octoslam_ros

@@ -1,6 +1,7 @@
 // SlamRos: creating the Slam (laser mount from tf2), the services, skip bookkeeping and the
 // statistics printed at shutdown.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <numeric>
@@ -74,6 +75,13 @@ bool SlamRos::onSaveMap(octoslam_ros::SaveMap::Request& req,
 }
 
 bool SlamRos::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  resetSlam();
+  res.success = true;
+  res.message = "map and pose reset";
+  return true;
+}
+
+void SlamRos::resetSlam() {
   {
     std::lock_guard<std::mutex> lock(slam_mutex_);
     if (slam_) slam_->reset();
@@ -82,9 +90,22 @@ bool SlamRos::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& 
   sync_.clear();
   last_used_ = NAN;
   newest_scan_ = -INFINITY;
-  res.success = true;
-  res.message = "map and pose reset";
-  ROS_INFO("octoslam: %s", res.message.c_str());
+  ROS_INFO("octoslam: map and pose reset");
+}
+
+// Before the first scan the pose becomes the initial pose of the Slam to be created.
+bool SlamRos::setPose(double x, double y, double yaw) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw)) return false;
+  if (!slam_) {
+    params_.slam.initial_pose = Eigen::Vector3d(x, y, yaw);
+    return true;
+  }
+  try {
+    slam_->setInitialPose(Eigen::Vector3d(x, y, yaw));
+  } catch (const octoslam::Error& e) {
+    ROS_WARN("octoslam: set pose: %s", e.what());
+    return false;
+  }
   return true;
 }
 

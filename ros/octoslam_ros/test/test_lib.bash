@@ -131,9 +131,37 @@ drain_poses() {
     done
 }
 
-# While the SLAM still runs: the map topics, save_map (.bt and .ot), reset.
+# check_octomap_md5 DIR — the generated octomap_msgs headers carry upstream's MD5 sums (the
+# wire types of octomap_server and its clients).
+check_octomap_md5() {
+    local name sum got
+    while read -r name sum; do
+        got="$(grep -o 'return "[0-9a-f]\{32\}"' "$1/$name.h" | head -1 | cut -d'"' -f2)"
+        [ "$got" = "$sum" ] || fail "octomap_msgs/$name: MD5 $got, upstream $sum ($1)"
+    done <<'SUMS'
+Octomap 9a45536b45c5e409cd49f04bb2d9999f
+OctomapWithPose 20b380aca6a508a657e95526cddaf618
+GetOctomap be9d2869d24fe40d6bc21ac21f6bb2c5
+BoundingBoxQuery 93aa3d73b866f04880927745f4aab303
+SUMS
+    echo "octomap_msgs MD5 sums as upstream's: $1"
+}
+
+# build_octomap_check INCLUDE_DIR OUT — the liboctomap reader of the octomap_msgs interface.
+build_octomap_check() {
+    g++ -std=c++14 -O1 -o "$2" "$pkg/test/octomap_check.cpp" -I"$1" \
+        $(pkg-config --cflags --libs octomap) -lroscpp -lrosconsole -lroscpp_serialization \
+        -lrostime -lboost_system >"$work/octomap_check.log" 2>&1 ||
+        { cat "$work/octomap_check.log"; fail "octomap_check does not build"; }
+}
+
+# While the SLAM still runs: the map topics, the octomap_msgs interface, save_map (.bt and
+# .ot), reset.
 probe_map() {
     local d="$work/runs/$1"
+    "$work/octomap_check" /octoslam "$d" >"$d/octomap.txt" 2>&1 ||
+        { cat "$d/octomap.txt"; fail "$1: octomap_msgs interface"; }
+    grep "nodes:" "$d/octomap.txt"
     $py "$pkg/test/rostool.py" has_topic /octomap_point_cloud_centers 15 >"$d/cloud.txt" ||
         fail "$1: no point cloud"
     $py "$pkg/test/rostool.py" has_topic /map 15 >"$d/grid.txt" || fail "$1: no occupancy grid"
