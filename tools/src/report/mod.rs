@@ -9,6 +9,8 @@
 //!   error over time.
 //! - [`write_map_slice`] ([`MapSlice`]): the occupied voxels of an octree within an altitude
 //!   band, seen from above, with trajectories on top.
+//! - [`write_map_view`] ([`MapView`], [`Camera`], [`ViewStats`]): the occupied voxels of an
+//!   octree as cubes shaded by height under an orthographic camera, with trajectories on top.
 //! - [`Markdown`]: a small Markdown document builder; [`trial_row`] / [`TRIAL_COLUMNS`] format
 //!   trial statistics for it, [`text_table`] for the terminal.
 //! - [`check_png`]: structural validation of a PNG file (chunks, CRCs, image data size).
@@ -17,6 +19,7 @@ mod box_plot;
 mod font;
 mod line_plot;
 mod map_slice;
+mod map_view;
 mod markdown;
 mod palette;
 mod png_check;
@@ -28,6 +31,7 @@ mod plot_tests;
 pub use box_plot::{write_box_plot, BoxEntry, BoxGroup, BoxPlot};
 pub use line_plot::{write_line_plot, LinePlot, Series};
 pub use map_slice::{write_map_slice, MapSlice};
+pub use map_view::{write_map_view, Camera, MapView, ViewStats};
 pub use markdown::Markdown;
 pub use png_check::check_png;
 pub use table::{text_table, trial_row, TRIAL_COLUMNS};

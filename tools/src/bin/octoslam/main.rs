@@ -1,7 +1,8 @@
 //! `octoslam`: the command-line program.
 //!
 //! Subcommands mirroring Debian's octomap-tools (same arguments, same output files):
-//! `graph2tree`, `convert` (= `convert_octree`), `compare` (= `compare_octrees`), plus `info`.
+//! `graph2tree`, `convert` (= `convert_octree`), `compare` (= `compare_octrees`), plus `info`
+//! and `view` (a 3D picture of a tree).
 //!
 //! SLAM subcommands: `sim` (a simulated flight → bag), `run` (replay a bag or CARMEN log),
 //! `eval` (trajectory metrics), `demo` (the paper's Fig. 2 experiment with a report folder),
@@ -17,6 +18,7 @@ mod info;
 mod run;
 mod sim;
 mod tree_file;
+mod view;
 
 use clap::{Parser, Subcommand};
 
@@ -38,6 +40,8 @@ enum Command {
     Compare(compare::Args),
     /// Print a tree's statistics.
     Info(info::Args),
+    /// Render a tree's occupied voxels in 3D (shaded by height) to a PNG.
+    View(view::Args),
     /// Simulate a flight through a built-in world and record it as a ROS 1 bag.
     Sim(sim::Args),
     /// Score an estimated trajectory against a ground truth or a CARMEN corrected log.
@@ -59,6 +63,7 @@ fn main() {
         Command::Convert(a) => convert::run(&a),
         Command::Compare(a) => compare::run(&a),
         Command::Info(a) => info::run(&a),
+        Command::View(a) => view::run(&a),
         Command::Sim(a) => sim::run(&a),
         Command::Eval(a) => eval::run(&a),
         Command::Run(a) => run::run(&a),
