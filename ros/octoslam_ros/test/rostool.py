@@ -9,7 +9,17 @@
   rostool.py wait_service SERVICE [S]   waits up to S seconds (default 30) for a service
   rostool.py has_topic TOPIC [S]        waits up to S seconds for one message on a topic of
                                         any type (prints its type)
+  rostool.py count TOPIC OUT            counts the messages of any type on TOPIC into OUT
+                                        (rewritten per message) until SIGINT; touches
+                                        OUT.ready once connected to the publisher
+  rostool.py hector_probe               hector_mapping's interface of a running node: the
+                                        dynamic_map service, map_metadata, then publishes
+                                        /initialpose (0.5, -0.25, 0.3) and /syscommand "reset"
+  rostool.py check_rviz FILE            parses an rviz configuration (YAML) and checks that it
+                                        shows the map slice, the voxels, the pose and tf in
+                                        the fixed frame map
 """
+import math
 import sys
 import time
 
@@ -40,6 +50,59 @@ def listen(topic, out_path):
     out.close()
 
 
+def wait_connected(endpoint, what, seconds=60.0):
+    deadline = time.time() + seconds
+    while endpoint.get_num_connections() == 0 and time.time() < deadline and not rospy.is_shutdown():
+        time.sleep(0.05)
+    if endpoint.get_num_connections() == 0:
+        sys.exit("no connection on %s within %g s" % (what, seconds))
+
+
+def count(topic, out_path):
+    n = [0]
+
+    def on_msg(_):
+        n[0] += 1
+        with open(out_path, "w") as out:
+            out.write("%d\n" % n[0])
+
+    rospy.init_node("octoslam_test_counter", anonymous=True)
+    with open(out_path, "w") as out:
+        out.write("0\n")
+    sub = rospy.Subscriber(topic, rospy.AnyMsg, on_msg, queue_size=1000)
+    wait_connected(sub, topic)
+    open(out_path + ".ready", "w").close()
+    rospy.spin()
+
+
+def hector_probe():
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    from nav_msgs.msg import MapMetaData
+    from nav_msgs.srv import GetMap
+    from std_msgs.msg import String
+
+    rospy.init_node("octoslam_test_hector", anonymous=True)
+    rospy.wait_for_service("/dynamic_map", timeout=30)
+    grid = rospy.ServiceProxy("/dynamic_map", GetMap)().map
+    if grid.info.width == 0 or grid.info.height == 0 or grid.header.frame_id != "map":
+        sys.exit("dynamic_map: empty grid or frame %r" % grid.header.frame_id)
+    known = sum(1 for c in grid.data if c >= 0)
+    meta = rospy.wait_for_message("/map_metadata", MapMetaData, timeout=15)
+    print("dynamic_map: %dx%d cells of %.3f m, %d known; map_metadata %dx%d" % (
+        grid.info.width, grid.info.height, grid.info.resolution, known, meta.width, meta.height))
+    pose = PoseWithCovarianceStamped()
+    pose.header.frame_id = "map"
+    pose.header.stamp = rospy.Time.now()
+    pose.pose.pose.position.x, pose.pose.pose.position.y = 0.5, -0.25
+    pose.pose.pose.orientation.z, pose.pose.pose.orientation.w = math.sin(0.15), math.cos(0.15)
+    for topic, msg in (("/initialpose", pose), ("/syscommand", String(data="reset"))):
+        pub = rospy.Publisher(topic, type(msg), queue_size=1, latch=True)
+        wait_connected(pub, topic, 15.0)
+        pub.publish(msg)
+        time.sleep(0.5)  # the node handles it before the next one (its own queue)
+        print("published %s" % topic)
+
+
 def call(kind, service, *args):
     rospy.wait_for_service(service, timeout=30)
     if kind == "save_map":
@@ -66,7 +129,35 @@ def has_topic(topic, seconds="30"):
     print("%s: %s" % (topic, m._type))
 
 
+# The displays of octoslam.rviz: class → the topic it must show (None: no topic).
+RVIZ_DISPLAYS = {
+    "rviz/Map": "/map",
+    "rviz/PointCloud2": "/octomap_point_cloud_centers",
+    "rviz/PoseWithCovariance": "/poseupdate",
+    "rviz/TF": None,
+}
+
+
+def check_rviz(path):
+    import yaml
+    with open(path) as f:
+        config = yaml.safe_load(f)
+    manager = config["Visualization Manager"]
+    frame = manager["Global Options"]["Fixed Frame"]
+    if frame != "map":
+        sys.exit("%s: fixed frame %r, expected map" % (path, frame))
+    shown = {d["Class"]: d.get("Topic") for d in manager["Displays"] if d.get("Enabled", True)}
+    for cls, topic in RVIZ_DISPLAYS.items():
+        if cls not in shown:
+            sys.exit("%s: no %s display" % (path, cls))
+        if topic is not None and shown[cls] != topic:
+            sys.exit("%s: %s shows %r, expected %s" % (path, cls, shown[cls], topic))
+    print("%s: %d displays (%s), fixed frame %s" % (path, len(shown), ", ".join(sorted(shown)), frame))
+
+
 def main(argv):
+    if len(argv) == 2 and argv[1] == "hector_probe":
+        return hector_probe()
     if len(argv) < 3:
         raise SystemExit(__doc__)
     cmd = argv[1]
@@ -78,6 +169,10 @@ def main(argv):
         rospy.wait_for_service(argv[2], timeout=float(argv[3]) if len(argv) > 3 else 30)
     elif cmd == "has_topic":
         has_topic(*argv[2:])
+    elif cmd == "count":
+        count(argv[2], argv[3])
+    elif cmd == "check_rviz":
+        check_rviz(argv[2])
     else:
         raise SystemExit(__doc__)
 

@@ -101,8 +101,15 @@ run_slam() {
     $py "$pkg/test/rostool.py" wait_service /octoslam/save_map 60 ||
         { cat "$work/logs/$slam.log"; fail "$name: octoslam did not start"; }
     spawn "$name-listener" $py "$pkg/test/rostool.py" listen /pose "$d/poses.tum"
-    for _ in $(seq 600); do [ -f "$d/poses.tum.ready" ] && break; sleep 0.1; done
-    [ -f "$d/poses.tum.ready" ] || fail "$name: the pose listener did not connect"
+    local counted=()
+    case "$name" in flight-*) counted=(slam_out_pose poseupdate) ;; esac
+    for t in "${counted[@]}"; do
+        spawn "$name-count-$t" $py "$pkg/test/rostool.py" count "/$t" "$d/$t.count"
+    done
+    for f in poses.tum "${counted[@]/%/.count}"; do
+        for _ in $(seq 600); do [ -f "$d/$f.ready" ] && break; sleep 0.1; done
+        [ -f "$d/$f.ready" ] || fail "$name: the listener for $f did not connect"
+    done
     local cpu0
     cpu0="$(cpu_ticks "${pid_of[$slam]}")"
     spawn "$name-play" rosbag play -r "$rate" -d 1 --wait-for-subscribers "$bag" \
@@ -113,6 +120,7 @@ run_slam() {
     echo "$(( $(cpu_ticks "${pid_of[$slam]}") - cpu0 )) $(getconf CLK_TCK)" >"$d/cpu_ticks"
     case "$name" in flight-*) probe_map "$name" ;; esac
     stop "$name-listener"
+    for t in "${counted[@]}"; do stop "$name-count-$t"; done
     if [ "$kind" = nodelet ]; then stop "$name-loader"; fi
     stop "$slam"
     cp "$work/logs/$slam.log" "$d/slam.log"
@@ -155,8 +163,8 @@ build_octomap_check() {
         { cat "$work/octomap_check.log"; fail "octomap_check does not build"; }
 }
 
-# While the SLAM still runs: the map topics, the octomap_msgs interface, save_map (.bt and
-# .ot), reset.
+# While the SLAM still runs: the octomap_msgs interface, the map topics, save_map (.bt and
+# .ot), hector_mapping's interface (ends with a syscommand reset), the reset service.
 probe_map() {
     local d="$work/runs/$1"
     "$work/octomap_check" /octoslam "$d" >"$d/octomap.txt" 2>&1 ||
@@ -171,6 +179,8 @@ probe_map() {
         fail "$1: save_map .ot"
     if $py "$pkg/test/rostool.py" save_map /octoslam/save_map "$d/no/such/dir/map.bt" \
         >>"$d/save.txt"; then fail "$1: save_map into a missing directory succeeded"; fi
+    $py "$pkg/test/rostool.py" hector_probe >"$d/hector.txt" 2>&1 ||
+        { cat "$d/hector.txt"; fail "$1: hector_mapping interface"; }
     $py "$pkg/test/rostool.py" reset /octoslam/reset >"$d/reset.txt" || fail "$1: reset"
 }
 
@@ -194,6 +204,22 @@ check_map() {
         { cat "$d/convert.txt"; fail "$1: convert_octree could not read map.bt"; }
     [ -s "$d/converted.ot" ] || fail "$1: convert_octree wrote nothing"
     echo "$1: convert_octree read map.bt ($(stat -c %s "$d/map.bt") bytes) and wrote converted.ot"
+}
+
+# check_hector NAME — hector_mapping's outputs: one slam_out_pose and one poseupdate per pose;
+# the initialpose and syscommand of hector_probe reached the SLAM.
+check_hector() {
+    local d="$work/runs/$1" poses t n
+    poses="$(wc -l <"$d/poses.tum")"
+    for t in slam_out_pose poseupdate; do
+        n="$(cat "$d/$t.count")"
+        [ "$n" = "$poses" ] || fail "$1: $n messages on /$t, $poses on /pose"
+    done
+    cat "$d/hector.txt"
+    grep -q "matched from (0.500 m, -0.250 m, 0.300 rad)" "$d/slam.log" ||
+        fail "$1: /initialpose did not set the pose"
+    grep -q 'syscommand "reset"' "$d/slam.log" || fail "$1: /syscommand reset ignored"
+    echo "$1: $poses poses on /pose, /slam_out_pose and /poseupdate; initialpose and syscommand handled"
 }
 
 report_stats() {
