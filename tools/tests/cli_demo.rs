@@ -86,7 +86,7 @@ fn demo_one_trial_writes_the_report() {
             .filter(|l| l.split_whitespace().next() == Some(world) && l.contains(" map "))
             .count();
         assert_eq!(rows, 4, "four methods for {world}:\n{stdout}");
-        for plot in ["fig2", "trajectories", "error", "map_slice"] {
+        for plot in ["fig2", "trajectories", "error", "map_slice", "map_view"] {
             let found: Vec<_> = std::fs::read_dir(out.join("plots"))
                 .unwrap()
                 .map(|e| e.unwrap().path())

@@ -12,8 +12,8 @@ use octoslam::octree::OcTree;
 use octoslam::Result;
 use octoslam_tools::io::{replace_with, write_atomic, write_tum_file};
 use octoslam_tools::report::{
-    write_box_plot, write_line_plot, write_map_slice, BoxEntry, BoxGroup, BoxPlot, LinePlot,
-    MapSlice, Markdown, Series,
+    write_box_plot, write_line_plot, write_map_slice, write_map_view, BoxEntry, BoxGroup, BoxPlot,
+    Camera, LinePlot, MapSlice, MapView, Markdown, Series,
 };
 use octoslam_tools::sim::Flight;
 
@@ -160,6 +160,33 @@ fn map_slice_plot(c: &Context<'_>, flight: &Flight, mode: MapMode, path: &Path) 
     Ok(true)
 }
 
+/// The whole octree of the first trial's constant-mapping run in `mode` in 3D (isometric,
+/// coloured by height) with the estimate on top; `false` when that run kept no map.
+fn map_view_plot(c: &Context<'_>, flight: &Flight, mode: MapMode, path: &Path) -> Result<bool> {
+    let Some(run) = find(c, &flight.world, 0, (mode, MappingPolicy::Constant)) else {
+        return Ok(false);
+    };
+    let Some(bytes) = run.map_bt.as_ref() else {
+        return Ok(false);
+    };
+    let tree = OcTree::from_bt(bytes)?;
+    let estimate = run.trajectory.iter();
+    let view = MapView {
+        title: format!(
+            "{}: octree from {} SLAM (3D view)",
+            flight.world,
+            mode_name(mode)
+        ),
+        tree: &tree,
+        camera: Camera::ISOMETRIC,
+        trajectories: vec![estimate.map(|p| p.pose.translation.vector.into()).collect()],
+    };
+    replace_with(path, |tmp| {
+        write_map_view(tmp, &view, (1000, 800)).map(drop)
+    })?;
+    Ok(true)
+}
+
 /// The plots of one world; returns the files written (relative to the report folder).
 fn world_plots(c: &Context<'_>, flight: &Flight, seed: u64) -> Result<Vec<String>> {
     let (out, world) = (&c.args.out, flight.world.as_str());
@@ -186,6 +213,13 @@ fn world_plots(c: &Context<'_>, flight: &Flight, seed: u64) -> Result<Vec<String
         );
         if map_slice_plot(c, flight, mode, &out.join(&name))? {
             written.push(name);
+        }
+        let view = format!(
+            "plots/map_view_{world}_{}.png",
+            method_tag(mode, MappingPolicy::Constant)
+        );
+        if map_view_plot(c, flight, mode, &out.join(&view))? {
+            written.push(view);
         }
     }
     Ok(written)
