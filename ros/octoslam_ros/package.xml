@@ -7,7 +7,8 @@
     ROS 1 node and nodelet for OctoSLAM: 2D-laser 6-DoF SLAM on a 3D occupancy octree
     (byte-for-byte OctoMap 1.9.7). Inputs: sensor_msgs/LaserScan, sensor_msgs/Imu,
     sensor_msgs/Range, optional nav_msgs/Odometry. Outputs: the pose with covariance, tf, the
-    map as a point cloud and an occupancy-grid slice; services save_map and reset.
+    map as a point cloud, an occupancy-grid slice and octomap_msgs/Octomap; services save_map,
+    reset and octomap_server's GetOctomap; hector_mapping's topics and services.
   </description>
   <maintainer email="octoslam@example.org">octoslam developers</maintainer>
   <license>BSD-3-Clause</license>
@@ -29,6 +30,7 @@
   <!-- octomap_msgs: an installed package, else ros/octomap_msgs of octoslam (types only). -->
   <depend>octomap_msgs</depend>
   <depend>eigen</depend>
+  <exec_depend>rviz</exec_depend>
   <!-- octoslam itself (find_package(octoslam), the CMake package of the Rust crate with the
        C++ facade) has no rosdep key: build and install it first (see README.md). -->
 

@@ -45,6 +45,7 @@ HectorInterface::HectorInterface(ros::NodeHandle nh, const HectorInterfaceConfig
     dynamic_map_srv_ = nh.advertiseService("dynamic_map", &HectorInterface::onDynamicMap, this);
   }
   reset_map_srv_ = nh.advertiseService("reset_map", &HectorInterface::onResetMap, this);
+  pause_srv_ = nh.advertiseService("pause_mapping", &HectorInterface::onPause, this);
 }
 
 void HectorInterface::publishPose(const geometry_msgs::PoseWithCovarianceStamped& pose) {
@@ -102,6 +103,15 @@ bool HectorInterface::onResetMap(std_srvs::Trigger::Request&, std_srvs::Trigger:
   hooks_.reset();
   res.success = true;
   res.message = "map and pose reset";
+  return true;
+}
+
+bool HectorInterface::onPause(std_srvs::SetBool::Request& req,
+                              std_srvs::SetBool::Response& res) {
+  hooks_.pause(req.data);
+  res.success = true;
+  res.message = req.data ? "scan processing paused" : "scan processing resumed";
+  ROS_INFO("octoslam: %s", res.message.c_str());
   return true;
 }
 

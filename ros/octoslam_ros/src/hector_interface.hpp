@@ -4,7 +4,8 @@
 // (std_msgs/String, "reset" clears map and pose); `initialpose`
 // (geometry_msgs/PoseWithCovarianceStamped in map_frame: the next scan is matched from it, the
 // map stays); the services `dynamic_map` (nav_msgs/GetMap: the occupancy-grid slice at the
-// current height, as the `map` topic) and `reset_map` (std_srvs/Trigger). The `map` and
+// current height, as the `map` topic), `reset_map` (std_srvs/Trigger) and `pause_mapping`
+// (std_srvs/SetBool: true drops the scans until false). The `map` and
 // `map_metadata` topics are MapPublisher's. Names are private parameters (README.md), defaults
 // as hector_mapping's.
 //
@@ -18,6 +19,7 @@
 #include <nav_msgs/GetMap.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
+#include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 
 #include <functional>
@@ -43,6 +45,7 @@ struct HectorInterfaceConfig {
 struct HectorHooks {
   std::function<void()> reset;                                 ///< clear map and pose
   std::function<bool(double x, double y, double yaw)> set_pose;  ///< m, m, rad; false: refused
+  std::function<void(bool)> pause;                             ///< drop the scans (or not)
   MapPublisher::ReaderSource reader;                           ///< the live map (or null)
 };
 
@@ -58,13 +61,14 @@ class HectorInterface {
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
   bool onDynamicMap(nav_msgs::GetMap::Request&, nav_msgs::GetMap::Response& res);
   bool onResetMap(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
 
   HectorInterfaceConfig config_;
   HectorHooks hooks_;
   double altitude_ = 0.0;  ///< m, the base height of the last pose (the slice follows it)
   ros::Publisher slam_out_pose_pub_, pose_update_pub_;
   ros::Subscriber sys_sub_, initial_pose_sub_;
-  ros::ServiceServer dynamic_map_srv_, reset_map_srv_;
+  ros::ServiceServer dynamic_map_srv_, reset_map_srv_, pause_srv_;
 };
 
 }  // namespace octoslam_ros

@@ -69,6 +69,7 @@ SlamRos::SlamRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   hooks.reset = [this] { resetSlam(); };
   hooks.set_pose = [this](double x, double y, double yaw) { return setPose(x, y, yaw); };
   hooks.reader = [this] { return mapReader(); };
+  hooks.pause = [this](bool pause) { paused_ = pause; };
   hector_.reset(new HectorInterface(
       nh_, HectorInterfaceConfig::load(pnh_, params_.map_frame, params_.slice_thickness),
       std::move(hooks)));
@@ -165,6 +166,10 @@ bool SlamRos::acceptScanStamp(const sensor_msgs::LaserScan& msg) {
 
 void SlamRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   ++stats_.received;
+  if (paused_) {
+    OCTOSLAM_SKIP("scan processing paused (pause_mapping)", msg->header.stamp.toSec());
+    return;
+  }
   if (!acceptScanStamp(*msg)) return;
   newest_scan_ = msg->header.stamp.toSec();
   pending_.push_back(Pending{msg, ros::SteadyTime::now()});

@@ -110,6 +110,7 @@ class SlamRos {
   uint32_t last_seq_ = 0;
   bool has_seq_ = false;
   double roll_pitch_variance_ = NAN;  ///< from the IMU message, NaN when it gives none
+  bool paused_ = false;               ///< pause_mapping: scans are dropped
   ScanStats stats_;
 
   tf2_ros::Buffer tf_buffer_;

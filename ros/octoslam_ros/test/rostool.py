@@ -13,7 +13,8 @@
                                         (rewritten per message) until SIGINT; touches
                                         OUT.ready once connected to the publisher
   rostool.py hector_probe               hector_mapping's interface of a running node: the
-                                        dynamic_map service, map_metadata, then publishes
+                                        dynamic_map service, map_metadata, pause_mapping
+                                        on and off, then publishes
                                         /initialpose (0.5, -0.25, 0.3) and /syscommand "reset"
   rostool.py check_rviz FILE            parses an rviz configuration (YAML) and checks that it
                                         shows the map slice, the voxels, the pose and tf in
@@ -95,6 +96,12 @@ def hector_probe():
     pose.header.stamp = rospy.Time.now()
     pose.pose.pose.position.x, pose.pose.pose.position.y = 0.5, -0.25
     pose.pose.pose.orientation.z, pose.pose.pose.orientation.w = math.sin(0.15), math.cos(0.15)
+    from std_srvs.srv import SetBool
+    for pause in (True, False):
+        res = rospy.ServiceProxy("/pause_mapping", SetBool)(data=pause)
+        if not res.success:
+            sys.exit("pause_mapping %s failed: %s" % (pause, res.message))
+        print("pause_mapping %s: %s" % (pause, res.message))
     for topic, msg in (("/initialpose", pose), ("/syscommand", String(data="reset"))):
         pub = rospy.Publisher(topic, type(msg), queue_size=1, latch=True)
         wait_connected(pub, topic, 15.0)
