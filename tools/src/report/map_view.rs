@@ -300,3 +300,59 @@ pub fn write_map_view(path: &Path, view: &MapView<'_>, size: (u32, u32)) -> Resu
         z_range: z,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn camera_basis_is_right_handed_and_orthonormal() {
+        for (az, el) in [(225.0, 35.264), (0.0, 0.0), (-90.0, 90.0), (30.0, -45.0)] {
+            let camera = Camera {
+                azimuth_deg: az,
+                elevation_deg: el,
+            };
+            let [c, r, u] = camera.basis().unwrap();
+            for (a, b, want) in [
+                (c, c, 1.0),
+                (r, r, 1.0),
+                (u, u, 1.0),
+                (c, r, 0.0),
+                (r, u, 0.0),
+            ] {
+                assert!((dot(a, b) - want).abs() < 1e-12, "{az} {el}");
+            }
+            // right × up = towards the camera
+            let cross = [
+                r[1] * u[2] - r[2] * u[1],
+                r[2] * u[0] - r[0] * u[2],
+                r[0] * u[1] - r[1] * u[0],
+            ];
+            assert!((dot(cross, c) - 1.0).abs() < 1e-12, "{az} {el}");
+        }
+        let bad = Camera {
+            azimuth_deg: 0.0,
+            elevation_deg: 91.0,
+        };
+        assert!(bad.basis().is_err());
+    }
+
+    #[test]
+    fn three_faces_face_an_isometric_camera() {
+        let [towards, _, _] = Camera::ISOMETRIC.basis().unwrap();
+        let faces = visible_faces(towards);
+        let normals: Vec<[f64; 3]> = faces.iter().map(|f| f.0).collect();
+        assert_eq!(
+            normals,
+            vec![[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]]
+        );
+        let v = Voxel {
+            center: [1.0, 2.0, 3.0],
+            half: 0.5,
+        };
+        let top = face_corners(&v, [0.0, 0.0, 1.0]);
+        assert!(top.iter().all(|p| p[2] == 3.5));
+        assert_eq!(height_color(0.0, 1.0), RGBColor(38, 38, 255));
+        assert_eq!(height_color(1.0, 1.0), RGBColor(255, 38, 38));
+    }
+}
