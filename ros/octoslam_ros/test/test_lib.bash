@@ -159,7 +159,7 @@ SUMS
 build_octomap_check() {
     g++ -std=c++14 -O1 -o "$2" "$pkg/test/octomap_check.cpp" -I"$1" \
         $(pkg-config --cflags --libs octomap) -lroscpp -lrosconsole -lroscpp_serialization \
-        -lrostime -lboost_system >"$work/octomap_check.log" 2>&1 ||
+        -lrostime >"$work/octomap_check.log" 2>&1 ||
         { cat "$work/octomap_check.log"; fail "octomap_check does not build"; }
 }
 
