@@ -28,10 +28,11 @@ find_package(octoslam REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(OCTOSLAM_ROS_DEPS roscpp nodelet pluginlib std_msgs std_srvs sensor_msgs nav_msgs
-    geometry_msgs tf2 tf2_ros)
+    geometry_msgs tf2 tf2_ros octomap_msgs)
 # The stamp matching is the core's (octoslam::SensorSync, unit-tested in octoslam itself).
 set(OCTOSLAM_ROS_SOURCES src/slam_ros.cpp src/slam_ros_services.cpp src/params.cpp
-    src/msg_convert.cpp src/map_publisher.cpp)
+    src/msg_convert.cpp src/map_publisher.cpp src/octomap_msg.cpp src/octomap_publisher.cpp
+    src/hector_interface.cpp)
 
 if(DEFINED CATKIN_DEVEL_PREFIX OR CATKIN_TOPLEVEL)
   set(OCTOSLAM_ROS_CATKIN ON)
@@ -72,4 +73,4 @@ target_link_libraries(octoslam_node PRIVATE octoslam_ros_core)
 install(TARGETS octoslam_nodelet LIBRARY DESTINATION ${lib_DESTINATION})
 install(TARGETS octoslam_node RUNTIME DESTINATION ${bin_DESTINATION})
 install(FILES package.xml nodelet_plugins.xml DESTINATION ${share_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${share_DESTINATION})
+install(DIRECTORY launch config rviz DESTINATION ${share_DESTINATION})
