@@ -107,6 +107,16 @@ impl Maps {
         self.grid.as_ref()
     }
 
+    /// The registration map of `map.kind = "sdf"`.
+    pub(crate) fn sdf(&self) -> Option<&SdfMaps> {
+        self.sdf.as_ref()
+    }
+
+    /// Replaces the registration map of `map.kind = "sdf"` (checked by the caller).
+    pub(crate) fn set_sdf(&mut self, sdf: SdfMaps) {
+        self.sdf = Some(sdf);
+    }
+
     /// Gauss–Newton against the mode's map from `predicted`.
     pub(crate) fn register(
         &self,

@@ -3,7 +3,9 @@
 //!
 //! Entry points: [`Slam::new`], [`Slam::process`] → [`Estimate`] (with [`Diagnostics`]),
 //! [`Slam::map_handle`] ([`MapHandle`], for a publisher thread), [`Slam::save_map`] /
-//! [`Slam::load_map`] / [`Slam::load_map_bytes`], [`Slam::reset`], [`Slam::set_initial_pose`], [`Slam::pose`].
+//! [`Slam::load_map`] / [`Slam::load_map_bytes`], [`Slam::reset`], [`Slam::set_initial_pose`], [`Slam::pose`];
+//! the signed-distance map (`map.kind = "sdf"`): [`Slam::sdf_map`], [`Slam::save_sdf_map`] /
+//! [`Slam::load_sdf_map`], [`Slam::save_sdf_surface_bt`].
 //!
 //! ```
 //! use octoslam::config::SlamConfig;
@@ -33,12 +35,14 @@ mod floor;
 mod known_pose;
 mod maps;
 mod projection;
+mod sdf_access;
 mod sdf_maps;
 mod sensors;
 
 pub use estimate::{Diagnostics, Estimate, StageTimes};
 pub use maps::MapHandle;
 pub use projection::{PreparedScan, StabilizedBeams};
+pub use sdf_access::SdfMapRef;
 
 use crate::config::{MapConfig, MapMode, MappingPolicy, SlamConfig};
 use crate::grid2d::GridPyramid;
