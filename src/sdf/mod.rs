@@ -46,7 +46,9 @@ pub use config::{LevelParams, SdfConfig};
 pub use export::{grid_surface_to_octree, save_surface_bt, surface_to_octree};
 pub use grid2::SdfGrid2;
 pub use interp::SdfSample;
-pub use io::{decode_sdf, encode_sdf, load_sdf, save_sdf, AnySdfMap, SdfCodec, SdfFileError};
+pub use io::{
+    decode_sdf, encode_sdf, load_sdf, save_sdf, AnySdfMap, SdfCodec, SdfFileError, HEADER_BYTES,
+};
 pub use level::SdfLevel;
 pub use pyramid::{FuseStats, SdfMap2, SdfMap3, SdfPyramid};
 pub use registration::{match_scan_sdf, SdfMatchView};

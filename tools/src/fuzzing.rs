@@ -22,7 +22,7 @@ pub type Target = fn(&[u8]);
 
 /// Every target: its name (a `fuzz/fuzz_targets/NAME.rs` and a `fuzz/corpus/NAME/` folder) and
 /// its function.
-pub const TARGETS: [(&str, Target); 9] = [
+pub const TARGETS: [(&str, Target); 10] = [
     ("bag", bag),
     ("bag_chunk", bag_chunk),
     ("ros_msg", ros_msg),
@@ -32,6 +32,7 @@ pub const TARGETS: [(&str, Target); 9] = [
     ("bt", bt),
     ("ot", ot),
     ("graph", graph),
+    ("sdf", sdf),
 ];
 
 /// A whole bag → [`crate::io::read_sensor_log_bytes`] with the default topics.
@@ -118,4 +119,21 @@ pub fn ot(data: &[u8]) {
 /// A `.graph` ScanGraph.
 pub fn graph(data: &[u8]) {
     let _ = ScanGraph::from_bytes(data).map(|g| g.nodes.len());
+}
+
+/// A signed-distance map file (docs/design.md §18.6), decoded; a map it accepts is encoded again
+/// and its zero crossing exported as an octree (§18.8).
+pub fn sdf(data: &[u8]) {
+    use octoslam::sdf::{decode_sdf, encode_sdf, grid_surface_to_octree, surface_to_octree};
+    match decode_sdf(data) {
+        Ok(octoslam::sdf::AnySdfMap::TwoD(map)) => {
+            drop(encode_sdf(&map));
+            let _ = grid_surface_to_octree(&map, 0.0).map(|t| t.size());
+        }
+        Ok(octoslam::sdf::AnySdfMap::ThreeD(map)) => {
+            drop(encode_sdf(&map));
+            let _ = surface_to_octree(&map).map(|t| t.size());
+        }
+        Err(_) => {}
+    }
 }

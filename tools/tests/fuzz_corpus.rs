@@ -164,6 +164,48 @@ fn write_seed_corpus() {
     )
     .unwrap();
     put("graph", "log2graph_random.graph", &graph);
+    seed_sdf();
+}
+
+/// Replaces the trailer with the CRC-32 of the (edited) body.
+fn reseal(mut bytes: Vec<u8>) -> Vec<u8> {
+    let n = bytes.len() - 4;
+    let mut crc = flate2::Crc::new();
+    crc.update(&bytes[..n]);
+    bytes[n..].copy_from_slice(&crc.sum().to_le_bytes());
+    bytes
+}
+
+/// A one-level 2D and 3D map of a few beams onto a wall, and each with a header that
+/// announces far more than the file holds (a 2^20 × 2^20 grid, 2^40 blocks).
+fn seed_sdf() {
+    use octoslam::math::Vec3;
+    use octoslam::sdf::{encode_sdf, SdfConfig, SdfMap2, SdfMap3, HEADER_BYTES};
+    let config = SdfConfig {
+        levels: 1,
+        resolution: 0.1,
+        grid_size: 8,
+        ..SdfConfig::default()
+    };
+    let origin = Vec3::new(0.0, 0.03, 0.55);
+    let wall: Vec<Vec3> = (-2..=2)
+        .map(|k| Vec3::new(0.3, 0.03 + 0.1 * k as f64, 0.55))
+        .collect();
+    let mut two = SdfMap2::new(&config).unwrap();
+    two.fuse_scan(&origin, &wall).unwrap();
+    let mut three = SdfMap3::new(&config).unwrap();
+    three.fuse_scan(&origin, &wall).unwrap();
+    let (two, three) = (encode_sdf(&two), encode_sdf(&three));
+    let mut huge_grid = two.clone();
+    let side = (1u64 << 20).to_le_bytes();
+    huge_grid[HEADER_BYTES + 16..HEADER_BYTES + 24].copy_from_slice(&side);
+    huge_grid[HEADER_BYTES + 24..HEADER_BYTES + 32].copy_from_slice(&side);
+    let mut many_blocks = three.clone();
+    many_blocks[HEADER_BYTES..HEADER_BYTES + 8].copy_from_slice(&(1u64 << 40).to_le_bytes());
+    put("sdf", "wall_2d.sdf", &two);
+    put("sdf", "wall_3d.sdf", &three);
+    put("sdf", "huge_grid_2d.sdf", &reseal(huge_grid));
+    put("sdf", "many_blocks_3d.sdf", &reseal(many_blocks));
 }
 
 fn seed_messages() {
