@@ -159,3 +159,12 @@ impl Slam {
         crate::sdf::io::write_atomically(path.as_ref(), &tree.write_bt())
     }
 }
+
+impl<'a> From<&'a AnySdfMap> for SdfMapRef<'a> {
+    fn from(map: &'a AnySdfMap) -> Self {
+        match map {
+            AnySdfMap::TwoD(m) => SdfMapRef::TwoD(m),
+            AnySdfMap::ThreeD(m) => SdfMapRef::ThreeD(m),
+        }
+    }
+}

@@ -9,6 +9,9 @@
 //!   error over time.
 //! - [`write_map_slice`] ([`MapSlice`]): the occupied voxels of an octree within an altitude
 //!   band, seen from above, with trajectories on top.
+//! - [`DistanceField`] (a signed-distance slice as a grid), [`write_sdf_slice`] (seen from
+//!   above: diverging colours, grey unknown, the zero crossing) and [`write_sdf_height_field`]
+//!   (the distance as a surface over x, y).
 //! - [`Markdown`]: a small Markdown document builder; [`trial_row`] / [`TRIAL_COLUMNS`] format
 //!   trial statistics for it, [`text_table`] for the terminal.
 //! - [`check_png`]: structural validation of a PNG file (chunks, CRCs, image data size).
@@ -20,14 +23,22 @@ mod map_slice;
 mod markdown;
 mod palette;
 mod png_check;
+mod sdf_field;
+mod sdf_height;
+mod sdf_slice;
 mod table;
 
 #[cfg(test)]
 mod plot_tests;
+#[cfg(test)]
+mod sdf_tests;
 
 pub use box_plot::{write_box_plot, BoxEntry, BoxGroup, BoxPlot};
 pub use line_plot::{write_line_plot, LinePlot, Series};
 pub use map_slice::{write_map_slice, MapSlice};
 pub use markdown::Markdown;
 pub use png_check::check_png;
+pub use sdf_field::{DistanceField, MAX_FIELD_SIDE};
+pub use sdf_height::write_sdf_height_field;
+pub use sdf_slice::{distance_color, write_sdf_slice};
 pub use table::{text_table, trial_row, TRIAL_COLUMNS};

@@ -1,13 +1,16 @@
-//! `octoslam demo [--trials N] [--out DIR] [--seed S] [--sensor M] [--scan-rate HZ]` — the
-//! paper's simulated experiment (Fig. 2) on built-in data, no files needed: the corridor and
-//! tilted-wall worlds × {2D map, 3D map} × {threshold, constant mapping} × N seeded trials of a
-//! UTM-30LX read at 10 Hz (by default), run in parallel. Every trial's flight is
+//! `octoslam demo [--trials N] [--out DIR] [--seed S] [--sensor M] [--scan-rate HZ]
+//! [--maps occupancy,sdf]` — the paper's simulated experiment (Fig. 2) on built-in data, no
+//! files needed: the corridor and tilted-wall worlds × {2D map, 3D map} × {threshold, constant
+//! mapping} × N seeded trials of a UTM-30LX read at 10 Hz (by default), run in parallel; with
+//! `--maps occupancy,sdf` the same flights also registered against signed-distance maps
+//! (docs/design.md §18.9), with their rows, slices and height fields. Every trial's flight is
 //! simulated once and fed to all four methods (as the paper records each trial's readings). Prints
 //! the table (mean RMSE, 95 % CI, std, per-trial RMSEs, and the maps' mean precision / recall /
 //! surface distance against the world's true surface) and writes the report folder: PNG plots,
 //! the 3D maps as `.bt`, the trajectories as TUM, `summary.md`.
 
 mod files;
+mod sdf_rows;
 pub mod surface;
 pub mod trial;
 
@@ -15,7 +18,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use octoslam::config::{MapMode, MappingPolicy};
+use octoslam::config::{MapKind, MapMode, MappingPolicy};
 use octoslam::{Error, Result};
 use octoslam_tools::eval::TrialSummary;
 use octoslam_tools::io::Outputs;
@@ -23,9 +26,10 @@ use octoslam_tools::report::{text_table, trial_row, TRIAL_COLUMNS};
 use octoslam_tools::sim::{simulate, Flight, SensorModel, SimConfig, World};
 use rayon::prelude::*;
 
+use crate::run::Kind;
 use crate::sim::Sensor;
 use surface::{QualityMean, WorldSurface};
-use trial::{mapping_name, mode_name, run_trial, QualityInput, TrialOptions, TrialResult, METHODS};
+use trial::{map_name, mapping_name, run_trial, QualityInput, TrialOptions, TrialResult, METHODS};
 
 /// Arguments of `octoslam demo`.
 #[derive(clap::Args)]
@@ -57,6 +61,23 @@ pub struct Args {
     /// Most bytes the simulated flights may take in memory (all are held at once; e.g. 4G).
     #[arg(long, default_value = "2G", value_parser = octoslam_tools::io::parse_bytes)]
     max_memory: u64,
+    /// Registration map kinds, comma separated (occupancy, sdf): every flight is run through
+    /// the four methods on each.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "occupancy")]
+    maps: Vec<Kind>,
+}
+
+impl Args {
+    /// The map kinds asked for, each once, occupancy first.
+    pub fn kinds(&self) -> Vec<MapKind> {
+        let mut kinds = Vec::new();
+        for (arg, kind) in [(Kind::Occupancy, MapKind::Occupancy), (Kind::Sdf, MapKind::Sdf)] {
+            if self.maps.contains(&arg) {
+                kinds.push(kind);
+            }
+        }
+        kinds
+    }
 }
 
 /// Most trials per world.
@@ -72,6 +93,8 @@ pub struct Row {
     pub mode: MapMode,
     /// Mapping policy.
     pub mapping: MappingPolicy,
+    /// Registration map kind.
+    pub kind: MapKind,
     /// RMSE statistics over the trials.
     pub summary: TrialSummary,
     /// Map quality over the trials.
@@ -110,6 +133,9 @@ fn check(a: &Args) -> Result<SensorModel> {
             "--seed {}: seeds up to seed + trials must stay below 2^64",
             a.seed
         )));
+    }
+    if a.kinds().is_empty() {
+        return Err(Error::invalid("--maps: give occupancy, sdf or both"));
     }
     if a.worlds.is_empty() || a.worlds.len() > MAX_WORLDS {
         return Err(Error::invalid(format!(
@@ -193,17 +219,20 @@ fn run_all(a: &Args, flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult
         .par_iter()
         .map(|(_, _, f)| surface_of(f).map(|s| s.reference(f)))
         .collect();
-    let jobs: Vec<(usize, usize)> = (0..flights.len())
-        .flat_map(|f| (0..METHODS.len()).map(move |m| (f, m)))
+    let kinds = a.kinds();
+    let jobs: Vec<(MapKind, usize, usize)> = kinds
+        .iter()
+        .flat_map(|&k| (0..flights.len()).map(move |f| (k, f)))
+        .flat_map(|(k, f)| (0..METHODS.len()).map(move |m| (k, f, m)))
         .collect();
     let scans: usize = flights
         .iter()
-        .map(|(_, _, f)| f.scans.len() * METHODS.len())
+        .map(|(_, _, f)| f.scans.len() * METHODS.len() * kinds.len())
         .sum();
     let progress = bar(scans, "scans (all trials, all methods)");
     let results = jobs
         .par_iter()
-        .map(|&(f, m)| {
+        .map(|&(kind, f, m)| {
             let (trial, seed, flight) = &flights[f];
             let quality = surface_of(flight)
                 .zip(references[f].as_ref())
@@ -215,6 +244,7 @@ fn run_all(a: &Args, flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult
                 record_octree: true,
                 keep_bt: *trial == 0,
                 quality,
+                kind,
             };
             run_trial(flight, *trial, *seed, METHODS[m], &options, &|| {
                 progress.inc(1)
@@ -225,14 +255,18 @@ fn run_all(a: &Args, flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult
     results
 }
 
-/// Groups the trial RMSEs into table rows (world order, then [`METHODS`] order).
-fn rows(worlds: &[String], results: &[TrialResult]) -> Result<Vec<Row>> {
+/// Groups the trial RMSEs into table rows (world order, then map kind, then [`METHODS`] order).
+fn rows(worlds: &[String], kinds: &[MapKind], results: &[TrialResult]) -> Result<Vec<Row>> {
     let mut rows = Vec::new();
+    let methods = kinds
+        .iter()
+        .flat_map(|&k| METHODS.iter().map(move |&(mode, mapping)| (k, mode, mapping)));
+    let methods: Vec<_> = methods.collect();
     for world in worlds {
-        for &(mode, mapping) in &METHODS {
+        for &(kind, mode, mapping) in &methods {
             let mut trials: Vec<&TrialResult> = results
                 .iter()
-                .filter(|r| &r.world == world && r.mode == mode && r.mapping == mapping)
+                .filter(|r| &r.world == world && (r.kind, r.mode, r.mapping) == (kind, mode, mapping))
                 .collect();
             trials.sort_by_key(|r| r.trial);
             let values: Vec<f64> = trials.iter().map(|r| r.rmse).collect();
@@ -240,6 +274,7 @@ fn rows(worlds: &[String], results: &[TrialResult]) -> Result<Vec<Row>> {
                 world: world.clone(),
                 mode,
                 mapping,
+                kind,
                 summary: TrialSummary::new(&values)?,
                 quality: QualityMean::of(trials.iter().filter_map(|r| r.quality.as_ref())),
             });
@@ -260,7 +295,7 @@ pub fn table_cells(rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
         .iter()
         .map(|r| {
             let mut row = trial_row(
-                &[&r.world, mode_name(r.mode), mapping_name(r.mapping)],
+                &[&r.world, map_name(r.mode, r.kind), mapping_name(r.mapping)],
                 &r.summary,
             );
             row.push(r.quality.map_or("–".into(), |q| q.cell()));
@@ -270,17 +305,21 @@ pub fn table_cells(rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
     (header, cells)
 }
 
-/// Per world and mapping policy: the 3D/2D ratio of the mean RMSE and whether the CIs are apart.
+/// Per world, map kind and mapping policy: the 3D/2D ratio of the mean RMSE and whether the CIs
+/// are apart; with signed-distance rows also the SDF/occupancy ratio per method.
 pub fn verdicts(rows: &[Row]) -> Vec<String> {
     let mut out = Vec::new();
     for pair in rows.chunks(2) {
         if let [two, three] = pair {
             let ratio = three.summary.mean / two.summary.mean;
+            let name = |r: &Row| map_name(r.mode, r.kind).replace(' ', "-");
             out.push(format!(
-                "{} world, {} mapping: 3D-map RMSE {:.4} m vs 2D-map {:.4} m (3D/2D = {:.2}); 95 % CIs {}",
+                "{} world, {} mapping: {} RMSE {:.4} m vs {} {:.4} m (3D/2D = {:.2}); 95 % CIs {}",
                 three.world,
                 mapping_name(three.mapping),
+                name(three),
                 three.summary.mean,
+                name(two),
                 two.summary.mean,
                 ratio,
                 if three.summary.ci95_apart(&two.summary) { "apart" } else { "overlap" }
@@ -295,8 +334,9 @@ pub fn run(a: &Args) -> Result<()> {
     let sensor = check(a)?;
     let started = Instant::now();
     println!(
-        "octoslam demo: {} × 4 methods × {} trials of {} s ({:?} at {} Hz), seeds {}..{}, on {} threads",
+        "octoslam demo: {} × {} methods × {} trials of {} s ({:?} at {} Hz), seeds {}..{}, on {} threads",
         a.worlds.join(" + "),
+        METHODS.len() * a.kinds().len(),
         a.trials,
         a.duration,
         a.sensor,
@@ -307,13 +347,17 @@ pub fn run(a: &Args) -> Result<()> {
     );
     let flights = simulate_all(a, &sensor)?;
     let results = run_all(a, &flights)?;
-    let rows = rows(&a.worlds, &results)?;
+    let rows = rows(&a.worlds, &a.kinds(), &results)?;
     let (header, cells) = table_cells(&rows);
     println!("\nposition RMSE per trial (m), the paper's Fig. 2 measure:\n");
     print!("{}", text_table(&header, &cells));
     println!("\n{QUALITY_NOTE}");
+    if a.kinds().contains(&MapKind::Sdf) {
+        println!("{}", sdf_rows::SDF_QUALITY_NOTE);
+    }
     println!();
-    let verdicts = verdicts(&rows);
+    let mut verdicts = verdicts(&rows);
+    verdicts.extend(sdf_rows::sdf_verdicts(&rows));
     for v in &verdicts {
         println!("{v}");
     }

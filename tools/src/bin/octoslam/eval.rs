@@ -1,7 +1,9 @@
 //! `octoslam eval --estimate A.tum (--ground-truth B.tum | --carmen-corrected LOG)` — scores a
 //! trajectory: against a ground truth, the paper's position RMSE, the ATE (raw and after SE(3)
 //! alignment) and the RPE over a fixed distance (evo conventions); against a CARMEN corrected log,
-//! the relative error between consecutive keyframes (Kümmerle et al. 2009).
+//! the relative error between consecutive keyframes (Kümmerle et al. 2009). With `--map M
+//! --world W` also the map's quality against the built-in world's true surface (`eval_map`;
+//! a signed-distance `.sdf` map by its zero crossing).
 
 use std::path::{Path, PathBuf};
 
@@ -32,6 +34,13 @@ pub struct Args {
     /// Path distance of the RPE pairs (m).
     #[arg(long, default_value_t = 1.0)]
     rpe_delta: f64,
+    /// A map to score against `--world`'s true surface: `.bt` / `.ot`, or `.sdf` (its zero
+    /// crossing).
+    #[arg(long, requires = "world", value_name = "M.bt|M.ot|M.sdf")]
+    map: Option<PathBuf>,
+    /// The built-in world the map was made in (corridor, tilted_wall, …).
+    #[arg(long, requires = "map")]
+    world: Option<String>,
 }
 
 /// Names the file in an I/O error ("x.bag: No such file or directory") unless the error names
@@ -169,7 +178,11 @@ pub fn run(a: &Args) -> Result<()> {
     );
     if a.carmen_corrected.is_some() {
         println!("{}", keyframe_line(&keyframe_error(&matched)?));
-        return Ok(());
+    } else {
+        print_trajectory_metrics(&matched, a.rpe_delta)?;
     }
-    print_trajectory_metrics(&matched, a.rpe_delta)
+    if let (Some(map), Some(world)) = (&a.map, &a.world) {
+        crate::eval_map::print_map_quality(map, world)?;
+    }
+    Ok(())
 }

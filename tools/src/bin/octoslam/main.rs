@@ -5,16 +5,19 @@
 //!
 //! SLAM subcommands: `sim` (a simulated flight → bag), `run` (replay a bag or CARMEN log),
 //! `eval` (trajectory metrics), `demo` (the paper's Fig. 2 experiment with a report folder),
-//! `bench-accuracy` (the accuracy matrix: worlds × sensors × pilots × held-out seeds).
+//! `bench-accuracy` (the accuracy matrix: worlds × sensors × pilots × held-out seeds),
+//! `sdf-view` (pictures of a signed-distance map file).
 
 mod bench_accuracy;
 mod compare;
 mod convert;
 mod demo;
 mod eval;
+mod eval_map;
 mod graph2tree;
 mod info;
 mod run;
+mod sdf_view;
 mod sim;
 mod tree_file;
 
@@ -46,6 +49,9 @@ enum Command {
     Run(run::Args),
     /// The paper's simulated experiment (Fig. 2) on built-in data: table and report folder.
     Demo(demo::Args),
+    /// Pictures of a signed-distance map file: a slice from above, the height field, the
+    /// zero crossing as .bt.
+    SdfView(sdf_view::Args),
     /// The accuracy matrix: worlds × sensors × pilots × seeds, 3D map vs 2D map, with tables,
     /// CSV and plots.
     BenchAccuracy(bench_accuracy::Args),
@@ -63,6 +69,7 @@ fn main() {
         Command::Eval(a) => eval::run(&a),
         Command::Run(a) => run::run(&a),
         Command::Demo(a) => demo::run(&a),
+        Command::SdfView(a) => sdf_view::run(&a),
         Command::BenchAccuracy(a) => bench_accuracy::run(&a),
     };
     if let Err(e) = result {

@@ -113,6 +113,19 @@ pub struct Args {
     /// Write the octree (`.bt` or `.ot`).
     #[arg(long, value_name = "OUT.bt")]
     map: Option<PathBuf>,
+    /// Write the signed-distance map (`--map-kind sdf`; docs/design.md §18.6).
+    #[arg(long, value_name = "OUT.sdf")]
+    sdf_map: Option<PathBuf>,
+    /// Write the signed-distance map's zero crossing as an OctoMap tree (`--map-kind sdf`).
+    #[arg(long, value_name = "OUT.bt")]
+    sdf_bt: Option<PathBuf>,
+    /// Draw the signed-distance map's slice seen from above (`--map-kind sdf`; a 3D map at the
+    /// layer with the most known voxels).
+    #[arg(long, value_name = "OUT.png")]
+    sdf_png: Option<PathBuf>,
+    /// Draw the signed-distance slice as a surface over x, y (`--map-kind sdf`).
+    #[arg(long, value_name = "OUT.png")]
+    sdf_height_png: Option<PathBuf>,
     /// Write one CSV line per registered scan: pose, covariance diagonal, H's eigenvalues,
     /// endpoints matched / used, GN steps per level, residual, mapped, stage times.
     #[arg(long, value_name = "OUT.csv")]
@@ -322,6 +335,7 @@ pub fn run(a: &Args) -> Result<()> {
         replace_with(path, |tmp| slam.save_map(tmp)).map_err(with_path(path))?;
         input.notes.push(format!("map: {}", path.display()));
     }
+    outputs::write_sdf(a, &slam, &mut input.notes)?;
     summary::print(&config, &stats, &input.notes);
     summary::print_score(&trajectory, &input.reference, input.carmen);
     if stats.used == 0 {

@@ -170,6 +170,7 @@ fn run_job(
             world: &surface.world,
             reference: &reference,
         }),
+        kind: octoslam::config::MapKind::Occupancy,
     };
     let stats = flight_stats(&flight);
     methods_for(&job.world)

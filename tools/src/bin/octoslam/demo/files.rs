@@ -7,7 +7,7 @@ use std::io::Write as _;
 use std::path::Path;
 use std::time::Duration;
 
-use octoslam::config::{MapMode, MappingPolicy};
+use octoslam::config::{MapKind, MapMode, MappingPolicy};
 use octoslam::octree::OcTree;
 use octoslam::Result;
 use octoslam_tools::io::{replace_with, write_atomic, write_tum_file};
@@ -17,7 +17,7 @@ use octoslam_tools::report::{
 };
 use octoslam_tools::sim::Flight;
 
-use super::trial::{mapping_name, method_tag, mode_name, TrialResult, METHODS};
+use super::trial::{map_name, mapping_name, method_tag, mode_name, run_tag, TrialResult, METHODS};
 use super::{table_cells, Args, Row, QUALITY_NOTE};
 use crate::eval::with_path;
 
@@ -48,7 +48,12 @@ fn find<'a>(
 ) -> Option<&'a TrialResult> {
     c.results
         .iter()
-        .find(|r| r.world == world && r.trial == trial && (r.mode, r.mapping) == method)
+        .find(|r| {
+            r.world == world
+                && r.trial == trial
+                && r.kind == MapKind::Occupancy
+                && (r.mode, r.mapping) == method
+        })
 }
 
 /// Fig. 2 of one world: groups (A) threshold and (B) constant, boxes 2D map and 3D map.
@@ -60,7 +65,7 @@ fn box_plot(c: &Context<'_>, world: &str, path: &Path) -> Result<()> {
             .iter()
             .filter(|r| r.world == world && r.mapping == mapping)
             .map(|r| BoxEntry {
-                label: mode_name(r.mode).into(),
+                label: map_name(r.mode, r.kind).into(),
                 summary: r.summary.clone(),
             })
             .collect(),
@@ -188,6 +193,7 @@ fn world_plots(c: &Context<'_>, flight: &Flight, seed: u64) -> Result<Vec<String
             written.push(name);
         }
     }
+    written.extend(super::sdf_rows::sdf_plots(out, c.results, flight)?);
     Ok(written)
 }
 
@@ -201,7 +207,7 @@ fn data_files(c: &Context<'_>) -> Result<Vec<String>> {
                 "maps/{}_seed{}_{}.bt",
                 r.world,
                 r.seed,
-                method_tag(r.mode, r.mapping)
+                run_tag(r.mode, r.mapping, r.kind)
             );
             write_atomic(&out.join(&name), |w| Ok(w.write_all(bytes)?))?;
             written.push(name);
@@ -210,7 +216,7 @@ fn data_files(c: &Context<'_>) -> Result<Vec<String>> {
             "trajectories/{}_seed{}_{}.tum",
             r.world,
             r.seed,
-            method_tag(r.mode, r.mapping)
+            run_tag(r.mode, r.mapping, r.kind)
         );
         write_tum_file(out.join(&name), &r.trajectory)?;
         written.push(name);
@@ -238,10 +244,11 @@ fn data_files(c: &Context<'_>) -> Result<Vec<String>> {
             r.world,
             r.trial,
             r.seed,
-            if r.mode == MapMode::ThreeD {
-                "3d"
-            } else {
-                "2d"
+            match (r.mode, r.kind) {
+                (MapMode::ThreeD, MapKind::Occupancy) => "3d",
+                (MapMode::TwoD, MapKind::Occupancy) => "2d",
+                (MapMode::ThreeD, MapKind::Sdf) => "3d_sdf",
+                (MapMode::TwoD, MapKind::Sdf) => "2d_sdf",
             },
             mapping_name(r.mapping),
             r.rmse,
@@ -261,10 +268,12 @@ fn summary(c: &Context<'_>, plots: &[String]) -> Markdown {
     let a = c.args;
     let mut md = Markdown::new("OctoSLAM demo: the paper's simulated experiment (Fig. 2)");
     md.paragraph(&format!(
-        "Command: `octoslam demo --trials {} --seed {} --duration {} --worlds {} --sensor {} --scan-rate {}`. \
-         {} worlds × 4 methods × {} trials of {} s flights ({:?} laser read at {} Hz, IMU, ultrasonic altimeter), \
+        "Command: `octoslam demo --trials {} --seed {} --duration {} --worlds {} --sensor {} --scan-rate {}{}`. \
+         {} worlds × {} methods × {} trials of {} s flights ({:?} laser read at {} Hz, IMU, ultrasonic altimeter), \
          seeds {}..{}; every flight is fed to all four methods. Table ready after {:.1} s on {} threads.",
-        a.trials, a.seed, a.duration, a.worlds.join(","), a.sensor.cli_name(), a.scan_rate, a.worlds.len(), a.trials, a.duration,
+        a.trials, a.seed, a.duration, a.worlds.join(","), a.sensor.cli_name(), a.scan_rate,
+        super::sdf_rows::maps_option(&a.kinds()),
+        a.worlds.len(), METHODS.len() * a.kinds().len(), a.trials, a.duration,
         a.sensor, a.scan_rate, a.seed, a.seed + a.trials as u64 - 1, c.elapsed.as_secs_f64(), rayon::current_num_threads()
     ));
     md.paragraph(
@@ -273,6 +282,9 @@ fn summary(c: &Context<'_>, plots: &[String]) -> Markdown {
          sample standard deviation and each trial's value. Both methods start at the true first pose.",
     );
     md.paragraph(QUALITY_NOTE);
+    if c.args.kinds().contains(&MapKind::Sdf) {
+        md.paragraph(super::sdf_rows::SDF_QUALITY_NOTE);
+    }
     let (header, cells) = table_cells(c.rows);
     md.table(&header, &cells);
     md.bullets(c.verdicts);

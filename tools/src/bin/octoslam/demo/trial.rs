@@ -4,7 +4,7 @@
 
 use std::time::Duration;
 
-use octoslam::config::{MapMode, MappingPolicy, SlamConfig};
+use octoslam::config::{MapKind, MapMode, MappingPolicy, SlamConfig};
 use octoslam::slam::Slam;
 use octoslam::Result;
 use octoslam_tools::eval::{
@@ -12,6 +12,7 @@ use octoslam_tools::eval::{
     DEFAULT_MAX_DIFF_S,
 };
 use octoslam_tools::io::StampedPose;
+use octoslam_tools::report::DistanceField;
 use octoslam_tools::sim::{Flight, World};
 
 use crate::run::replay::{replay, Priors, Streams, DEFAULT_ATTITUDE_WINDOW_S};
@@ -30,6 +31,23 @@ pub fn mode_name(mode: MapMode) -> &'static str {
     match mode {
         MapMode::ThreeD => "3D map",
         MapMode::TwoD => "2D map",
+    }
+}
+
+/// "2D map" / "3D map" for occupancy, "2D SDF" / "3D SDF" for signed-distance maps.
+pub fn map_name(mode: MapMode, kind: MapKind) -> &'static str {
+    match (kind, mode) {
+        (MapKind::Occupancy, _) => mode_name(mode),
+        (MapKind::Sdf, MapMode::ThreeD) => "3D SDF",
+        (MapKind::Sdf, MapMode::TwoD) => "2D SDF",
+    }
+}
+
+/// File-name tag of a run: [`method_tag`], with `_sdf` for a signed-distance map.
+pub fn run_tag(mode: MapMode, mapping: MappingPolicy, kind: MapKind) -> String {
+    match kind {
+        MapKind::Occupancy => method_tag(mode, mapping),
+        MapKind::Sdf => format!("{}_sdf", method_tag(mode, mapping)),
     }
 }
 
@@ -59,6 +77,8 @@ pub struct TrialResult {
     pub mode: MapMode,
     /// Mapping policy.
     pub mapping: MappingPolicy,
+    /// Registration map kind.
+    pub kind: MapKind,
     /// The paper's position RMSE (m).
     pub rmse: f64,
     /// The largest position error over the scans (m).
@@ -75,6 +95,9 @@ pub struct TrialResult {
     pub wall: Duration,
     /// The octree as `.bt` (when [`TrialOptions::keep_bt`]).
     pub map_bt: Option<Vec<u8>>,
+    /// A signed-distance run's slice (a 3D map at the layer with the most known voxels) and
+    /// zero crossing as `.bt` (when [`TrialOptions::keep_bt`]).
+    pub sdf: Option<(DistanceField, Vec<u8>)>,
 }
 
 /// The true surface a trial's map is scored against.
@@ -94,8 +117,10 @@ pub struct TrialOptions<'a> {
     /// Keep the octree as `.bt` bytes.
     pub keep_bt: bool,
     /// Score the octree against the true surface (needs the octree: in a 2D-map run only with
-    /// `record_octree`).
+    /// `record_octree`); a 3D signed-distance run scores its zero crossing instead.
     pub quality: Option<QualityInput<'a>>,
+    /// Registration map kind.
+    pub kind: MapKind,
 }
 
 /// The configuration of a method, starting at the flight's first true pose (x, y, ψ) with the
@@ -132,7 +157,9 @@ pub fn run_trial(
     on_scan: &dyn Fn(),
 ) -> Result<TrialResult> {
     let (mode, mapping) = method;
-    let mut slam = Slam::new(config_for(flight, mode, mapping, options.record_octree))?;
+    let mut config = config_for(flight, mode, mapping, options.record_octree);
+    config.map.kind = options.kind;
+    let mut slam = Slam::new(config)?;
     let streams = Streams {
         scans: &flight.scans,
         attitudes: &flight.attitudes,
@@ -151,10 +178,23 @@ pub fn run_trial(
     let has_octree = mode == MapMode::ThreeD || options.record_octree;
     let quality = match options.quality.filter(|_| has_octree) {
         Some(q) => {
-            let handle = slam.map_handle();
-            let tree = handle.read();
             let distance = |p: &octoslam::math::Vec3| q.world.distance_to_surface(p);
-            Some(map_quality(&tree, q.reference, &distance)?)
+            if options.kind == MapKind::Sdf && mode == MapMode::ThreeD {
+                let tree = slam.sdf_surface_octree()?;
+                Some(map_quality(&tree, q.reference, &distance)?)
+            } else {
+                let handle = slam.map_handle();
+                let tree = handle.read();
+                Some(map_quality(&tree, q.reference, &distance)?)
+            }
+        }
+        None => None,
+    };
+    let sdf = match slam.sdf_map().filter(|_| options.keep_bt) {
+        Some(map) => {
+            let z = crate::sdf_view::busiest_layer(map);
+            let mut tree = map.surface_octree()?;
+            Some((DistanceField::from_sdf(map, z)?, tree.write_bt()))
         }
         None => None,
     };
@@ -164,6 +204,7 @@ pub fn run_trial(
         seed,
         mode,
         mapping,
+        kind: options.kind,
         rmse: position_rmse(&matched)?,
         max_error: errors.iter().map(|e| e.1).fold(0.0, f64::max),
         quality,
@@ -172,5 +213,6 @@ pub fn run_trial(
         scans: (out.stats.scans, out.stats.used, out.stats.mapped),
         wall: out.stats.wall,
         map_bt: options.keep_bt.then(|| slam.map_bytes_bt()),
+        sdf,
     })
 }
