@@ -517,6 +517,11 @@ typedef struct octoslam_slam_config {
 } octoslam_slam_config;
 
 /**
+ * The kind of map a pipeline registers against.
+ */
+typedef uint32_t octoslam_map_kind;
+
+/**
  * A planar laser scan in the laser frame, as `sensor_msgs/LaserScan` carries it: beam `i`
  * points at `angle_min + i * angle_increment` (rad) and measured `ranges[i]` (m). Ranges
  * follow REP 117 (+inf = no return, -inf = too close, NaN = invalid); such beams and beams
@@ -851,6 +856,16 @@ typedef struct octoslam_stamped_pose {
  * `map_update_angle_thresh` since the last insertion (`mapping = "threshold"`).
  */
 #define OCTOSLAM_MAPPING_THRESHOLD 3
+
+/**
+ * The occupancy octree (mode 3d) or grid pyramid (mode 2d) (config `kind = "occupancy"`).
+ */
+#define OCTOSLAM_MAP_KIND_OCCUPANCY 1
+
+/**
+ * A signed-distance map: a sparse 3D volume (mode 3d) or a 2D grid (mode 2d) (`kind = "sdf"`).
+ */
+#define OCTOSLAM_MAP_KIND_SDF 2
 
 /**
  * A range (m) along the base's downward axis to flat ground: z = r·cos(roll)·cos(pitch) +
@@ -1388,6 +1403,135 @@ enum octoslam_status octoslam_slam_map_read_buffer(struct octoslam_slam *slam,
                                                    const uint8_t *data,
                                                    size_t len,
                                                    octoslam_format format);
+
+/**
+ * Stores the kind of map `slam` registers against in `*out`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_slam_map_kind(const struct octoslam_slam *slam,
+                                            octoslam_map_kind *out);
+
+/**
+ * Writes the signed-distance map to a file (docs/design.md §18.6) atomically: a temporary file
+ * in the same directory, flushed, renamed over `path`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_IO` (`path` is then untouched);
+ * `OCTOSLAM_STATUS_INVALID_ARGUMENT` (no signed-distance map, empty path);
+ * `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `path` NULL or a NUL-terminated string.
+ */
+enum octoslam_status octoslam_slam_sdf_write_path(const struct octoslam_slam *slam,
+                                                  const char *path);
+
+/**
+ * Serialises the signed-distance map (§18.6) into the caller's buffer, with
+ * `octoslam_octree_write_buffer()`'s length-in/out pattern: `*len` is the capacity on entry and
+ * the byte count on success; a NULL `buf` stores the size needed only; a short buffer gives
+ * `OCTOSLAM_STATUS_BUFFER_TOO_SMALL` with the size needed in `*len` and `buf` untouched.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_BUFFER_TOO_SMALL`;
+ * `OCTOSLAM_STATUS_INVALID_ARGUMENT` (no signed-distance map); `OCTOSLAM_STATUS_NULL_ARGUMENT`
+ * (`slam` or `len`); `OCTOSLAM_STATUS_POISONED`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `len` NULL or valid for reading and writing one
+ * `size_t`; `buf` NULL or valid for writing `*len` bytes.
+ */
+enum octoslam_status octoslam_slam_sdf_write_buffer(const struct octoslam_slam *slam,
+                                                    uint8_t *buf,
+                                                    size_t *len);
+
+/**
+ * Replaces the signed-distance map by a file's (§18.6): it must hold the pipeline's dimension,
+ * cell edge and number of levels. The pose, the octree and the 2D grid stay.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_IO`; `OCTOSLAM_STATUS_FORMAT` (a file the
+ * reader refuses); `OCTOSLAM_STATUS_INVALID_ARGUMENT` (no signed-distance map, another
+ * dimension, cell edge or number of levels, empty path); `OCTOSLAM_STATUS_NULL_ARGUMENT`;
+ * `OCTOSLAM_STATUS_POISONED`. On failure the map is unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `path` NULL or a NUL-terminated string.
+ */
+enum octoslam_status octoslam_slam_sdf_read_path(struct octoslam_slam *slam,
+                                                 const char *path);
+
+/**
+ * Replaces the signed-distance map by `len` bytes of a §18.6 file, like
+ * `octoslam_slam_sdf_read_path()`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_FORMAT`; `OCTOSLAM_STATUS_INVALID_ARGUMENT`;
+ * `OCTOSLAM_STATUS_NULL_ARGUMENT` (`slam`, or `data` with `len` > 0);
+ * `OCTOSLAM_STATUS_POISONED`. On failure the map is unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `data` NULL or valid for reading `len` bytes.
+ */
+enum octoslam_status octoslam_slam_sdf_read_buffer(struct octoslam_slam *slam,
+                                                   const uint8_t *data,
+                                                   size_t len);
+
+/**
+ * The signed-distance map's zero crossing (§18.8: cells within half a cell of the surface
+ * occupied, free space free, at the clamping bounds; a 2D map as one layer at z = 0) as a new
+ * octree of the map's resolution.
+ *
+ * Returns `OCTOSLAM_STATUS_OK` with the tree in `*out`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` (no
+ * signed-distance map); `OCTOSLAM_STATUS_OUT_OF_BOUNDS`; `OCTOSLAM_STATUS_NULL_ARGUMENT`;
+ * `OCTOSLAM_STATUS_POISONED`. On failure `*out` is left unchanged.
+ *
+ * Ownership: on success the caller owns the new tree and must release it with `octoslam_octree_free()`; octoslam keeps no pointer argument after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_slam_sdf_surface_copy(const struct octoslam_slam *slam,
+                                                    struct octoslam_octree **out);
+
+/**
+ * Writes the zero crossing of `octoslam_slam_sdf_surface_copy()` to `path` as OctoMap `.bt`
+ * (maximum likelihood, pruned), atomically as `octoslam_slam_sdf_write_path()`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_IO`; `OCTOSLAM_STATUS_INVALID_ARGUMENT`;
+ * `OCTOSLAM_STATUS_OUT_OF_BOUNDS`; `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `path` NULL or a NUL-terminated string.
+ */
+enum octoslam_status octoslam_slam_sdf_surface_write_bt(const struct octoslam_slam *slam,
+                                                        const char *path);
 
 /**
  * Registers one scan against the map and, as the mapping policy says, inserts it: filter the

@@ -20,6 +20,9 @@
 //!   altitude, optional motion prior) in; `slam_estimate`: the [`octoslam_estimate`] out.
 //! - `slam_map`: [`octoslam_slam_map_copy`] (into a new `octoslam_octree`), `.bt` / `.ot` to and
 //!   from a path or a caller buffer ([`octoslam_slam_map_write_buffer`] …).
+//! - `slam_sdf`: the signed-distance map (`map.kind = "sdf"`): [`octoslam_slam_map_kind`], the
+//!   map to and from a path or a buffer ([`octoslam_slam_sdf_write_path`] …), its zero crossing
+//!   as a tree or `.bt` ([`octoslam_slam_sdf_surface_copy`], [`octoslam_slam_sdf_surface_write_bt`]).
 //! - `sync`: the [`octoslam_sensor_sync`] stamp-matching handle — [`octoslam_sync_config`] and
 //!   [`octoslam_sync_config_default`], [`octoslam_sensor_sync_new`], [`octoslam_sensor_sync_free`],
 //!   [`octoslam_sensor_sync_clear`]; `sync_io`: readings in (`_push_imu`, `_push_altitude`,
@@ -86,6 +89,7 @@ pub mod slam;
 pub mod slam_config;
 pub mod slam_estimate;
 pub mod slam_map;
+pub mod slam_sdf;
 pub mod slam_scan;
 pub mod status;
 pub mod status_text;
@@ -103,6 +107,7 @@ pub use slam::*;
 pub use slam_config::*;
 pub use slam_estimate::*;
 pub use slam_map::*;
+pub use slam_sdf::*;
 pub use slam_scan::*;
 pub use status::*;
 pub use status_text::*;
