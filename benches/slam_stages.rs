@@ -5,12 +5,16 @@
 //! `--features octomap-reference` — a plain liboctomap `insertPointCloud` of the same scans'
 //! endpoints (and our own `OcTree::insert_point_cloud` of them) as the reference.
 //!
+//! The same flight is then registered against the 3D signed-distance map (`map.kind = "sdf"`,
+//! docs/design.md §18.9) in the same run, with the same rows, and the maps' memory per m² of
+//! mapped surface (the occupied finest voxels of the occupancy run's octree × s²).
+//!
 //! `cargo bench --features octomap-reference --bench slam_stages`. `OCTOSLAM_BENCH_SCANS=N`
 //! changes the number of scans (default 300), `OCTOSLAM_BENCH_WORLD=corridor` the world.
 
 use std::time::{Duration, Instant};
 
-use octoslam::config::{MapMode, MappingPolicy, MountPose, SlamConfig};
+use octoslam::config::{MapKind, MapMode, MappingPolicy, MountPose, SlamConfig};
 use octoslam::math::Iso3;
 use octoslam::octree::{InsertOptions, OcTree, Point3f};
 use octoslam::scan::PlanarPose;
@@ -88,8 +92,17 @@ fn clouds(flight: &Flight) -> Vec<(Point3f, Vec<Point3f>)> {
         .collect()
 }
 
-fn run_slam(flight: &Flight) -> (Samples, Vec<f64>) {
+/// What one pipeline run left: the octree's and the signed-distance map's heap bytes and the
+/// octree's occupied finest voxels.
+struct Maps {
+    octree_bytes: usize,
+    sdf_bytes: Option<usize>,
+    occupied_voxels: usize,
+}
+
+fn run_slam(flight: &Flight, kind: MapKind) -> (Samples, Vec<f64>, Maps) {
     let mut config = SlamConfig::default();
+    config.map.kind = kind;
     config.map.mode = MapMode::ThreeD;
     config.map.mapping = MappingPolicy::Constant;
     config.map.map_resolution = 0.05;
@@ -125,7 +138,41 @@ fn run_slam(flight: &Flight) -> (Samples, Vec<f64>) {
     if rejected > 0 {
         println!("{rejected} scans rejected by Slam::process");
     }
-    (s, errors)
+    let handle = slam.map_handle();
+    let tree = handle.read();
+    let maps = Maps {
+        octree_bytes: tree.heap_bytes(),
+        sdf_bytes: slam.sdf_map().map(|m| m.heap_bytes()),
+        occupied_voxels: octoslam_tools::eval::occupied_centres(&tree).len(),
+    };
+    (s, errors, maps)
+}
+
+fn rmse(errors: &[f64]) -> f64 {
+    (errors.iter().map(|e| e * e).sum::<f64>() / errors.len().max(1) as f64).sqrt()
+}
+
+/// The signed-distance run's rows and both maps' memory per m² of surface.
+fn sdf_rows(flight: &Flight, occupancy: &Maps) {
+    let (s, errors, maps) = run_slam(flight, MapKind::Sdf);
+    println!("map.kind = \"sdf\" (3D volume pyramid; the octree is built as well):");
+    row("registration (all levels, signed distance)", &s.matching);
+    row("map insertion (volume pyramid + octree)", &s.mapping);
+    row("whole step (Slam::process, wall clock)", &s.step);
+    println!(
+        "tracking (sdf): {} scans registered, xy RMSE vs ground truth {:.3} m",
+        errors.len(),
+        rmse(&errors)
+    );
+    let area = occupancy.occupied_voxels as f64 * 0.05 * 0.05;
+    let per_m2 = |bytes: usize| bytes as f64 / area / 1024.0;
+    println!(
+        "memory per m² of mapped surface ({area:.1} m², {} occupied 5 cm voxels): octree {:.1} KiB, \
+         signed-distance pyramid {:.1} KiB (all levels)",
+        occupancy.occupied_voxels,
+        per_m2(occupancy.octree_bytes),
+        per_m2(maps.sdf_bytes.unwrap_or(0)),
+    );
 }
 
 fn time_ours(clouds: &[(Point3f, Vec<Point3f>)]) -> Vec<Duration> {
@@ -190,8 +237,8 @@ fn main() {
         flight.scans.len()
     );
     let clouds = clouds(&flight);
-    let (s, errors) = run_slam(&flight);
-    let rmse = (errors.iter().map(|e| e * e).sum::<f64>() / errors.len().max(1) as f64).sqrt();
+    let (s, errors, maps) = run_slam(&flight, MapKind::Occupancy);
+    let rmse = rmse(&errors);
     println!(
         "{:<52} {:>10} {:>10} {:>6}",
         "stage (per scan)", "median ms", "p90 ms", "scans"
@@ -212,4 +259,5 @@ fn main() {
         "tracking: {} scans registered, xy RMSE vs ground truth {rmse:.3} m",
         errors.len()
     );
+    sdf_rows(&flight, &maps);
 }

@@ -378,25 +378,5 @@ fn map_options_measured() {
     }
 }
 
-/// `map.kind = "sdf"`: the same flight registered against signed-distance maps (measured: 3D
-/// 48.2 / 43.9 mm perfect / noisy, 2D 206.6 / 205.5 mm; docs/design.md §18.9).
-#[test]
-fn signed_distance_maps_track_the_flight() {
-    for (name, noise) in [("perfect", PERFECT), ("noisy", NOISY)] {
-        let mut c = config(MapMode::ThreeD, MappingPolicy::Constant);
-        c.map.kind = MapKind::Sdf;
-        let three = run(c, noise);
-        let mut c = config(MapMode::TwoD, MappingPolicy::Constant);
-        c.map.kind = MapKind::Sdf;
-        let two = run(c, noise);
-        println!(
-            "{name} scans, sdf: 3D RMSE {:.1} mm (match {:.1} ms + map {:.1} ms), 2D RMSE {:.1} mm",
-            three.rmse * 1e3,
-            three.ms.0,
-            three.ms.1,
-            two.rmse * 1e3
-        );
-        assert!(three.rmse < 0.06, "{name}: {} m", three.rmse);
-        assert_eq!(three.mapped, SCANS);
-    }
-}
+#[path = "slam_pipeline/sdf.rs"]
+mod sdf;

@@ -81,7 +81,9 @@ fn the_zero_crossing_is_exported_as_bt() {
         let occupied = read.iter_leafs(16).any(|leaf| {
             let c = leaf.center(read.key_space());
             let r = c[0].hypot(c[1]);
-            (r - 2.0).abs() < 0.05 && (c[2] - z).abs() < 0.1 && read.params().is_occupied(leaf.value)
+            (r - 2.0).abs() < 0.05
+                && (c[2] - z).abs() < 0.1
+                && read.params().is_occupied(leaf.value)
         });
         assert!(occupied, "{mode:?}");
     }
@@ -108,7 +110,10 @@ fn refusals_leave_the_map_unchanged() {
     ));
     let mut cut = before.clone();
     cut.truncate(cut.len() - 9);
-    assert!(matches!(two.load_sdf_map_bytes(&cut), Err(Error::Format(_))));
+    assert!(matches!(
+        two.load_sdf_map_bytes(&cut),
+        Err(Error::Format(_))
+    ));
     let mut config = SlamConfig::default();
     config.map.kind = MapKind::Sdf;
     config.map.mode = MapMode::TwoD;

@@ -51,9 +51,15 @@ fn buffers_files_and_the_zero_crossing() {
         assert_eq!(sdf_bytes(s), live);
         let st = octoslam_slam_sdf_read_buffer(s, live.as_ptr(), live.len() / 2);
         assert_eq!(st, octoslam_status::Format);
-        assert_eq!(octoslam_slam_sdf_read_buffer(s, live.as_ptr(), live.len()), octoslam_status::Ok);
+        assert_eq!(
+            octoslam_slam_sdf_read_buffer(s, live.as_ptr(), live.len()),
+            octoslam_status::Ok
+        );
         let mut tree = null_mut();
-        assert_eq!(octoslam_slam_sdf_surface_copy(s, &mut tree), octoslam_status::Ok);
+        assert_eq!(
+            octoslam_slam_sdf_surface_copy(s, &mut tree),
+            octoslam_status::Ok
+        );
         let mut len = 0;
         octoslam_octree_write_buffer(tree, OCTOSLAM_FORMAT_BT, null_mut(), &mut len);
         let mut from_copy = vec![0u8; len];
@@ -82,7 +88,10 @@ fn an_occupancy_pipeline_refuses_and_null_arguments() {
         assert_eq!(st, octoslam_status::InvalidArgument);
         let mut tree = null_mut();
         let st = octoslam_slam_sdf_surface_copy(s, &mut tree);
-        assert_eq!((st, tree.is_null()), (octoslam_status::InvalidArgument, true));
+        assert_eq!(
+            (st, tree.is_null()),
+            (octoslam_status::InvalidArgument, true)
+        );
         let st = octoslam_slam_sdf_write_path(s, std::ptr::null());
         assert_eq!(st, octoslam_status::NullArgument);
         let st = octoslam_slam_map_kind(std::ptr::null(), &mut kind);

@@ -9,11 +9,11 @@
 use super::sdf_maps::SdfMaps;
 use super::Slam;
 use crate::octree::OcTree;
+use crate::sdf::io::MAX_FILE_BYTES as MAX_SDF_FILE_BYTES;
 use crate::sdf::{
     decode_sdf, encode_sdf, grid_surface_to_octree, surface_to_octree, AnySdfMap, SdfConfig,
     SdfMap2, SdfMap3,
 };
-use crate::sdf::io::MAX_FILE_BYTES as MAX_SDF_FILE_BYTES;
 use crate::{Error, Result};
 use std::path::Path;
 
@@ -32,6 +32,25 @@ impl SdfMapRef<'_> {
         match self {
             SdfMapRef::TwoD(m) => m.config(),
             SdfMapRef::ThreeD(m) => m.config(),
+        }
+    }
+
+    /// Bytes the map's cells take on the heap, all levels (3D: the allocated 8³-voxel blocks
+    /// with their keys; 2D: the dense grids).
+    pub fn heap_bytes(&self) -> usize {
+        match self {
+            SdfMapRef::TwoD(m) => (0..m.level_count())
+                .filter_map(|k| m.level(k))
+                .map(|l| std::mem::size_of_val(l.cells()))
+                .sum(),
+            SdfMapRef::ThreeD(m) => {
+                let per_block = std::mem::size_of::<crate::sdf::block::VoxelBlock>()
+                    + std::mem::size_of::<(crate::sdf::block::BlockIndex, usize)>();
+                (0..m.level_count())
+                    .filter_map(|k| m.level(k))
+                    .map(|l| l.block_count() * per_block)
+                    .sum()
+            }
         }
     }
 
@@ -116,7 +135,11 @@ impl Slam {
     pub fn load_sdf_map_bytes(&mut self, data: &[u8]) -> Result<()> {
         let current = self.sdf_map().ok_or_else(|| no_sdf("load_sdf_map"))?;
         let expected = current.config().clone();
-        let want = if matches!(current, SdfMapRef::TwoD(_)) { 2 } else { 3 };
+        let want = if matches!(current, SdfMapRef::TwoD(_)) {
+            2
+        } else {
+            3
+        };
         let loaded = match decode_sdf(data)? {
             AnySdfMap::TwoD(m) => SdfMaps::TwoD(m),
             AnySdfMap::ThreeD(m) => SdfMaps::ThreeD(m),

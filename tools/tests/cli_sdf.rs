@@ -27,7 +27,9 @@ fn ok(args: &[&str]) -> String {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli_sdf").join(name);
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("cli_sdf")
+        .join(name);
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
@@ -46,15 +48,43 @@ fn assert_png(path: &Path) {
 fn run_view_and_eval_a_signed_distance_map() {
     let dir = scratch("run");
     let bag = dir.join("a.bag");
-    ok(&["sim", "--world", "corridor", "--duration", "3", "--out", s(&bag)]);
+    ok(&[
+        "sim",
+        "--world",
+        "corridor",
+        "--duration",
+        "3",
+        "--out",
+        s(&bag),
+    ]);
     let gt = dir.join("gt.tum");
     for mode in ["3d", "2d"] {
-        let (sdf, bt) = (dir.join(format!("{mode}.sdf")), dir.join(format!("{mode}.bt")));
-        let (png, height) = (dir.join(format!("{mode}.png")), dir.join(format!("{mode}_h.png")));
+        let (sdf, bt) = (
+            dir.join(format!("{mode}.sdf")),
+            dir.join(format!("{mode}.bt")),
+        );
+        let (png, height) = (
+            dir.join(format!("{mode}.png")),
+            dir.join(format!("{mode}_h.png")),
+        );
         let traj = dir.join(format!("{mode}.tum"));
         let stdout = ok(&[
-            "run", "--bag", s(&bag), "--mode", mode, "--map-kind", "sdf", "--trajectory", s(&traj),
-            "--sdf-map", s(&sdf), "--sdf-bt", s(&bt), "--sdf-png", s(&png), "--sdf-height-png",
+            "run",
+            "--bag",
+            s(&bag),
+            "--mode",
+            mode,
+            "--map-kind",
+            "sdf",
+            "--trajectory",
+            s(&traj),
+            "--sdf-map",
+            s(&sdf),
+            "--sdf-bt",
+            s(&bt),
+            "--sdf-png",
+            s(&png),
+            "--sdf-height-png",
             s(&height),
         ]);
         assert!(stdout.contains("zero-crossing segments"), "{stdout}");
@@ -70,10 +100,20 @@ fn run_view_and_eval_a_signed_distance_map() {
             std::fs::copy(&traj, &gt).unwrap();
         }
         let stdout = ok(&[
-            "eval", "--estimate", s(&traj), "--ground-truth", s(&gt), "--map", s(&sdf), "--world",
+            "eval",
+            "--estimate",
+            s(&traj),
+            "--ground-truth",
+            s(&gt),
+            "--map",
+            s(&sdf),
+            "--world",
             "corridor",
         ]);
-        assert!(stdout.contains("zero crossing") && stdout.contains("precision"), "{stdout}");
+        assert!(
+            stdout.contains("zero crossing") && stdout.contains("precision"),
+            "{stdout}"
+        );
     }
     let out = octoslam(&["run", "--bag", s(&bag), "--sdf-png", s(&dir.join("x.png"))]);
     assert!(!out.status.success());
@@ -86,8 +126,17 @@ fn demo_with_signed_distance_rows() {
     let dir = scratch("demo");
     let out = dir.join("report");
     let stdout = ok(&[
-        "demo", "--trials", "1", "--duration", "3", "--worlds", "tilted_wall", "--maps",
-        "occupancy,sdf", "--out", s(&out),
+        "demo",
+        "--trials",
+        "1",
+        "--duration",
+        "3",
+        "--worlds",
+        "tilted_wall",
+        "--maps",
+        "occupancy,sdf",
+        "--out",
+        s(&out),
     ]);
     for row in ["2D map", "3D map", "2D SDF", "3D SDF", "SDF/occupancy"] {
         assert!(stdout.contains(row), "no {row:?} in\n{stdout}");
@@ -99,7 +148,12 @@ fn demo_with_signed_distance_rows() {
     ] {
         assert_png(&out.join(name));
     }
-    assert!(out.join("maps/tilted_wall_seed1_3d_constant_sdf_surface.bt").exists());
+    assert!(out
+        .join("maps/tilted_wall_seed1_3d_constant_sdf_surface.bt")
+        .exists());
     let csv = std::fs::read_to_string(out.join("trials.csv")).unwrap();
-    assert!(csv.contains(",3d_sdf,") && csv.contains(",2d_sdf,"), "{csv}");
+    assert!(
+        csv.contains(",3d_sdf,") && csv.contains(",2d_sdf,"),
+        "{csv}"
+    );
 }

@@ -51,7 +51,10 @@ impl DistanceField {
                 let level = m.level(0).ok_or_else(|| Error::invalid("sdf: no level"))?;
                 let (origin, size) = level.extent();
                 for (n, c) in level.cells().iter().enumerate() {
-                    let index = [origin[0] + (n % size[0]) as i64, origin[1] + (n / size[0]) as i64];
+                    let index = [
+                        origin[0] + (n % size[0]) as i64,
+                        origin[1] + (n / size[0]) as i64,
+                    ];
                     if c.is_known() {
                         known.push((index, c.distance));
                     }
@@ -142,7 +145,10 @@ impl DistanceField {
             let (a, b) = (e, (e + 1) % 4);
             if (d[a] < 0.0) != (d[b] < 0.0) {
                 let f = d[a] / (d[a] - d[b]);
-                let (pa, pb) = (self.centre(corners[a].0, corners[a].1), self.centre(corners[b].0, corners[b].1));
+                let (pa, pb) = (
+                    self.centre(corners[a].0, corners[a].1),
+                    self.centre(corners[b].0, corners[b].1),
+                );
                 points.push((pa.0 + f * (pb.0 - pa.0), pa.1 + f * (pb.1 - pa.1)));
             }
         }

@@ -19,7 +19,12 @@ pub const MAX_PATCHES_PER_SIDE: usize = 120;
 type Patch = ([(f64, f64, f64); 4], f64);
 
 fn patches(field: &DistanceField) -> Vec<Patch> {
-    let step = field.size.0.max(field.size.1).div_ceil(MAX_PATCHES_PER_SIDE).max(1);
+    let step = field
+        .size
+        .0
+        .max(field.size.1)
+        .div_ceil(MAX_PATCHES_PER_SIDE)
+        .max(1);
     let mut out = Vec::new();
     for j in (0..field.size.1.saturating_sub(step)).step_by(step) {
         for i in (0..field.size.0.saturating_sub(step)).step_by(step) {
@@ -83,11 +88,18 @@ pub fn write_sdf_height_field(
         .map_err(plot_error)?;
     let plane = [(x0, 0.0, y0), (x1, 0.0, y0), (x1, 0.0, y1), (x0, 0.0, y1)];
     chart
-        .draw_series(std::iter::once(Polygon::new(plane.to_vec(), RGBColor(200, 200, 200).mix(0.5))))
+        .draw_series(std::iter::once(Polygon::new(
+            plane.to_vec(),
+            RGBColor(200, 200, 200).mix(0.5),
+        )))
         .map_err(plot_error)?;
     let depth = |p: &Patch| {
-        let c = p.0.iter().fold((0.0, 0.0, 0.0), |s, q| (s.0 + q.0, s.1 + q.1, s.2 + q.2));
-        chart.as_coord_spec().projected_depth(&(c.0 / 4.0), &(c.1 / 4.0), &(c.2 / 4.0))
+        let c =
+            p.0.iter()
+                .fold((0.0, 0.0, 0.0), |s, q| (s.0 + q.0, s.1 + q.1, s.2 + q.2));
+        chart
+            .as_coord_spec()
+            .projected_depth(&(c.0 / 4.0), &(c.1 / 4.0), &(c.2 / 4.0))
     };
     patches.sort_by_cached_key(|p| std::cmp::Reverse(depth(p)));
     let n = patches.len();

@@ -20,7 +20,11 @@ const POSITIVE: (f64, f64, f64) = (178.0, 24.0, 43.0);
 
 /// The diverging colour of distance `d` on the scale ±`tau`.
 pub fn distance_color(d: f64, tau: f64) -> RGBColor {
-    let t = if tau > 0.0 { (d / tau).clamp(-1.0, 1.0) } else { 0.0 };
+    let t = if tau > 0.0 {
+        (d / tau).clamp(-1.0, 1.0)
+    } else {
+        0.0
+    };
     let end = if t < 0.0 { NEGATIVE } else { POSITIVE };
     let u = t.abs();
     let mix = |a: f64, b: f64| (a + u * (b - a)).round() as u8;
@@ -75,7 +79,10 @@ pub fn write_sdf_slice(
         let d = field.get(i, j)?;
         let (cx, cy) = field.centre(i, j);
         let corners = [(cx - 0.5 * s, cy - 0.5 * s), (cx + 0.5 * s, cy + 0.5 * s)];
-        Some(Rectangle::new(corners, distance_color(d, field.truncation).filled()))
+        Some(Rectangle::new(
+            corners,
+            distance_color(d, field.truncation).filled(),
+        ))
     });
     chart.draw_series(squares).map_err(plot_error)?;
     let segments = field.zero_crossing();

@@ -71,7 +71,10 @@ impl Args {
     /// The map kinds asked for, each once, occupancy first.
     pub fn kinds(&self) -> Vec<MapKind> {
         let mut kinds = Vec::new();
-        for (arg, kind) in [(Kind::Occupancy, MapKind::Occupancy), (Kind::Sdf, MapKind::Sdf)] {
+        for (arg, kind) in [
+            (Kind::Occupancy, MapKind::Occupancy),
+            (Kind::Sdf, MapKind::Sdf),
+        ] {
             if self.maps.contains(&arg) {
                 kinds.push(kind);
             }
@@ -258,15 +261,19 @@ fn run_all(a: &Args, flights: &[(usize, u64, Flight)]) -> Result<Vec<TrialResult
 /// Groups the trial RMSEs into table rows (world order, then map kind, then [`METHODS`] order).
 fn rows(worlds: &[String], kinds: &[MapKind], results: &[TrialResult]) -> Result<Vec<Row>> {
     let mut rows = Vec::new();
-    let methods = kinds
-        .iter()
-        .flat_map(|&k| METHODS.iter().map(move |&(mode, mapping)| (k, mode, mapping)));
+    let methods = kinds.iter().flat_map(|&k| {
+        METHODS
+            .iter()
+            .map(move |&(mode, mapping)| (k, mode, mapping))
+    });
     let methods: Vec<_> = methods.collect();
     for world in worlds {
         for &(kind, mode, mapping) in &methods {
             let mut trials: Vec<&TrialResult> = results
                 .iter()
-                .filter(|r| &r.world == world && (r.kind, r.mode, r.mapping) == (kind, mode, mapping))
+                .filter(|r| {
+                    &r.world == world && (r.kind, r.mode, r.mapping) == (kind, mode, mapping)
+                })
                 .collect();
             trials.sort_by_key(|r| r.trial);
             let values: Vec<f64> = trials.iter().map(|r| r.rmse).collect();
@@ -322,7 +329,11 @@ pub fn verdicts(rows: &[Row]) -> Vec<String> {
                 name(two),
                 two.summary.mean,
                 ratio,
-                if three.summary.ci95_apart(&two.summary) { "apart" } else { "overlap" }
+                if three.summary.ci95_apart(&two.summary) {
+                    "apart"
+                } else {
+                    "overlap"
+                }
             ));
         }
     }

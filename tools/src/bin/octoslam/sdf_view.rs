@@ -46,7 +46,10 @@ pub fn busiest_layer(map: SdfMapRef<'_>) -> f64 {
     for (index, _) in level.known_voxels() {
         *counts.entry(index[2]).or_default() += 1;
     }
-    let best = counts.iter().max_by_key(|(k, n)| (**n, -**k)).map(|(k, _)| *k);
+    let best = counts
+        .iter()
+        .max_by_key(|(k, n)| (**n, -**k))
+        .map(|(k, _)| *k);
     best.map_or(0.0, |k| (k as f64 + 0.5) * level.params().resolution)
 }
 
@@ -55,10 +58,19 @@ pub fn busiest_layer(map: SdfMapRef<'_>) -> f64 {
 ///
 /// # Errors
 /// An empty slice, or a file that cannot be written.
-pub fn draw(map: SdfMapRef<'_>, z: Option<f64>, png: Option<&Path>, height: Option<&Path>) -> Result<String> {
+pub fn draw(
+    map: SdfMapRef<'_>,
+    z: Option<f64>,
+    png: Option<&Path>,
+    height: Option<&Path>,
+) -> Result<String> {
     let z = z.unwrap_or_else(|| busiest_layer(map));
     let field = DistanceField::from_sdf(map, z)?;
-    let dims = if matches!(map, SdfMapRef::TwoD(_)) { "2D".to_string() } else { format!("3D at z = {z:.2} m") };
+    let dims = if matches!(map, SdfMapRef::TwoD(_)) {
+        "2D".to_string()
+    } else {
+        format!("3D at z = {z:.2} m")
+    };
     let mut note = format!("sdf slice ({dims}): {} known cells", field.known());
     if let Some(path) = png {
         let title = format!("signed distance, {dims} (τ = {:.2} m)", field.truncation);
@@ -68,7 +80,10 @@ pub fn draw(map: SdfMapRef<'_>, z: Option<f64>, png: Option<&Path>, height: Opti
             Ok(())
         })
         .map_err(with_path(path))?;
-        note.push_str(&format!(", {n} zero-crossing segments → {}", path.display()));
+        note.push_str(&format!(
+            ", {n} zero-crossing segments → {}",
+            path.display()
+        ));
     }
     if let Some(path) = height {
         let title = format!("signed distance over x, y ({dims})");
@@ -78,7 +93,10 @@ pub fn draw(map: SdfMapRef<'_>, z: Option<f64>, png: Option<&Path>, height: Opti
             Ok(())
         })
         .map_err(with_path(path))?;
-        note.push_str(&format!(", height field of {n} patches → {}", path.display()));
+        note.push_str(&format!(
+            ", height field of {n} patches → {}",
+            path.display()
+        ));
     }
     Ok(note)
 }
@@ -98,7 +116,8 @@ pub fn run(a: &Args) -> Result<()> {
     println!("{note}");
     if let Some(path) = &a.bt {
         let mut tree = map.surface_octree()?;
-        replace_with(path, |tmp| Ok(std::fs::write(tmp, tree.write_bt())?)).map_err(with_path(path))?;
+        replace_with(path, |tmp| Ok(std::fs::write(tmp, tree.write_bt())?))
+            .map_err(with_path(path))?;
         println!("zero crossing: {} nodes → {}", tree.size(), path.display());
     }
     Ok(())

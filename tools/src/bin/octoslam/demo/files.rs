@@ -46,14 +46,12 @@ fn find<'a>(
     trial: usize,
     method: (MapMode, MappingPolicy),
 ) -> Option<&'a TrialResult> {
-    c.results
-        .iter()
-        .find(|r| {
-            r.world == world
-                && r.trial == trial
-                && r.kind == MapKind::Occupancy
-                && (r.mode, r.mapping) == method
-        })
+    c.results.iter().find(|r| {
+        r.world == world
+            && r.trial == trial
+            && r.kind == MapKind::Occupancy
+            && (r.mode, r.mapping) == method
+    })
 }
 
 /// Fig. 2 of one world: groups (A) threshold and (B) constant, boxes 2D map and 3D map.

@@ -28,7 +28,13 @@ pub fn maps_option(kinds: &[MapKind]) -> String {
     }
     let names: Vec<&str> = kinds
         .iter()
-        .map(|k| if *k == MapKind::Sdf { "sdf" } else { "occupancy" })
+        .map(|k| {
+            if *k == MapKind::Sdf {
+                "sdf"
+            } else {
+                "occupancy"
+            }
+        })
         .collect();
     format!(" --maps {}", names.join(","))
 }
@@ -54,7 +60,6 @@ pub fn sdf_verdicts(rows: &[Row]) -> Vec<String> {
     .collect()
 }
 
-
 /// The first trial's signed-distance pictures of `flight` under constant mapping (a slice per
 /// mode, the height field of the 2D map) and the zero crossings as `maps/*_surface.bt`; returns
 /// the files written (relative to `out`).
@@ -70,8 +75,15 @@ pub fn sdf_plots(out: &Path, results: &[TrialResult], flight: &Flight) -> Result
         let Some((field, bt)) = &r.sdf else { continue };
         let tag = run_tag(r.mode, r.mapping, r.kind);
         let name = format!("plots/sdf_slice_{}_{tag}.png", r.world);
-        let title = format!("{}: {} (constant mapping), seed {}", r.world, map_name(r.mode, r.kind), r.seed);
-        replace_with(&out.join(&name), |tmp| write_sdf_slice(tmp, &title, field, PICTURE).map(drop))?;
+        let title = format!(
+            "{}: {} (constant mapping), seed {}",
+            r.world,
+            map_name(r.mode, r.kind),
+            r.seed
+        );
+        replace_with(&out.join(&name), |tmp| {
+            write_sdf_slice(tmp, &title, field, PICTURE).map(drop)
+        })?;
         written.push(name);
         if r.mode == MapMode::TwoD {
             let name = format!("plots/sdf_height_{}_{tag}.png", r.world);
