@@ -56,6 +56,9 @@ class Error : public std::runtime_error {
 enum class MapFormat { Bt, Ot };     // .bt = binary (max-likelihood), .ot = full
 enum class MapMode { Map3D, Map2D };  // OctoSLAM / Hector-style baseline
 enum class Mapping { Constant, Threshold };
+// What scans are registered against: the occupancy octree / grid, or a signed-distance map
+// (docs/design.md §18; TOML `[map] kind`).
+enum class MapKind { Occupancy, Sdf };
 
 // The pipeline's configuration. The named fields mirror the Rust SlamConfig's; the rest of the
 // Rust tree (matcher, grid, sensor model, …) travels in full_toml, so fromToml → Slam keeps
@@ -65,6 +68,7 @@ struct SlamConfig {
   // Rust's "auto" is resolved here: Constant in 3D, Threshold in 2D (defaults() gives Constant;
   // set Threshold yourself with Map2D for hector_mapping's behaviour).
   Mapping mapping = Mapping::Constant;
+  MapKind map_kind = MapKind::Occupancy;
   double map_resolution = 0.05;              // m
   int map_multi_res_levels = 3;
   double map_update_distance_thresh = 0.4;   // m
@@ -188,6 +192,7 @@ class OcTree {
   explicit OcTree(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
   friend class MapReader;
+  friend class Slam;
 };
 
 // A 2D slice of the 3D map (for nav_msgs/OccupancyGrid): cells of `resolution` covering the
@@ -239,6 +244,21 @@ class Slam {
   void loadMap(const std::string& path);        // same resolution as configured
   std::string mapBytes(MapFormat format) const;
   MapReader mapReader() const;
+
+  // The signed-distance map scans are registered against with `[map] kind = "sdf"` in the
+  // configuration's TOML (SlamConfig::fromToml); docs/design.md §18. Without it (kind
+  // "occupancy") every call below but hasSdfMap() throws status 1 (INVALID_ARGUMENT).
+  bool hasSdfMap() const;
+  void saveSdfMap(const std::string& path) const;  // file format §18.6, written atomically
+  // Same dimension, cell edge and levels as configured (else status 1); a refused file (status 5
+  // FORMAT) leaves the map unchanged.
+  void loadSdfMap(const std::string& path);
+  std::string sdfMapBytes() const;
+  void loadSdfMapBytes(const std::string& bytes);
+  // The zero crossing (§18.8): cells within half a cell of the surface occupied, free space
+  // free; a 2D map as one layer at z = 0.
+  OcTree sdfSurface() const;
+  void saveSdfSurfaceBt(const std::string& path) const;  // that tree as .bt, atomically
 
   Slam(Slam&&) noexcept;
   Slam& operator=(Slam&&) noexcept;

@@ -1,7 +1,8 @@
 //! The `#[cxx::bridge]` behind the C++ facade `include/octoslam.hpp` (feature `cxx`).
 //!
 //! This file is the bridge declaration only; the Rust side of each concept lives in
-//! `status` (the panic boundary and the error encoding), `config`, `octree`, `slam`,
+//! `status` (the panic boundary and the error encoding), `config`, `octree`, `slam` (with its
+//! signed-distance map in `slam_sdf`),
 //! `map_reader` and `sync`; the C++ side in `cpp/facade/*.cc`, which hides every `rust::`
 //! type behind std and Eigen types.
 //!
@@ -50,6 +51,8 @@ pub mod ffi {
         mode: u8,
         /// 0 = constant, 1 = threshold.
         mapping: u8,
+        /// 0 = occupancy, 1 = sdf.
+        map_kind: u8,
         map_resolution: f64,
         map_multi_res_levels: i32,
         map_update_distance_thresh: f64,
@@ -275,6 +278,13 @@ pub mod ffi {
         fn load_map(self: &mut RsSlam, path: &[u8]) -> Result<()>;
         fn map_bytes(self: &RsSlam, format: u8) -> Result<Vec<u8>>;
         fn map_reader(self: &RsSlam) -> Result<Box<RsMapReader>>;
+        fn has_sdf_map(self: &RsSlam) -> Result<bool>;
+        fn save_sdf_map(self: &RsSlam, path: &[u8]) -> Result<()>;
+        fn load_sdf_map(self: &mut RsSlam, path: &[u8]) -> Result<()>;
+        fn sdf_map_bytes(self: &RsSlam) -> Result<Vec<u8>>;
+        fn load_sdf_map_bytes(self: &mut RsSlam, bytes: &[u8]) -> Result<()>;
+        fn sdf_surface(self: &RsSlam) -> Result<Box<RsOcTree>>;
+        fn save_sdf_surface_bt(self: &RsSlam, path: &[u8]) -> Result<()>;
 
         fn clone_reader(self: &RsMapReader) -> Result<Box<RsMapReader>>;
         fn occupied_centers(self: &RsMapReader) -> Result<Vec<f32>>;

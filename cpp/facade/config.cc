@@ -14,6 +14,7 @@ bridge::ConfigFields toFields(const SlamConfig& c) {
   bridge::ConfigFields f;
   f.mode = c.mode == MapMode::Map2D ? 1 : 0;
   f.mapping = c.mapping == Mapping::Threshold ? 1 : 0;
+  f.map_kind = c.map_kind == MapKind::Sdf ? 1 : 0;
   f.map_resolution = c.map_resolution;
   f.map_multi_res_levels = c.map_multi_res_levels;
   f.map_update_distance_thresh = c.map_update_distance_thresh;
@@ -40,6 +41,7 @@ SlamConfig fromFields(const bridge::ConfigFields& f) {
   SlamConfig c;
   c.mode = f.mode == 1 ? MapMode::Map2D : MapMode::Map3D;
   c.mapping = f.mapping == 1 ? Mapping::Threshold : Mapping::Constant;
+  c.map_kind = f.map_kind == 1 ? MapKind::Sdf : MapKind::Occupancy;
   c.map_resolution = f.map_resolution;
   c.map_multi_res_levels = f.map_multi_res_levels;
   c.map_update_distance_thresh = f.map_update_distance_thresh;

@@ -10,7 +10,7 @@ use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3};
 
 use super::ffi::ConfigFields;
 use super::status::{guard, BridgeResult};
-use crate::config::{MapMode, MappingPolicy, MountPose, SlamConfig};
+use crate::config::{MapKind, MapMode, MappingPolicy, MountPose, SlamConfig};
 use crate::math::{iso3_from_xyz_rpy, Iso3};
 use crate::scan::PlanarPose;
 use crate::{Error, Result};
@@ -57,6 +57,7 @@ fn to_fields(config: &SlamConfig) -> Result<ConfigFields> {
     Ok(ConfigFields {
         mode: u8::from(map.mode == MapMode::TwoD),
         mapping: u8::from(map.effective_mapping() == MappingPolicy::Threshold),
+        map_kind: u8::from(map.kind == MapKind::Sdf),
         map_resolution: map.map_resolution,
         map_multi_res_levels: i32::try_from(map.map_multi_res_levels).unwrap_or(i32::MAX),
         map_update_distance_thresh: map.map_update_distance_thresh,
@@ -97,6 +98,11 @@ pub fn to_slam_config(fields: &ConfigFields) -> Result<SlamConfig> {
         0 => MappingPolicy::Constant,
         1 => MappingPolicy::Threshold,
         m => return Err(Error::Config(format!("map: mapping value {m}"))),
+    };
+    c.map.kind = match fields.map_kind {
+        0 => MapKind::Occupancy,
+        1 => MapKind::Sdf,
+        k => return Err(Error::Config(format!("map: kind value {k}"))),
     };
     c.map.map_resolution = fields.map_resolution;
     c.map.map_multi_res_levels = usize::try_from(fields.map_multi_res_levels)

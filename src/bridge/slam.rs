@@ -13,6 +13,9 @@ use crate::scan::{Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, Plan
 use crate::slam::Slam;
 use crate::Result;
 
+#[path = "slam_sdf.rs"]
+mod sdf;
+
 /// A pipeline owned by a C++ `octoslam::Slam`.
 #[derive(Debug)]
 pub struct RsSlam {
