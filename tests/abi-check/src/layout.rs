@@ -163,6 +163,7 @@ fn typedefs_have_the_same_layout() {
     same_layout!(octoslam_voxel_callback);
     same_layout!(octoslam_map_mode);
     same_layout!(octoslam_mapping_policy);
+    same_layout!(octoslam_map_kind);
     same_layout!(octoslam_altitude_kind);
     same_layout!(octoslam_motion_prior_kind);
     assert_eq!(
@@ -251,6 +252,11 @@ fn enum_values_and_macros_agree() {
             sys::OCTOSLAM_MOTION_PRIOR_YAW_RATE,
             rs::OCTOSLAM_MOTION_PRIOR_YAW_RATE,
         ),
+        (
+            sys::OCTOSLAM_MAP_KIND_OCCUPANCY,
+            rs::OCTOSLAM_MAP_KIND_OCCUPANCY,
+        ),
+        (sys::OCTOSLAM_MAP_KIND_SDF, rs::OCTOSLAM_MAP_KIND_SDF),
     ];
     for (c, r) in slam_values {
         assert_eq!(c, r);

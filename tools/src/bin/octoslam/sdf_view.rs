@@ -103,7 +103,7 @@ pub fn draw(
 
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
-    let mut outputs = Outputs::new(&[a.map.clone()]);
+    let mut outputs = Outputs::new(std::slice::from_ref(&a.map));
     for p in [&a.png, &a.height_field].into_iter().flatten() {
         outputs.add(p, &["png"])?;
     }
