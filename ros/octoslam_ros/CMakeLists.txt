@@ -31,7 +31,7 @@ set(OCTOSLAM_ROS_DEPS roscpp nodelet pluginlib std_msgs std_srvs sensor_msgs nav
     geometry_msgs tf2 tf2_ros)
 # The stamp matching is the core's (octoslam::SensorSync, unit-tested in octoslam itself).
 set(OCTOSLAM_ROS_SOURCES src/slam_ros.cpp src/slam_ros_services.cpp src/params.cpp
-    src/msg_convert.cpp src/map_publisher.cpp)
+    src/msg_convert.cpp src/map_publisher.cpp src/sdf_surface.cpp)
 
 if(DEFINED CATKIN_DEVEL_PREFIX OR CATKIN_TOPLEVEL)
   set(OCTOSLAM_ROS_CATKIN ON)

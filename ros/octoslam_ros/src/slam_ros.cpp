@@ -38,6 +38,10 @@ SlamRos::SlamRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       sync_(params_.sync),
       tf_listener_(tf_buffer_, nh) {
   pnh_.param<std::string>("stats_file", stats_file_, "");
+  applyMapKind(pnh_, &params_.slam);
+  sdf_publisher_.reset(new SdfSurfacePublisher(nh_, pnh_, params_.map_frame,
+                                               params_.slam.map_kind,
+                                               [this] { return slam_.get(); }));
   const int q = params_.scan_subscriber_queue_size;
   scan_sub_ = nh_.subscribe(params_.scan_topic, q, &SlamRos::onScan, this);
   if (!params_.imu_topic.empty()) {
@@ -208,6 +212,7 @@ void SlamRos::processScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     last_used_ = t;
     last_core_ = scan.stamp;
     publish(e, msg->header);
+    sdf_publisher_->scanRegistered(msg->header.stamp);
   } catch (const octoslam::Error& e) {
     OCTOSLAM_SKIP(e.what(), t);
   }

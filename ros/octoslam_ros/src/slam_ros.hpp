@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "map_publisher.hpp"
+#include "sdf_surface.hpp"
 #include "params.hpp"
 
 // Counts a skipped scan and warns, throttled per call site (ROS_WARN_THROTTLE), so that each
@@ -113,6 +114,7 @@ class SlamRos {
   ros::Publisher pose_pub_;
   ros::ServiceServer save_srv_, reset_srv_;
   std::unique_ptr<MapPublisher> map_publisher_;
+  std::unique_ptr<SdfSurfacePublisher> sdf_publisher_;
 };
 
 }  // namespace octoslam_ros

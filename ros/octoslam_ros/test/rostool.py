@@ -8,7 +8,7 @@
   rostool.py reset SERVICE              calls std_srvs/Trigger; exit 1 unless success
   rostool.py wait_service SERVICE [S]   waits up to S seconds (default 30) for a service
   rostool.py has_topic TOPIC [S]        waits up to S seconds for one message on a topic of
-                                        any type (prints its type)
+                                        any type (prints its type; a PointCloud2's points)
 """
 import sys
 import time
@@ -64,6 +64,8 @@ def has_topic(topic, seconds="30"):
         sys.exit("%s: not advertised" % topic)
     m = rospy.wait_for_message(topic, msg_class, timeout=float(seconds))
     print("%s: %s" % (topic, m._type))
+    if m._type == "sensor_msgs/PointCloud2":
+        print("%s: %d points" % (topic, m.width * m.height))
 
 
 def main(argv):

@@ -83,12 +83,13 @@ cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }
 # (flight runs), then stops everything it started. Results in $work/runs/NAME/.
 run_slam() {
     local kind="$1" bag="$2" rate="$3" name="$4" config="$5" d="$work/runs/$4" slam
+    local extra=("${@:6}")  # more private parameters, e.g. _map_kind:=sdf
     mkdir -p "$d"
     # A scan waits for IMU/altitude readings at or after its stamp (up to 1 s of scan stamps or
     # 2 s wall clock) so that it gets the same interpolated inputs as offline `octoslam run`
     # even when the machine is loaded and those callbacks run late.
     local params=("_config_file:=$config" "_stats_file:=$d/stats.txt" "_map_pub_period:=1.0"
-        "_sensor_timeout:=1.0" "_pending_timeout:=2.0")
+        "_sensor_timeout:=1.0" "_pending_timeout:=2.0" "${extra[@]}")
     if [ "$kind" = nodelet ]; then
         spawn "$name-manager" /usr/lib/nodelet/nodelet manager __name:=octoslam_manager
         spawn "$name-loader" /usr/lib/nodelet/nodelet load octoslam_ros/OctoSlamNodelet \
@@ -111,7 +112,7 @@ run_slam() {
     unset "pid_of[$name-play]"
     drain_poses "$d/poses.tum"
     echo "$(( $(cpu_ticks "${pid_of[$slam]}") - cpu0 )) $(getconf CLK_TCK)" >"$d/cpu_ticks"
-    case "$name" in flight-*) probe_map "$name" ;; esac
+    case "$name" in flight-*) probe_map "$name" ;; sdf-*) probe_sdf "$name" ;; esac
     stop "$name-listener"
     if [ "$kind" = nodelet ]; then stop "$name-loader"; fi
     stop "$slam"
@@ -144,6 +145,16 @@ probe_map() {
     if $py "$pkg/test/rostool.py" save_map /octoslam/save_map "$d/no/such/dir/map.bt" \
         >>"$d/save.txt"; then fail "$1: save_map into a missing directory succeeded"; fi
     $py "$pkg/test/rostool.py" reset /octoslam/reset >"$d/reset.txt" || fail "$1: reset"
+}
+
+# While a `map_kind: sdf` SLAM still runs: the zero-crossing cloud, with points.
+probe_sdf() {
+    local d="$work/runs/$1" n
+    $py "$pkg/test/rostool.py" has_topic /sdf_surface 15 >"$d/sdf.txt" ||
+        fail "$1: no sdf_surface cloud"
+    cat "$d/sdf.txt"
+    n="$(awk '/ points$/ {print $2}' "$d/sdf.txt")"
+    [ "${n:-0}" -gt 100 ] || fail "$1: sdf_surface has ${n:-0} points"
 }
 
 # check_run NAME BAG OFFLINE.tum — RMSE online vs offline.
