@@ -517,11 +517,6 @@ typedef struct octoslam_slam_config {
 } octoslam_slam_config;
 
 /**
- * The kind of map a pipeline registers against.
- */
-typedef uint32_t octoslam_map_kind;
-
-/**
  * A planar laser scan in the laser frame, as `sensor_msgs/LaserScan` carries it: beam `i`
  * points at `angle_min + i * angle_increment` (rad) and measured `ranges[i]` (m). Ranges
  * follow REP 117 (+inf = no return, -inf = too close, NaN = invalid); such beams and beams
@@ -729,6 +724,11 @@ typedef struct octoslam_estimate {
 } octoslam_estimate;
 
 /**
+ * The kind of map a pipeline registers against.
+ */
+typedef uint32_t octoslam_map_kind;
+
+/**
  * Limits of the stamp matching. Fill it with `octoslam_sync_config_default()`, change fields,
  * pass it to `octoslam_sensor_sync_new()`. Times are in s of the readings' stamps.
  */
@@ -858,16 +858,6 @@ typedef struct octoslam_stamped_pose {
 #define OCTOSLAM_MAPPING_THRESHOLD 3
 
 /**
- * The occupancy octree (mode 3d) or grid pyramid (mode 2d) (config `kind = "occupancy"`).
- */
-#define OCTOSLAM_MAP_KIND_OCCUPANCY 1
-
-/**
- * A signed-distance map: a sparse 3D volume (mode 3d) or a 2D grid (mode 2d) (`kind = "sdf"`).
- */
-#define OCTOSLAM_MAP_KIND_SDF 2
-
-/**
  * A range (m) along the base's downward axis to flat ground: z = r·cos(roll)·cos(pitch) +
  * `altitude_offset`.
  */
@@ -887,6 +877,16 @@ typedef struct octoslam_stamped_pose {
  * Yaw rate (`yaw_rate`, rad/s) integrated over the time since the previous scan.
  */
 #define OCTOSLAM_MOTION_PRIOR_YAW_RATE 2
+
+/**
+ * The occupancy octree (mode 3d) or grid pyramid (mode 2d) (config `kind = "occupancy"`).
+ */
+#define OCTOSLAM_MAP_KIND_OCCUPANCY 1
+
+/**
+ * A signed-distance map: a sparse 3D volume (mode 3d) or a 2D grid (mode 2d) (`kind = "sdf"`).
+ */
+#define OCTOSLAM_MAP_KIND_SDF 2
 
 #ifdef __cplusplus
 extern "C" {
@@ -1405,6 +1405,33 @@ enum octoslam_status octoslam_slam_map_read_buffer(struct octoslam_slam *slam,
                                                    octoslam_format format);
 
 /**
+ * Registers one scan against the map and, as the mapping policy says, inserts it: filter the
+ * beams, project them with roll, pitch and z, match from the last pose (moved by the prior),
+ * map. Writes the pose, its covariance and the step's figures to `*out`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_REJECTED` for a stamp older than the previous
+ * scan's (equal is fine), a non-finite stamp, attitude, altitude or prior, a bad scan header
+ * (non-finite angles or limits), a negative downward range, or a scan without a usable beam;
+ * `OCTOSLAM_STATUS_OUT_OF_BOUNDS` / `OCTOSLAM_STATUS_NON_FINITE` when a mapped scan leaves the
+ * 2D grid's maximum size (mode 2d); `OCTOSLAM_STATUS_INVALID_ARGUMENT` for an unknown altitude
+ * or prior kind; `OCTOSLAM_STATUS_NULL_ARGUMENT` (`slam`, `input`, `out`, or `ranges` with
+ * `count` > 0); `OCTOSLAM_STATUS_POISONED`. On every failure the pose, the maps and `*out`
+ * are unchanged.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `input` NULL or a readable input whose `ranges`
+ * holds `count` floats and whose `prior` is NULL or readable; `out` NULL or valid for one
+ * write.
+ */
+enum octoslam_status octoslam_slam_process(struct octoslam_slam *slam,
+                                           const struct octoslam_slam_input *input,
+                                           struct octoslam_estimate *out);
+
+/**
  * Stores the kind of map `slam` registers against in `*out`.
  *
  * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
@@ -1532,33 +1559,6 @@ enum octoslam_status octoslam_slam_sdf_surface_copy(const struct octoslam_slam *
  */
 enum octoslam_status octoslam_slam_sdf_surface_write_bt(const struct octoslam_slam *slam,
                                                         const char *path);
-
-/**
- * Registers one scan against the map and, as the mapping policy says, inserts it: filter the
- * beams, project them with roll, pitch and z, match from the last pose (moved by the prior),
- * map. Writes the pose, its covariance and the step's figures to `*out`.
- *
- * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_REJECTED` for a stamp older than the previous
- * scan's (equal is fine), a non-finite stamp, attitude, altitude or prior, a bad scan header
- * (non-finite angles or limits), a negative downward range, or a scan without a usable beam;
- * `OCTOSLAM_STATUS_OUT_OF_BOUNDS` / `OCTOSLAM_STATUS_NON_FINITE` when a mapped scan leaves the
- * 2D grid's maximum size (mode 2d); `OCTOSLAM_STATUS_INVALID_ARGUMENT` for an unknown altitude
- * or prior kind; `OCTOSLAM_STATUS_NULL_ARGUMENT` (`slam`, `input`, `out`, or `ranges` with
- * `count` > 0); `OCTOSLAM_STATUS_POISONED`. On every failure the pose, the maps and `*out`
- * are unchanged.
- *
- * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
- *
- * Thread safety: needs exclusive access to `slam`: no other call may use it at the same time.
- *
- * # Safety
- * `slam` must be NULL or a live pipeline; `input` NULL or a readable input whose `ranges`
- * holds `count` floats and whose `prior` is NULL or readable; `out` NULL or valid for one
- * write.
- */
-enum octoslam_status octoslam_slam_process(struct octoslam_slam *slam,
-                                           const struct octoslam_slam_input *input,
-                                           struct octoslam_estimate *out);
 
 /**
  * A static, NUL-terminated English description of `status` (any value; an unknown one gives
