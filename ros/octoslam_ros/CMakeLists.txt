@@ -32,7 +32,7 @@ set(OCTOSLAM_ROS_DEPS roscpp nodelet pluginlib std_msgs std_srvs sensor_msgs nav
 # The stamp matching is the core's (octoslam::SensorSync, unit-tested in octoslam itself).
 set(OCTOSLAM_ROS_SOURCES src/slam_ros.cpp src/slam_ros_services.cpp src/params.cpp
     src/msg_convert.cpp src/map_publisher.cpp src/octomap_msg.cpp src/octomap_publisher.cpp
-    src/hector_interface.cpp)
+    src/hector_interface.cpp src/sdf_surface.cpp)
 
 if(DEFINED CATKIN_DEVEL_PREFIX OR CATKIN_TOPLEVEL)
   set(OCTOSLAM_ROS_CATKIN ON)

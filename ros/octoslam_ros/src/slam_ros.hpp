@@ -35,6 +35,7 @@
 #include "hector_interface.hpp"
 #include "map_publisher.hpp"
 #include "octomap_publisher.hpp"
+#include "sdf_surface.hpp"
 #include "params.hpp"
 
 // Counts a skipped scan and warns, throttled per call site (ROS_WARN_THROTTLE), so that each
@@ -122,6 +123,7 @@ class SlamRos {
   std::unique_ptr<MapPublisher> map_publisher_;
   std::unique_ptr<OctomapPublisher> octomap_publisher_;  ///< octomap_msgs topics and services
   std::unique_ptr<HectorInterface> hector_;              ///< hector_mapping's topics and services
+  std::unique_ptr<SdfSurfacePublisher> sdf_publisher_;
 };
 
 }  // namespace octoslam_ros

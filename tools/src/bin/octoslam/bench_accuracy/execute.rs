@@ -171,6 +171,7 @@ fn run_job(
             reference: &reference,
         }),
         base: &plan.config,
+        kind: octoslam::config::MapKind::Occupancy,
     };
     let stats = flight_stats(&flight);
     plan.methods_for(&job.world)
