@@ -27,9 +27,15 @@
 //! with a warning and [`CarmenLog::prior_is_reference`] set (the caller must not score against
 //! those poses).
 //!
+//! **Memory.** The log is read line by line ([`super::line_reader`]): a line holds at most
+//! 1 MiB and the decompressed text at most [`CarmenOptions::budget`] (`--max-memory`), so a
+//! gzip bomb ends in an [`Error::Rejected`] naming the budget.
+//!
 //! Entry points: [`read_carmen`], [`read_carmen_file`], [`CarmenLog`], [`CarmenOptions`].
 
+use super::budget::MemoryBudget;
 use super::carmen_line::{parse_line, LaserLine, Line};
+use super::line_reader::BoundedLines;
 use super::StampedPose;
 use nalgebra::{Translation3, UnitQuaternion, Vector2};
 use octoslam::math::{wrap_angle, Iso2, Iso3};
@@ -61,6 +67,8 @@ pub struct CarmenOptions {
     pub no_return_range: Option<f64>,
     /// Odometry used for the motion prior.
     pub odometry_source: OdometrySource,
+    /// Most bytes of (decompressed) text read.
+    pub budget: MemoryBudget,
 }
 
 /// One scan of a CARMEN log.
@@ -106,9 +114,10 @@ pub fn read_carmen_file(path: impl AsRef<Path>, options: &CarmenOptions) -> Resu
 /// Reads a CARMEN log (plain or gzip, detected from the first two bytes).
 ///
 /// # Errors
-/// [`Error::Io`] on read or decompression failure (including invalid UTF-8); [`Error::Format`]
-/// with the line number when a known line is malformed; [`Error::Format`] when the log holds no
-/// scan.
+/// [`Error::Io`] on read or decompression failure; [`Error::Format`] with the line number when
+/// a known line is malformed, longer than 1 MiB or not UTF-8; [`Error::Format`] when the log
+/// holds no scan; [`Error::Rejected`] when the decompressed text exceeds
+/// [`CarmenOptions::budget`].
 pub fn read_carmen(reader: impl Read, options: &CarmenOptions) -> Result<CarmenLog> {
     let mut buffered = BufReader::new(reader);
     let gz = buffered.fill_buf()?.starts_with(&[0x1f, 0x8b]);
@@ -119,10 +128,11 @@ pub fn read_carmen(reader: impl Read, options: &CarmenOptions) -> Result<CarmenL
     } else {
         Box::new(buffered)
     };
+    let mut lines = BoundedLines::new(lines, options.budget, "CARMEN log");
     let mut parsed = Parsed::default();
-    for (i, line) in lines.lines().enumerate() {
+    while let Some((number, line)) = lines.next_line()? {
         let line =
-            parse_line(&line?).map_err(|e| Error::format(format!("CARMEN line {}: {e}", i + 1)))?;
+            parse_line(line).map_err(|e| Error::format(format!("CARMEN line {number}: {e}")))?;
         parsed.push(line);
     }
     parsed.finish(options)

@@ -244,3 +244,31 @@ fn laser_line_odometry_equal_to_the_poses_is_not_picked_by_auto() {
     let log = read_carmen(raw.as_bytes(), &CarmenOptions::default()).unwrap();
     assert!(log.warnings.is_empty() && log.scans[1].prior.is_some());
 }
+
+#[test]
+fn a_gzip_bomb_ends_at_the_budget() {
+    // 64 MiB of comment lines compress to ≈ 64 KiB; a 1 MiB budget stops the read early.
+    let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    let line = [b"# ".as_slice(), &[b'x'; 1021], b"\n"].concat();
+    for _ in 0..(64 << 10) {
+        gz.write_all(&line).unwrap();
+    }
+    let gz = gz.finish().unwrap();
+    let options = CarmenOptions {
+        budget: MemoryBudget::new(1 << 20),
+        ..CarmenOptions::default()
+    };
+    let e = read_carmen(gz.as_slice(), &options).unwrap_err();
+    assert!(matches!(e, Error::Rejected(_)), "{e}");
+    assert!(
+        e.to_string().contains("over the memory budget of 1048576"),
+        "{e}"
+    );
+    // One line without an end is refused at 1 MiB whatever the budget.
+    let endless = vec![b'7'; (2 << 20) as usize];
+    let e = read_carmen(endless.as_slice(), &CarmenOptions::default()).unwrap_err();
+    assert!(
+        e.to_string().contains("CARMEN log line 1: longer than"),
+        "{e}"
+    );
+}

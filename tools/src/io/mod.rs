@@ -28,6 +28,7 @@ mod bag_write;
 mod budget;
 mod carmen;
 mod carmen_line;
+mod line_reader;
 pub mod msg_defs;
 mod output;
 mod ros_convert;

@@ -5,7 +5,8 @@
 //!
 //! SLAM subcommands: `sim` (a simulated flight → bag), `run` (replay a bag or CARMEN log),
 //! `eval` (trajectory metrics), `demo` (the paper's Fig. 2 experiment with a report folder),
-//! `bench-accuracy` (the accuracy matrix: worlds × sensors × pilots × held-out seeds).
+//! `bench-accuracy` (the accuracy matrix: worlds × sensors × pilots × held-out seeds), `soak` (a
+//! long simulated flight: memory and time per scan).
 
 mod bench_accuracy;
 mod compare;
@@ -16,6 +17,7 @@ mod graph2tree;
 mod info;
 mod run;
 mod sim;
+mod soak;
 mod tree_file;
 
 use clap::{Parser, Subcommand};
@@ -49,6 +51,8 @@ enum Command {
     /// The accuracy matrix: worlds × sensors × pilots × seeds, 3D map vs 2D map, with tables,
     /// CSV and plots.
     BenchAccuracy(bench_accuracy::Args),
+    /// A long simulated 40 Hz flight in-process: memory and time per scan as CSV.
+    Soak(soak::Args),
 }
 
 fn main() {
@@ -64,6 +68,7 @@ fn main() {
         Command::Run(a) => run::run(&a),
         Command::Demo(a) => demo::run(&a),
         Command::BenchAccuracy(a) => bench_accuracy::run(&a),
+        Command::Soak(a) => soak::run(&a),
     };
     if let Err(e) = result {
         eprintln!("octoslam: error: {e}");

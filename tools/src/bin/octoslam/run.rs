@@ -118,7 +118,7 @@ pub struct Args {
     #[arg(long, value_name = "OUT.csv")]
     diagnostics: Option<PathBuf>,
     /// Most bytes the bag reader may hold: decoded messages plus the chunk being decompressed
-    /// (e.g. 512M, 4G; a chunk is limited to 256M).
+    /// (e.g. 512M, 4G; a chunk is limited to 256M); for a CARMEN log, its decompressed text.
     #[arg(long, default_value = "2G", value_parser = parse_bytes)]
     max_memory: u64,
 }
@@ -287,7 +287,7 @@ fn window(text: &str) -> std::result::Result<f64, String> {
 pub fn run(a: &Args) -> Result<()> {
     outputs::check(a)?;
     let mut input = match &a.carmen {
-        Some(path) => read_carmen_input(path, a.odometry)?,
+        Some(path) => read_carmen_input(path, a.odometry, MemoryBudget::new(a.max_memory))?,
         None => read_bag_input(a)?,
     };
     let config = configure(a, &mut input)?;

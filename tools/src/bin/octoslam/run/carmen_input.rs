@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use octoslam::Result;
-use octoslam_tools::io::{read_carmen_file, CarmenOptions, OdometrySource};
+use octoslam_tools::io::{read_carmen_file, CarmenOptions, MemoryBudget, OdometrySource};
 
 use super::replay::Priors;
 use super::Input;
@@ -35,10 +35,11 @@ impl Odometry {
     }
 }
 
-/// Reads the log at `path` with the odometry source `odometry`.
-pub fn read_carmen_input(path: &Path, odometry: Odometry) -> Result<Input> {
+/// Reads the log at `path` with the odometry source `odometry`, at most `budget` bytes of text.
+pub fn read_carmen_input(path: &Path, odometry: Odometry, budget: MemoryBudget) -> Result<Input> {
     let options = CarmenOptions {
         odometry_source: odometry.source(),
+        budget,
         ..CarmenOptions::default()
     };
     let carmen = read_carmen_file(path, &options).map_err(with_path(path))?;
