@@ -8,7 +8,7 @@
 // - a failure throws octoslam::Error; status() is the octoslam_status number of the same error
 //   kind as the C ABI (include/octoslam.h): 1 invalid argument, 2 non-finite, 3 out of bounds,
 //   4 I/O, 5 malformed data, 6 unsupported tree type, 7 configuration, 8 rejected input,
-//   100 use of a moved-from object, 102 internal panic (caught, never aborts), 103 poisoned;
+//   9 over the memory budget, 100 use of a moved-from object, 102 internal panic (caught, never aborts), 103 poisoned;
 // - a throwing call changes nothing (Slam::process keeps pose and map);
 // - units SI (m, rad, s); poses named by frames (map_from_base: base → map).
 // Entry points: Slam (+ SlamConfig, LaserScan, Attitude, Altitude, MotionPrior, Estimate),

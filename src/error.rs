@@ -31,6 +31,14 @@ pub enum Error {
     /// A sensor message was rejected (stamp going backwards, no usable beams, …).
     #[error("input rejected: {0}")]
     Rejected(String),
+    /// Going on would exceed a configured memory budget (the octree's `[map]
+    /// max_memory_bytes`); the refused step changed nothing.
+    #[error("over the memory budget: {0}")]
+    OverBudget(String),
+    /// A shared map was poisoned by a panic while it was being changed; it is refused until
+    /// it is reset or reloaded (C status `OCTOSLAM_STATUS_POISONED`).
+    #[error("map poisoned: {0}")]
+    Poisoned(String),
 }
 
 /// `Result` with [`Error`].

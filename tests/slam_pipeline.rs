@@ -306,7 +306,7 @@ fn rejected_inputs_leave_pose_and_map_untouched() {
         slam.process(&s.scan, &s.attitude, &s.altitude, None)
             .unwrap();
     }
-    let (pose, map, mapped) = (slam.pose(), slam.map_bytes_bt(), slam.scans_mapped());
+    let (pose, map, mapped) = (slam.pose(), slam.map_bytes_bt().unwrap(), slam.scans_mapped());
     let good = world::step(&room, 1.0, PERFECT, &mut rng);
     let mut backwards = good.scan.clone();
     backwards.stamp = 0.5;
@@ -330,7 +330,7 @@ fn rejected_inputs_leave_pose_and_map_untouched() {
         assert!(matches!(r, Err(Error::Rejected(_))), "{r:?}");
     }
     assert_eq!((slam.pose(), slam.scans_mapped()), (pose, mapped));
-    assert!(slam.map_bytes_bt() == map, "the map changed");
+    assert!(slam.map_bytes_bt().unwrap() == map, "the map changed");
     slam.process(&good.scan, &good.attitude, &good.altitude, None)
         .unwrap();
     assert_eq!(slam.scans_mapped(), mapped + 1);

@@ -24,13 +24,13 @@ impl RsMapReader {
 
     /// Occupied leaf centers, flat x, y, z.
     pub fn occupied_centers(&self) -> BridgeResult<Vec<f32>> {
-        guard(|| Ok(occupied_centers(&self.0.read())))
+        guard(|| Ok(occupied_centers(&self.0.read()?)))
     }
 
     /// The 2D slice over `[z_min, z_max]` (`crate::octree::OcTree::grid_slice`).
     pub fn slice(&self, z_min: f64, z_max: f64) -> BridgeResult<SliceOut> {
         guard(|| {
-            let s = self.0.read().grid_slice(z_min, z_max)?;
+            let s = self.0.read()?.grid_slice(z_min, z_max)?;
             Ok(SliceOut {
                 origin_x: s.origin_x,
                 origin_y: s.origin_y,
@@ -47,21 +47,21 @@ impl RsMapReader {
         guard(|| match format {
             // writeBinary converts and prunes: on a copy, after the lock is released.
             0 => {
-                let mut copy = self.0.read().clone();
+                let mut copy = self.0.read()?.clone();
                 Ok(copy.write_bt())
             }
-            f => encode(&self.0.read(), f),
+            f => encode(&self.0.read()?, f),
         })
     }
 
     /// An independent copy of the map.
     pub fn snapshot(&self) -> BridgeResult<Box<RsOcTree>> {
-        guard(|| Ok(RsOcTree::boxed(self.0.read().clone())))
+        guard(|| Ok(RsOcTree::boxed(self.0.read()?.clone())))
     }
 
     /// OctoMap `size()` of the map.
     pub fn size(&self) -> BridgeResult<usize> {
-        guard(|| Ok(self.0.read().size()))
+        guard(|| Ok(self.0.read()?.size()))
     }
 }
 

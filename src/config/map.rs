@@ -7,6 +7,9 @@ use crate::sdf::SdfConfig;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 
+/// The smallest `max_memory_bytes` accepted: an empty octree's arenas take ≈ 150 KB.
+pub const MIN_MEMORY_BYTES: u64 = 1 << 20;
+
 /// Which map the scans are registered against.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum MapMode {
@@ -113,6 +116,12 @@ pub struct MapConfig {
     /// The signed-distance maps' settings (`[map.sdf]`; `resolution` and `levels` are taken
     /// from `map_resolution` and `map_multi_res_levels`).
     pub sdf: SdfConfig,
+
+    /// Memory budget of each map (bytes): the octree refuses a scan whose insertion could take
+    /// it (or the scan's key sets) past this, and a configuration whose 2D grid pyramid could
+    /// outgrow it is invalid (docs/design.md §17.6). Default 8 GiB: far above what a legal
+    /// flight needs, so the maps are exactly OctoMap's and hector's.
+    pub max_memory_bytes: u64,
 }
 
 impl Default for MapConfig {
@@ -141,6 +150,7 @@ impl Default for MapConfig {
             octree_in_2d_mode: true,
             kind: MapKind::Occupancy,
             sdf: SdfConfig::default(),
+            max_memory_bytes: crate::octree::DEFAULT_MAX_MEMORY_BYTES,
         }
     }
 }
@@ -197,6 +207,9 @@ impl MapConfig {
         let positive = |v: Option<f64>| v.map_or(true, |v| v.is_finite() && v > 0.0);
         if !positive(self.max_range) || !positive(self.no_return_clear_distance) {
             return bad("max_range and no_return_clear_distance must be finite and > 0");
+        }
+        if self.max_memory_bytes < MIN_MEMORY_BYTES || self.max_memory_bytes > i64::MAX as u64 {
+            return bad("max_memory_bytes must be in [1 MiB, 2^63 - 1]");
         }
         self.sdf_config().validate()
     }

@@ -101,6 +101,19 @@ impl SlamConfig {
         config
     }
 
+    /// In mode "2d": the grid pyramid at its largest ([`GridConfig::max_bytes`]) must fit in
+    /// `[map] max_memory_bytes` (a grid of 2²⁰ cells a side would take 8 TiB).
+    fn check_grid_budget(&self) -> Result<()> {
+        let (bytes, max) = (self.grid.max_bytes(), self.map.max_memory_bytes);
+        if self.map.mode == MapMode::TwoD && bytes > max {
+            return Err(Error::Config(format!(
+                "grid: map_size / map_max_size allow {bytes} bytes of cells, over [map] \
+                 max_memory_bytes = {max}"
+            )));
+        }
+        Ok(())
+    }
+
     /// Checks every section.
     ///
     /// # Errors
@@ -122,6 +135,7 @@ impl SlamConfig {
                 self.map.map_multi_res_levels
             )));
         }
+        self.check_grid_budget()?;
         let pose = &self.initial_pose;
         let finite = [pose.x, pose.y, pose.yaw].iter().all(|v| v.is_finite());
         if !finite
@@ -304,6 +318,14 @@ mod tests {
         assert!(with(|c| c.altitude.floor_step_threshold = -0.1).is_err());
         assert!(with(|c| c.altitude.max_climb_rate = f64::NAN).is_err());
         assert!(with(|c| c.initial_pose.yaw = f64::NAN).is_err());
+        assert!(with(|c| c.map.max_memory_bytes = 1000).is_err());
+        let huge_grid = |c: &mut SlamConfig| {
+            c.map.mode = MapMode::TwoD;
+            c.grid.map_size = 1 << 20;
+            c.grid.map_max_size = 1 << 20;
+        };
+        let e = with(huge_grid).unwrap_err().to_string();
+        assert!(e.contains("over [map] max_memory_bytes"), "{e}");
         for text in [
             "[map]\nmode = \"4d\"",
             "[map]\nmap_reslution = 0.1",

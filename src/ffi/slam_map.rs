@@ -58,7 +58,7 @@ pub unsafe extern "C" fn octoslam_slam_map_copy(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let tree = slam_ref(slam)?.map_handle().read().clone();
+        let tree = slam_ref(slam)?.map_handle().read()?.clone();
         out.write(octoslam_octree::boxed(tree));
         Ok(())
     })
@@ -89,7 +89,7 @@ pub unsafe extern "C" fn octoslam_slam_map_write_path(
             arg_path(path, "path")?,
             parse_format(format)?,
         );
-        let bytes = encode(&s.map_handle().read(), f);
+        let bytes = encode(&*s.map_handle().read()?, f);
         std::fs::write(&path, bytes).map_err(|e| io_failure(&path, e))
     })
 }
@@ -120,7 +120,7 @@ pub unsafe extern "C" fn octoslam_slam_map_write_buffer(
 ) -> octoslam_status {
     status_boundary(|| {
         let (s, len, f) = (slam_ref(slam)?, arg_mut(len, "len")?, parse_format(format)?);
-        let bytes = encode(&s.map_handle().read(), f);
+        let bytes = encode(&*s.map_handle().read()?, f);
         fill_buffer(&bytes, buf, len)
     })
 }

@@ -4,7 +4,8 @@
 //!
 //! Numbers are part of the ABI and are never reused: codes 1–99 mirror [`crate::Error`]'s
 //! variants in declaration order (a new variant gets the next free number), codes from 100 on
-//! are failures only the C boundary can have. A retired code stays reserved in a comment.
+//! are failures of the C boundary; [`crate::Error::Poisoned`] (a map poisoned by a panic) is
+//! the boundary's `POISONED`, the same condition. A retired code stays reserved in a comment.
 
 use crate::Error;
 
@@ -33,6 +34,9 @@ pub enum octoslam_status {
     Config = 7,
     /// A sensor message was rejected (stamp going backwards, no usable beams …).
     Rejected = 8,
+    /// Going on would exceed a configured memory budget (the map's `max_memory_bytes`); the
+    /// call changed nothing.
+    OverBudget = 9,
     /// A required pointer argument is NULL.
     NullArgument = 100,
     /// The caller's buffer is too small; the required length was stored in the length argument.
@@ -47,7 +51,7 @@ pub enum octoslam_status {
 
 impl octoslam_status {
     /// Every status, in numeric order (for tests and the message table).
-    pub const ALL: [octoslam_status; 13] = [
+    pub const ALL: [octoslam_status; 14] = [
         Self::Ok,
         Self::InvalidArgument,
         Self::NonFinite,
@@ -57,6 +61,7 @@ impl octoslam_status {
         Self::UnsupportedTreeType,
         Self::Config,
         Self::Rejected,
+        Self::OverBudget,
         Self::NullArgument,
         Self::BufferTooSmall,
         Self::Panic,
@@ -75,6 +80,7 @@ impl octoslam_status {
             Self::UnsupportedTreeType => b"unsupported tree type (only OcTree is read)\0",
             Self::Config => b"invalid configuration\0",
             Self::Rejected => b"input rejected\0",
+            Self::OverBudget => b"over the memory budget\0",
             Self::NullArgument => b"a required pointer argument is NULL\0",
             Self::BufferTooSmall => b"buffer too small (the required length was stored)\0",
             Self::Panic => b"internal panic caught at the C boundary\0",
@@ -95,6 +101,8 @@ impl From<&Error> for octoslam_status {
             Error::UnsupportedTreeType(_) => Self::UnsupportedTreeType,
             Error::Config(_) => Self::Config,
             Error::Rejected(_) => Self::Rejected,
+            Error::OverBudget(_) => Self::OverBudget,
+            Error::Poisoned(_) => Self::Poisoned,
         }
     }
 }
@@ -108,7 +116,7 @@ mod tests {
     #[test]
     fn codes_are_pinned() {
         let codes: Vec<i32> = octoslam_status::ALL.iter().map(|s| *s as i32).collect();
-        assert_eq!(codes, [0, 1, 2, 3, 4, 5, 6, 7, 8, 100, 101, 102, 103]);
+        assert_eq!(codes, [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 100, 101, 102, 103]);
     }
 
     #[test]
@@ -132,11 +140,13 @@ mod tests {
             Error::UnsupportedTreeType(String::new()),
             Error::Config(String::new()),
             Error::Rejected(String::new()),
+            Error::OverBudget(String::new()),
+            Error::Poisoned(String::new()),
         ];
         let codes: Vec<i32> = errors
             .iter()
             .map(|e| octoslam_status::from(e) as i32)
             .collect();
-        assert_eq!(codes, (1..=8).collect::<Vec<_>>());
+        assert_eq!(codes, [1, 2, 3, 4, 5, 6, 7, 8, 9, 103]);
     }
 }

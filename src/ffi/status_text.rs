@@ -57,7 +57,7 @@ mod tests {
             let via_c = unsafe { CStr::from_ptr(octoslam_status_str(s as c_int)) };
             assert_eq!(via_c, msg);
         }
-        for bad in [-1, 9, 99, 104, c_int::MAX, c_int::MIN] {
+        for bad in [-1, 10, 99, 104, c_int::MAX, c_int::MIN] {
             let m = unsafe { CStr::from_ptr(octoslam_status_str(bad)) };
             assert_eq!(m.to_bytes(), b"unknown status code");
         }

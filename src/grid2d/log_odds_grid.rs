@@ -64,10 +64,18 @@ impl LogOddsGrid {
         }
         let n = window.width.checked_mul(window.height);
         let n = n.ok_or_else(|| Error::invalid("grid2d: window too large"))?;
+        let mut cells = Vec::new();
+        cells.try_reserve_exact(n).map_err(|_| {
+            Error::OverBudget(format!(
+                "grid2d: cannot allocate {}×{} cells",
+                window.width, window.height
+            ))
+        })?;
+        cells.resize(n, Cell::default());
         Ok(Self {
             spacing,
             window,
-            cells: vec![Cell::default(); n],
+            cells,
         })
     }
 

@@ -100,6 +100,21 @@ impl GridConfig {
         }
         Ok(())
     }
+
+    /// Bytes of the pyramid's cells at its largest (`map_max_size` when growable, else
+    /// `map_size`, per side of the finest level; each coarser level a quarter of the one
+    /// before). Growing a level holds the old and the new one for a moment.
+    pub fn max_bytes(&self) -> u64 {
+        let side = if self.map_growable {
+            self.map_max_size
+        } else {
+            self.map_size
+        } as u64;
+        let cell = std::mem::size_of::<log_odds_grid::Cell>() as u64;
+        (0..self.map_multi_res_levels.min(16))
+            .map(|k| (side >> k).max(1).pow(2) * cell)
+            .sum()
+    }
 }
 
 #[cfg(test)]

@@ -27,7 +27,8 @@ mod storage;
 mod tree;
 mod update;
 
-pub use insert::{InsertOptions, InsertStats, KeyUpdate};
+pub use insert::{InsertOptions, InsertStats, KeyUpdate, PreparedInsert};
+pub use insert::{BLOCK_BYTES, DEFAULT_MAX_MEMORY_BYTES};
 pub use key::{KeySpace, OcTreeKey, TREE_DEPTH, TREE_MAX_VAL};
 pub use octomath::Point3f;
 pub use params::{logodds, probability, OccupancyParams};

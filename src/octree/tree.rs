@@ -30,6 +30,8 @@ pub struct OcTree {
     pub(crate) change_detection: bool,
     pub(crate) changed: HashMap<OcTreeKey, bool>,
     pub(crate) bbx: Option<BoundingBox>,
+    /// The insertion budget (`insert/budget.rs`).
+    pub(crate) max_memory_bytes: u64,
 }
 
 /// OctoMap's update bounding box (`setBBXMin/Max`, `useBBXLimit`).
@@ -69,6 +71,7 @@ impl OcTree {
             change_detection: false,
             changed: HashMap::new(),
             bbx: None,
+            max_memory_bytes: super::insert::DEFAULT_MAX_MEMORY_BYTES,
         })
     }
 

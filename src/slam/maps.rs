@@ -9,6 +9,13 @@
 //! inserting a mapped scan. A reader should hold [`MapHandle::read`]'s guard briefly (copy or
 //! serialise, then drop it): while it is held, the next insertion waits. Never hold a guard
 //! across a call to `process`, `reset` or `load_map` on the same thread: that deadlocks.
+//!
+//! Poisoning: a panic while a scan is being inserted (the write lock held) leaves the tree
+//! possibly half-updated. Readers then get [`Error::Poisoned`] instead of that tree, and so
+//! does the next insertion, until `reset` or `load_map` replaces the tree.
+//!
+//! Budget: the octree's key sets are computed and checked against `[map] max_memory_bytes`
+//! before any map changes (docs/design.md §17.6), so a scan over the budget changes nothing.
 
 use super::projection::StabilizedBeams;
 use super::sdf_maps::SdfMaps;
@@ -18,7 +25,7 @@ use crate::matching::octree_map::OctreeMap;
 use crate::matching::{match_scan, MatchResult, StabilizedScan};
 use crate::math::{Vec2, Vec3};
 use crate::octree::io::{BT_MAGIC, OT_MAGIC};
-use crate::octree::{InsertOptions, OcTree, Point3f};
+use crate::octree::{InsertOptions, OcTree, Point3f, PreparedInsert};
 use crate::scan::PlanarPose;
 use crate::{Error, Result};
 use std::path::Path;
@@ -28,21 +35,43 @@ use std::sync::{Arc, PoisonError, RwLock, RwLockReadGuard, RwLockWriteGuard};
 #[derive(Debug, Clone)]
 pub struct MapHandle(Arc<RwLock<OcTree>>);
 
+fn poisoned() -> Error {
+    Error::Poisoned("a panic interrupted a scan's insertion; reset or reload the map".into())
+}
+
 impl MapHandle {
     /// Locks the octree for reading; blocks while a scan is being inserted.
-    pub fn read(&self) -> RwLockReadGuard<'_, OcTree> {
-        self.0.read().unwrap_or_else(PoisonError::into_inner)
+    ///
+    /// # Errors
+    /// [`Error::Poisoned`] after a panic during an insertion (module docs).
+    pub fn read(&self) -> Result<RwLockReadGuard<'_, OcTree>> {
+        self.0.read().map_err(|_| poisoned())
     }
 
     /// The octree as `.bt` bytes as it is now (OctoMap `writeBinaryConst`, what octomap_msgs
     /// publishes), under a short read lock.
-    pub fn bytes_bt(&self) -> Vec<u8> {
-        self.read().write_bt_const()
+    ///
+    /// # Errors
+    /// As [`MapHandle::read`].
+    pub fn bytes_bt(&self) -> Result<Vec<u8>> {
+        Ok(self.read()?.write_bt_const())
     }
 
-    fn write(&self) -> RwLockWriteGuard<'_, OcTree> {
-        self.0.write().unwrap_or_else(PoisonError::into_inner)
+    fn write(&self) -> Result<RwLockWriteGuard<'_, OcTree>> {
+        self.0.write().map_err(|_| poisoned())
     }
+
+    /// Replaces the tree, poisoned or not, and clears the poison.
+    fn replace(&self, tree: OcTree) {
+        *self.0.write().unwrap_or_else(PoisonError::into_inner) = tree;
+        self.0.clear_poison();
+    }
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Tests: panic inside the next octree insertion on this thread, with the write lock held.
+    pub(crate) static PANIC_IN_INSERT: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
 /// The octree, and the grid pyramid in mode "2d".
@@ -64,7 +93,9 @@ fn empty_octree(config: &MapConfig) -> Result<OcTree> {
     Ok(tree)
 }
 
+/// The configured sensor model and memory budget.
 fn apply_sensor_model(tree: &mut OcTree, config: &MapConfig) -> Result<()> {
+    tree.set_max_memory_bytes(config.max_memory_bytes);
     let params = tree.params_mut();
     params.set_prob_hit(config.prob_hit)?;
     params.set_prob_miss(config.prob_miss)?;
@@ -120,7 +151,7 @@ impl Maps {
         if let Some(grid) = &self.grid {
             return match_scan(grid, scan, predicted, &config.matcher);
         }
-        let tree = self.octree.read();
+        let tree = self.octree.read()?;
         let levels = self.config.map_multi_res_levels;
         let mut map =
             OctreeMap::new(&tree, levels)?.with_vertical_search(self.config.vertical_search_cells);
@@ -131,11 +162,13 @@ impl Maps {
         match_scan(&map, scan, predicted, &config.matcher)
     }
 
-    /// Inserts the scan at `pose`, base height `z`: the grid first (it may refuse, all or
-    /// nothing), then the octree (which cannot fail).
+    /// Inserts the scan at `pose`, base height `z`: the octree's key sets are computed and
+    /// checked against its budget first, then the grid takes the scan (it may refuse, all or
+    /// nothing), then the octree.
     ///
     /// # Errors
-    /// The grid's [`Error::OutOfBounds`] / [`Error::NonFinite`]; nothing is changed then.
+    /// The octree's [`Error::OverBudget`], [`Error::Poisoned`]; the grid's
+    /// [`Error::OutOfBounds`] / [`Error::NonFinite`]; nothing is changed then.
     pub(crate) fn insert(
         &mut self,
         beams: &StabilizedBeams,
@@ -143,6 +176,16 @@ impl Maps {
         z: f64,
         config: &SlamConfig,
     ) -> Result<()> {
+        let octree = match self.grid.is_none() || self.config.octree_in_2d_mode {
+            true => Some(prepare_octree(
+                &*self.octree.read()?,
+                beams,
+                pose,
+                z,
+                &self.config,
+            )?),
+            false => None,
+        };
         if let Some(grid) = &mut self.grid {
             let t = pose.with_trig();
             let flat = |points: &[Vec3]| -> Vec<Vec2> {
@@ -163,20 +206,24 @@ impl Maps {
             if let Some(sdf) = &mut self.sdf {
                 sdf.insert(beams, pose, z)?;
             }
-            if !self.config.octree_in_2d_mode {
-                return Ok(());
-            }
         }
         if let (Some(sdf), None) = (&mut self.sdf, &self.grid) {
             sdf.insert(beams, pose, z)?;
         }
-        insert_octree(&mut self.octree.write(), beams, pose, z, &self.config);
+        if let Some(prepared) = octree {
+            let mut tree = self.octree.write()?;
+            #[cfg(test)]
+            if PANIC_IN_INSERT.with(|p| p.replace(false)) {
+                panic!("injected panic during insertion");
+            }
+            tree.apply_prepared(&prepared, false);
+        }
         Ok(())
     }
 
     /// Empties both maps.
     pub(crate) fn reset(&mut self, config: &SlamConfig) -> Result<()> {
-        *self.octree.write() = empty_octree(&config.map)?;
+        self.octree.replace(empty_octree(&config.map)?);
         if self.grid.is_some() {
             self.grid = Some(GridPyramid::new(&config.grid)?);
         }
@@ -190,10 +237,10 @@ impl Maps {
     pub(crate) fn save(&self, path: &Path) -> Result<()> {
         let bytes = match map_format(path)? {
             MapFormat::Bt => {
-                let mut copy = self.octree.read().clone();
+                let mut copy = self.octree.read()?.clone();
                 copy.write_bt()
             }
-            MapFormat::Ot => self.octree.read().write_ot(),
+            MapFormat::Ot => self.octree.read()?.write_ot(),
         };
         std::fs::write(path, bytes)?;
         Ok(())
@@ -245,22 +292,23 @@ impl Maps {
                 self.config.map_resolution
             )));
         }
-        *self.octree.write() = tree;
+        self.octree.replace(tree);
         Ok(())
     }
 }
 
-/// One scan into the octree with insertPointCloud semantics from the laser origin: endpoints
-/// (beyond `max_range` they only clear), and the no-return beams' clearing rays, which are
-/// placed at twice the clearing distance and cut there by `max_range`, so they never hit. Both
-/// key sets are merged first: each cell is updated once per scan and occupied wins.
-fn insert_octree(
-    tree: &mut OcTree,
+/// One scan's octree key sets with insertPointCloud semantics from the laser origin,
+/// checked against the tree's budget: endpoints (beyond `max_range` they only clear), and the
+/// no-return beams' clearing rays, which are placed at twice the clearing distance and cut
+/// there by `max_range`, so they never hit. Both key sets are merged first: each cell is
+/// updated once per scan and occupied wins.
+fn prepare_octree(
+    tree: &OcTree,
     beams: &StabilizedBeams,
     pose: &PlanarPose,
     z: f64,
     config: &MapConfig,
-) {
+) -> Result<PreparedInsert> {
     let t = pose.with_trig();
     let to_map = |points: &[Vec3]| -> Vec<Point3f> {
         points.iter().map(|d| to_f32(t.apply(d, z))).collect()
@@ -276,10 +324,9 @@ fn insert_octree(
         .no_return_clear_distance
         .filter(|_| !beams.no_return_directions.is_empty());
     let Some(distance) = clear_distance else {
-        tree.insert_point_cloud(&hits, origin, &opts);
-        return;
+        return tree.try_prepare_insert(&hits, origin, &opts, false);
     };
-    let mut update = tree.compute_update(&hits, origin, &opts);
+    let mut update = tree.try_compute_update(&hits, origin, &opts)?;
     let clear_opts = InsertOptions {
         max_range: distance,
         ..InsertOptions::default()
@@ -287,8 +334,8 @@ fn insert_octree(
     let beyond = to_map(&beams.clear_points(2.0 * distance));
     update
         .free
-        .extend(tree.compute_update(&beyond, origin, &clear_opts).free);
-    tree.apply_update(&update, false);
+        .extend(tree.try_compute_update(&beyond, origin, &clear_opts)?.free);
+    tree.try_prepare_update(&update)
 }
 
 enum MapFormat {

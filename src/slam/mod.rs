@@ -23,7 +23,7 @@
 //! let altitude = Altitude { stamp: 0.1, value: 1.2, kind: AltitudeKind::DownwardRange };
 //! let estimate = slam.process(&scan, &Attitude::default(), &altitude, None)?;
 //! assert!(estimate.diagnostics.mapped);
-//! let bytes = slam.map_handle().bytes_bt(); // what a publisher thread sends
+//! let bytes = slam.map_handle().bytes_bt()?; // what a publisher thread sends
 //! # let _ = bytes;
 //! # Ok::<(), octoslam::Error>(())
 //! ```
@@ -319,7 +319,10 @@ impl Slam {
     }
 
     /// The octree as `.bt` bytes, as it is (OctoMap `writeBinaryConst`).
-    pub fn map_bytes_bt(&self) -> Vec<u8> {
+    ///
+    /// # Errors
+    /// [`Error::Poisoned`] after a panic during an insertion.
+    pub fn map_bytes_bt(&self) -> Result<Vec<u8>> {
         self.maps.handle().bytes_bt()
     }
 

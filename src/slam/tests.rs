@@ -35,7 +35,7 @@ fn slam(mode: MapMode) -> Slam {
 fn snapshot(s: &Slam) -> (PlanarPose, Vec<u8>, usize, Option<GridPyramid>) {
     (
         s.pose(),
-        s.map_bytes_bt(),
+        s.map_bytes_bt().unwrap(),
         s.scans_mapped(),
         s.grid().cloned(),
     )
@@ -134,7 +134,7 @@ fn the_prior_moves_the_start_and_z_comes_from_the_altitude() {
     assert_eq!(e.diagnostics.points_matched, 400);
     s.reset().unwrap();
     assert_eq!((s.pose(), s.scans_mapped()), (PlanarPose::default(), 0));
-    assert!(s.map_handle().read().is_empty());
+    assert!(s.map_handle().read().unwrap().is_empty());
 }
 
 #[test]
@@ -246,15 +246,15 @@ fn map_files_round_trip_and_bad_paths_are_errors() {
     let (bt, ot) = (dir.join("map.bt"), dir.join("map.OT"));
     s.save_map(&bt).unwrap();
     s.save_map(&ot).unwrap();
-    let live = s.map_handle().read().clone();
+    let live = s.map_handle().read().unwrap().clone();
     let mut other = slam(MapMode::ThreeD);
     other.load_map(&ot).unwrap();
-    assert!(*other.map_handle().read() == live);
+    assert!(*other.map_handle().read().unwrap() == live);
     other.load_map(&bt).unwrap();
     let mut ml = live.clone();
     ml.to_max_likelihood();
     ml.prune();
-    assert!(*other.map_handle().read() == ml);
+    assert!(*other.map_handle().read().unwrap() == ml);
     assert!(matches!(
         s.save_map(dir.join("map.txt")),
         Err(Error::InvalidArgument(_))
@@ -271,7 +271,7 @@ fn map_files_round_trip_and_bad_paths_are_errors() {
         coarse.load_map(&bt),
         Err(Error::InvalidArgument(_))
     ));
-    assert!(coarse.map_handle().read().is_empty());
+    assert!(coarse.map_handle().read().unwrap().is_empty());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -280,16 +280,16 @@ fn map_bytes_load_like_map_files() {
     let mut s = slam(MapMode::ThreeD);
     s.process(&scan(1.0), &Attitude::default(), &altitude(1.0), None)
         .unwrap();
-    let live = s.map_handle().read().clone();
+    let live = s.map_handle().read().unwrap().clone();
     let mut other = slam(MapMode::ThreeD);
     other.load_map_bytes(&live.write_ot()).unwrap();
-    assert!(*other.map_handle().read() == live);
-    let bt = s.map_bytes_bt();
+    assert!(*other.map_handle().read().unwrap() == live);
+    let bt = s.map_bytes_bt().unwrap();
     other.load_map_bytes(&bt).unwrap();
     let mut ml = live.clone();
     ml.to_max_likelihood();
     ml.prune();
-    assert!(*other.map_handle().read() == ml);
+    assert!(*other.map_handle().read().unwrap() == ml);
     for bad in [
         &b""[..],
         b"# Octomap",
@@ -298,7 +298,7 @@ fn map_bytes_load_like_map_files() {
         assert!(matches!(other.load_map_bytes(bad), Err(Error::Format(_))));
     }
     assert!(
-        *other.map_handle().read() == ml,
+        *other.map_handle().read().unwrap() == ml,
         "a failed load changes nothing"
     );
     let mut coarse = SlamConfig::default();
@@ -320,9 +320,9 @@ fn a_publisher_thread_reads_while_the_pipeline_maps() {
     let publisher = std::thread::spawn(move || {
         let mut largest = 0;
         while !stop.load(std::sync::atomic::Ordering::Relaxed) {
-            largest = largest.max(handle.bytes_bt().len());
+            largest = largest.max(handle.bytes_bt().unwrap().len());
         }
-        largest.max(handle.bytes_bt().len())
+        largest.max(handle.bytes_bt().unwrap().len())
     });
     for i in 0..5 {
         let stamp = f64::from(i);
@@ -336,7 +336,7 @@ fn a_publisher_thread_reads_while_the_pipeline_maps() {
     }
     done.store(true, std::sync::atomic::Ordering::Relaxed);
     let largest = publisher.join().unwrap();
-    assert_eq!(largest, s.map_bytes_bt().len());
+    assert_eq!(largest, s.map_bytes_bt().unwrap().len());
 }
 
 #[test]
@@ -359,7 +359,7 @@ fn no_return_beams_clear_up_to_the_distance_but_never_hit() {
             e.diagnostics.skipped.no_return + e.diagnostics.skipped.at_range_max,
             2
         );
-        let tree = s.map_handle().read().clone();
+        let tree = s.map_handle().read().unwrap().clone();
         let value = |x: f32| {
             tree.search_point([x, 0.003, 1.02], 0)
                 .unwrap()
@@ -387,7 +387,7 @@ fn endpoints_beyond_max_range_only_clear() {
     };
     s.process(&scan(1.0), &Attitude::default(), &z, None)
         .unwrap();
-    let tree = s.map_handle().read().clone();
+    let tree = s.map_handle().read().unwrap().clone();
     let at = |r: f32| {
         tree.search_point([r, 0.001, 1.02], 0)
             .unwrap()

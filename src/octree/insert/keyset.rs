@@ -17,7 +17,7 @@ use std::collections::HashSet;
 use crate::octree::key::{morton, unmorton_fast, OcTreeKey};
 
 /// Largest bitmap we allocate (64-bit words); larger boxes fall back to hash sets.
-const MAX_WORDS: u64 = 1 << 26;
+pub(super) const MAX_WORDS: u64 = 1 << 26;
 
 /// Two key sets over one box, "occupied" and "free": one 64-bit word per brick and set, the two
 /// words side by side (`[occupied, free]`), so a ray's consecutive cells mostly hit the same

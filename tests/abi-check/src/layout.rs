@@ -195,6 +195,7 @@ fn enum_values_and_macros_agree() {
         ),
         (sys::OCTOSLAM_STATUS_CONFIG, S::Config),
         (sys::OCTOSLAM_STATUS_REJECTED, S::Rejected),
+        (sys::OCTOSLAM_STATUS_OVER_BUDGET, S::OverBudget),
         (sys::OCTOSLAM_STATUS_NULL_ARGUMENT, S::NullArgument),
         (sys::OCTOSLAM_STATUS_BUFFER_TOO_SMALL, S::BufferTooSmall),
         (sys::OCTOSLAM_STATUS_PANIC, S::Panic),

@@ -170,7 +170,7 @@ fn a_run_matches_the_rust_pipeline() {
             &mut len,
         );
         assert_eq!(st, sys::OCTOSLAM_STATUS_OK);
-        assert_eq!(buf, reference.map_handle().read().write_ot());
+        assert_eq!(buf, reference.map_handle().read().unwrap().write_ot());
         let mut copy = null_mut();
         assert_eq!(
             sys::octoslam_slam_map_copy(slam, &mut copy),
@@ -181,7 +181,7 @@ fn a_run_matches_the_rust_pipeline() {
             sys::octoslam_octree_counts(copy, &mut counts),
             sys::OCTOSLAM_STATUS_OK
         );
-        assert_eq!(counts.nodes, reference.map_handle().read().size());
+        assert_eq!(counts.nodes, reference.map_handle().read().unwrap().size());
         sys::octoslam_octree_free(copy);
         let mut pose: sys::octoslam_planar_pose = std::mem::zeroed();
         assert_eq!(

@@ -237,7 +237,7 @@ fn run_block(slam: &mut Slam, s: &Streams, scans: &[LaserScan]) -> Result<SoakLi
     Ok(SoakLine {
         minutes: 0.0,
         rss_mib: rss_mib(),
-        nodes: slam.map_handle().read().size(),
+        nodes: slam.map_handle().read()?.size(),
         error_m: error,
         mean_ms,
         max_ms: times.iter().map(ms).fold(0.0, f64::max),

@@ -152,7 +152,7 @@ pub fn run_trial(
     let quality = match options.quality.filter(|_| has_octree) {
         Some(q) => {
             let handle = slam.map_handle();
-            let tree = handle.read();
+            let tree = handle.read()?;
             let distance = |p: &octoslam::math::Vec3| q.world.distance_to_surface(p);
             Some(map_quality(&tree, q.reference, &distance)?)
         }
@@ -171,6 +171,6 @@ pub fn run_trial(
         trajectory: out.trajectory,
         scans: (out.stats.scans, out.stats.used, out.stats.mapped),
         wall: out.stats.wall,
-        map_bt: options.keep_bt.then(|| slam.map_bytes_bt()),
+        map_bt: options.keep_bt.then(|| slam.map_bytes_bt()).transpose()?,
     })
 }
