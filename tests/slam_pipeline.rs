@@ -306,7 +306,11 @@ fn rejected_inputs_leave_pose_and_map_untouched() {
         slam.process(&s.scan, &s.attitude, &s.altitude, None)
             .unwrap();
     }
-    let (pose, map, mapped) = (slam.pose(), slam.map_bytes_bt().unwrap(), slam.scans_mapped());
+    let (pose, map, mapped) = (
+        slam.pose(),
+        slam.map_bytes_bt().unwrap(),
+        slam.scans_mapped(),
+    );
     let good = world::step(&room, 1.0, PERFECT, &mut rng);
     let mut backwards = good.scan.clone();
     backwards.stamp = 0.5;

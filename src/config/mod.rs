@@ -5,7 +5,8 @@
 //! Entry points: [`SlamConfig`] (`from_toml_str`, `to_toml_string`, `load`, `save`,
 //! `validate`; the default and the preset [`SlamConfig::for_planar_logs`]); the sections
 //! [`MapConfig`] (with [`MapMode`], [`MappingPolicy`]), [`FramesConfig`] (with [`MountPose`])
-//! and [`AltitudeConfig`] live in [`map`], [`frames`] and [`altitude`]; [`removed`] lists the
+//! [`AltitudeConfig`] and [`BoundsConfig`] live in [`map`], [`frames`], [`altitude`] and
+//! [`bounds`]; [`removed`] lists the
 //! keys this version no longer reads. hector_slam's own matcher is
 //! [`MatcherConfig::hector`].
 //!
@@ -21,6 +22,7 @@
 //! [grid]                      # the 2D map of mode "2d" (crate::grid2d::GridConfig)
 //! [frames]                    # base_from_laser = { z = 0.1 }, altitude_offset
 //! [altitude]                  # floor_step_threshold, max_climb_rate (AltitudeConfig)
+//! [bounds]                    # max_prior_step, max_prior_turn, max_altitude, max_position
 //! [initial_pose]              # x, y, yaw
 //! ```
 //!
@@ -29,12 +31,14 @@
 //! TOML file leaves them out of `[grid]` they are copied from `[map]`.
 
 pub mod altitude;
+pub mod bounds;
 pub mod frames;
 pub mod map;
 pub mod map_kind;
 pub mod removed;
 
 pub use altitude::AltitudeConfig;
+pub use bounds::BoundsConfig;
 pub use frames::{FramesConfig, MountPose};
 pub use map::{MapConfig, MapMode, MappingPolicy};
 pub use map_kind::MapKind;
@@ -65,6 +69,8 @@ pub struct SlamConfig {
     pub frames: FramesConfig,
     /// Height from a downward range sensor: floor steps.
     pub altitude: AltitudeConfig,
+    /// Physical bounds of the inputs ([`bounds`]).
+    pub bounds: BoundsConfig,
     /// Pose T = (x, y, ψ) of the first scan (m, m, rad). Default the origin.
     pub initial_pose: PlanarPose,
 }
@@ -124,6 +130,7 @@ impl SlamConfig {
         self.matcher.validate()?;
         self.grid.validate()?;
         self.altitude.validate()?;
+        self.bounds.validate()?;
         if self.grid.map_resolution != self.map.map_resolution
             || self.grid.map_multi_res_levels != self.map.map_multi_res_levels
         {

@@ -7,7 +7,8 @@
 //! - `octree`: the [`octoslam_octree`] handle — [`octoslam_octree_new`],
 //!   [`octoslam_octree_free`], [`octoslam_octree_resolution`], [`octoslam_octree_counts`],
 //!   [`octoslam_octree_memory`].
-//! - `octree_update`: [`octoslam_octree_insert_point_cloud`], [`octoslam_octree_update_node`].
+//! - `octree_update`: [`octoslam_octree_insert_point_cloud`], [`octoslam_octree_update_node`],
+//!   [`octoslam_octree_set_max_memory_bytes`].
 //! - `octree_query`: [`octoslam_octree_occupancy`], [`octoslam_octree_cast_ray`].
 //! - `octree_io`: `.bt` / `.ot` from and to a path or a caller buffer.
 //! - `octree_voxels`: occupied voxel centers into a buffer or through a callback.
@@ -20,6 +21,9 @@
 //!   altitude, optional motion prior) in; `slam_estimate`: the [`octoslam_estimate`] out.
 //! - `slam_map`: [`octoslam_slam_map_copy`] (into a new `octoslam_octree`), `.bt` / `.ot` to and
 //!   from a path or a caller buffer ([`octoslam_slam_map_write_buffer`] …).
+//! - `map_reader`: the [`octoslam_map_reader`] handle — [`octoslam_slam_map_reader`],
+//!   [`octoslam_map_reader_copy`], [`octoslam_map_reader_size`], [`octoslam_map_reader_free`]:
+//!   the map read from other threads while the pipeline maps, refused once poisoned.
 //! - `sync`: the [`octoslam_sensor_sync`] stamp-matching handle — [`octoslam_sync_config`] and
 //!   [`octoslam_sync_config_default`], [`octoslam_sensor_sync_new`], [`octoslam_sensor_sync_free`],
 //!   [`octoslam_sensor_sync_clear`]; `sync_io`: readings in (`_push_imu`, `_push_altitude`,
@@ -48,6 +52,8 @@
 //!   - Ownership: takes back the pipeline the caller owned; `slam` is invalid afterwards and must not be freed twice.
 //!   - Ownership: on success the caller owns the new synchroniser and must release it with `octoslam_sensor_sync_free()`; octoslam keeps no pointer argument after the call returns.
 //!   - Ownership: takes back the synchroniser the caller owned; `sync` is invalid afterwards and must not be freed twice.
+//!   - Ownership: on success the caller owns the new map reader and must release it with `octoslam_map_reader_free()`; octoslam keeps no pointer argument after the call returns.
+//!   - Ownership: takes back the map reader the caller owned; `reader` is invalid afterwards and must not be freed twice.
 //!   - Ownership: the returned string is static; the caller must not free or modify it.
 //!   - Ownership: the string belongs to octoslam and stays valid until the next octoslam call on the same thread; copy it to keep it. The caller must not free or modify it.
 //!   - Ownership: no pointers are involved.
@@ -61,10 +67,10 @@
 //!   - Thread safety: may be called from any thread at any time; each thread has its own message.
 //!
 //! Different handles are independent: any calls on different trees or pipelines may run
-//! concurrently. A pipeline's map leaves it only as a copy (`octoslam_slam_map_copy()` into a
-//! new `octoslam_octree`, or serialised bytes), never as a handle borrowed from the live
-//! pipeline: a publisher thread can work on the copy while another thread keeps calling
-//! `octoslam_slam_process()`.
+//! concurrently. A pipeline's map leaves it as a copy (`octoslam_slam_map_copy()` into a
+//! new `octoslam_octree`, or serialised bytes), or through an `octoslam_map_reader`, whose
+//! calls take the map's own read lock: a publisher thread can copy the map through a reader
+//! while another thread keeps calling `octoslam_slam_process()`.
 //!
 //! The SLAM handle is an opaque struct around `Guarded<Slam>` with `slam_ref` / `slam_update`
 //! helpers like [`octree`]'s. Input enumerations (`octoslam_format`, `octoslam_map_mode`,
@@ -76,6 +82,7 @@
 
 mod boundary;
 pub(crate) mod failure;
+pub mod map_reader;
 pub mod octree;
 pub mod octree_io;
 pub mod octree_query;
@@ -93,6 +100,7 @@ pub mod sync;
 pub mod sync_io;
 pub mod version;
 
+pub use map_reader::*;
 pub use octree::*;
 pub use octree_io::*;
 pub use octree_query::*;
@@ -117,4 +125,5 @@ const _: fn() = || {
     assert_send_sync::<octree::octoslam_octree>();
     assert_send_sync::<slam::octoslam_slam>();
     assert_send_sync::<sync::octoslam_sensor_sync>();
+    assert_send_sync::<map_reader::octoslam_map_reader>();
 };

@@ -1,5 +1,6 @@
-//! Changing an octree: [`octoslam_octree_insert_point_cloud`] (OctoMap `insertPointCloud`)
-//! and [`octoslam_octree_update_node`] (OctoMap `updateNode(point, occupied)`), with the
+//! Changing an octree: [`octoslam_octree_insert_point_cloud`] (OctoMap `insertPointCloud`,
+//! within the tree's memory budget, [`octoslam_octree_set_max_memory_bytes`]) and
+//! [`octoslam_octree_update_node`] (OctoMap `updateNode(point, occupied)`), with the
 //! [`octoslam_point_cloud`], [`octoslam_insert_options`] and [`octoslam_insert_stats`] structs.
 
 use std::ffi::c_float;
@@ -83,7 +84,10 @@ unsafe fn insert_options(options: *const octoslam_insert_options) -> FfiResult<I
 /// Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_NULL_ARGUMENT` (`tree`, `cloud`, or
 /// `cloud->xyz` with a count > 0); `OCTOSLAM_STATUS_NON_FINITE` (NaN `options->max_range`);
 /// `OCTOSLAM_STATUS_INVALID_ARGUMENT` (misaligned pointer, count too large);
-/// `OCTOSLAM_STATUS_POISONED`. On failure the tree and `*out_stats` are unchanged.
+/// `OCTOSLAM_STATUS_OVER_BUDGET` when the rays' key sets or the tree's growth could exceed
+/// the tree's memory budget (`octoslam_octree_set_max_memory_bytes()`, 8 GiB by default; e.g.
+/// many end points kilometres away); `OCTOSLAM_STATUS_POISONED`. On failure the tree and
+/// `*out_stats` are unchanged.
 /// `options` and `out_stats` may be NULL.
 ///
 /// Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
@@ -105,7 +109,9 @@ pub unsafe extern "C" fn octoslam_octree_insert_point_cloud(
         let cloud = arg_ref(cloud, "cloud")?;
         let (points, opts) = (cloud_points(cloud)?, insert_options(options)?);
         let origin = Point3f::from(cloud.sensor_origin);
-        let s = tree_update(tree, |t| Ok(t.insert_point_cloud(points, origin, &opts)))?;
+        let s = tree_update(tree, |t| {
+            Ok(t.try_insert_point_cloud(points, origin, &opts)?)
+        })?;
         let stats = octoslam_insert_stats {
             free_cells: s.free,
             occupied_cells: s.occupied,
@@ -148,5 +154,27 @@ pub unsafe extern "C" fn octoslam_octree_update_node(
             out.write(v);
         }
         Ok(())
+    })
+}
+
+/// Sets the most bytes `octoslam_octree_insert_point_cloud()` may let the tree and one cloud's
+/// key sets take (8 GiB for a new tree; the tree already held is kept).
+///
+/// Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
+///
+/// Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+///
+/// Thread safety: needs exclusive access to `tree`: no other call may use it at the same time.
+///
+/// # Safety
+/// `tree` must be NULL or a live tree.
+#[no_mangle]
+pub unsafe extern "C" fn octoslam_octree_set_max_memory_bytes(
+    tree: *mut octoslam_octree,
+    max_bytes: u64,
+) -> octoslam_status {
+    status_boundary(|| {
+        // SAFETY: `tree` is NULL or a live tree used by this call alone (the caller's contract).
+        unsafe { tree_update(tree, |t| Ok(t.set_max_memory_bytes(max_bytes))) }
     })
 }

@@ -118,6 +118,10 @@ pub struct octoslam_slam_config {
     pub altitude_offset: f64,
     /// Pose of the first scan (and after `octoslam_slam_reset()`). Default (0, 0, 0).
     pub initial_pose: octoslam_planar_pose,
+    /// Memory budget of each map (bytes, `[map] max_memory_bytes`): a scan whose insertion
+    /// could take the octree past it is refused with `OCTOSLAM_STATUS_OVER_BUDGET`. Default
+    /// 8 GiB.
+    pub max_memory_bytes: u64,
 }
 
 fn mode_value(mode: MapMode) -> octoslam_map_mode {
@@ -182,6 +186,7 @@ impl From<&SlamConfig> for octoslam_slam_config {
             },
             altitude_offset: c.frames.altitude_offset,
             initial_pose: c.initial_pose.into(),
+            max_memory_bytes: m.max_memory_bytes,
         }
     }
 }
@@ -214,6 +219,7 @@ pub(crate) fn to_slam_config(c: &octoslam_slam_config) -> FfiResult<SlamConfig> 
     m.map_update_distance_thresh = c.map_update_distance_thresh;
     m.map_update_angle_thresh = c.map_update_angle_thresh;
     m.widen_unknown_space = c.widen_unknown_space;
+    m.max_memory_bytes = c.max_memory_bytes;
     f.laser_min_dist = c.laser_min_dist;
     f.laser_max_dist = c.laser_max_dist;
     f.laser_z_min_value = c.laser_z_min_value;

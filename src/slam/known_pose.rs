@@ -38,6 +38,9 @@ impl Slam {
         pose: &PlanarPose,
     ) -> Result<()> {
         sensors::check_inputs(scan.stamp, self.track.stamp, attitude, altitude, None)?;
+        self.config
+            .bounds
+            .check_pose("given", pose.x, pose.y, pose.yaw)?;
         let (prepared, floor) = self.prepare(scan, attitude, altitude)?;
         self.maps
             .insert(&prepared.beams, pose, prepared.z, &self.config)?;

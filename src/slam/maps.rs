@@ -68,11 +68,17 @@ impl MapHandle {
     }
 }
 
+/// Fault injection for the tests of poisoning.
 #[cfg(test)]
-thread_local! {
-    /// Tests: panic inside the next octree insertion on this thread, with the write lock held.
-    pub(crate) static PANIC_IN_INSERT: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+pub(crate) mod test_hooks {
+    thread_local! {
+        /// Panic inside the next octree insertion on this thread, with the write lock held.
+        pub(crate) static PANIC_IN_INSERT: std::cell::Cell<bool> =
+            const { std::cell::Cell::new(false) };
+    }
 }
+#[cfg(test)]
+use test_hooks::PANIC_IN_INSERT;
 
 /// The octree, and the grid pyramid in mode "2d".
 #[derive(Debug)]

@@ -32,6 +32,8 @@ mod estimate;
 mod floor;
 mod known_pose;
 mod maps;
+#[cfg(test)]
+pub(crate) use maps::test_hooks as maps_test_hooks;
 mod projection;
 mod sdf_maps;
 mod sensors;
@@ -110,8 +112,10 @@ impl Slam {
     ///
     /// # Errors
     /// [`Error::Rejected`] for a stamp going backwards, a non-finite attitude, altitude or prior,
-    /// a bad scan header, or a scan without usable beams; the grid's errors when a mapped scan
-    /// leaves its maximum size. On every error the pose and the maps are unchanged.
+    /// a prior, altitude or pose beyond `[bounds]` ([`crate::config::BoundsConfig`]), a bad scan
+    /// header, or a scan without usable beams; the grid's errors when a mapped scan leaves its
+    /// maximum size; the octree's [`Error::OverBudget`] / [`Error::Poisoned`]. On every error
+    /// the pose and the maps are unchanged.
     pub fn process(
         &mut self,
         scan: &LaserScan,
@@ -122,6 +126,9 @@ impl Slam {
         // Nothing changes before `commit`: on an error the pose and the maps stay as they were.
         let last_stamp = self.track.stamp;
         sensors::check_inputs(scan.stamp, last_stamp, attitude, altitude, prior.as_ref())?;
+        let bounds = &self.config.bounds;
+        bounds.check_prior(prior.as_ref())?;
+        bounds.check_altitude("altitude reading", altitude.value)?;
         let mut clock = Stopwatch::start();
         // Endpoints dᵢ = (rᵢ cos αᵢ, rᵢ sin αᵢ, 0), turned by roll φ and pitch θ from the IMU,
         // d'ᵢ = Ry(θ)·Rx(φ)·dᵢ, at height z from the altitude sensor, so that T ⊗ dᵢ =
@@ -141,6 +148,7 @@ impl Slam {
             predicted.x += vx * dt;
             predicted.y += vy * dt;
         }
+        bounds.check_pose("predicted", predicted.x, predicted.y, predicted.yaw)?;
         // Gauss–Newton, coarse to fine: ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)],
         // H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [∇M ∂(T⊗dᵢ)/∂T], ∇M interpolated bilinearly (docs/design.md
         // §6.2, eq. (18); ∇M: §5.1, eqs. (11)–(12)).
@@ -148,6 +156,8 @@ impl Slam {
             .maps
             .register(&prepared.matched(), &predicted, &self.config)?;
         let matching = clock.lap();
+        let m = &matched.pose;
+        bounds.check_pose("matched", m.x, m.y, m.yaw)?;
         // A match that puts its endpoints in free space is rejected: keep the prediction and
         // do not map the scan (docs/design.md §8.5).
         let rejected = self.rejects(&matched);
@@ -203,6 +213,7 @@ impl Slam {
             }
             AltitudeKind::Z => (h, self.track.floor),
         };
+        self.config.bounds.check_altitude("base height z", z)?;
         let filter = &self.config.filter;
         let prepared = PreparedScan {
             beams: StabilizedBeams::new(&beams, attitude, &self.base_from_laser, filter),

@@ -80,7 +80,11 @@ impl OcTree {
         let (mut lo, mut hi, mut cells) = (ko.0, ko.0, 0u64);
         for p in points.iter().filter(|p| p.iter().all(|c| c.is_finite())) {
             let far = opts.max_range >= 0.0 && p.sub(origin).norm() > opts.max_range;
-            let end = if far { cut_at_range(origin, *p, opts.max_range) } else { *p };
+            let end = if far {
+                cut_at_range(origin, *p, opts.max_range)
+            } else {
+                *p
+            };
             let Ok(ke) = self.keys.point_to_key_checked(end) else {
                 continue;
             };
@@ -92,7 +96,11 @@ impl OcTree {
             cells += 1;
         }
         let bricks: u64 = (0..3).map(|i| u64::from(hi[i] - lo[i]) / 4 + 2).product();
-        let bitmap = if bricks <= MAX_WORDS { bricks * WORD_BYTES } else { 0 };
+        let bitmap = if bricks <= MAX_WORDS {
+            bricks * WORD_BYTES
+        } else {
+            0
+        };
         let threads = rayon::current_num_threads() as u64;
         let bytes = cells.saturating_mul(TRACE_BYTES_PER_CELL) + bitmap * threads;
         if bytes > self.max_memory_bytes {

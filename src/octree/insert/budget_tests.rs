@@ -27,8 +27,13 @@ fn within_the_budget_the_tree_is_the_unchecked_one() {
         assert_eq!(up, b.try_compute_update(&cloud, origin, &opts).unwrap());
     }
     assert!(a == b);
-    let failed = b.try_insert_point_cloud_rays(&ring(30, 2.0), [0.0; 3], false).unwrap();
-    assert_eq!(failed, a.insert_point_cloud_rays(&ring(30, 2.0), [0.0; 3], false));
+    let failed = b
+        .try_insert_point_cloud_rays(&ring(30, 2.0), [0.0; 3], false)
+        .unwrap();
+    assert_eq!(
+        failed,
+        a.insert_point_cloud_rays(&ring(30, 2.0), [0.0; 3], false)
+    );
     assert!(a == b);
 }
 
@@ -48,7 +53,9 @@ fn kilometre_far_endpoints_are_refused_quickly() {
     // Ray by ray, the tree grows up to its budget and no further.
     tree.set_max_memory_bytes(16 << 20);
     let start = Instant::now();
-    let e = tree.try_insert_point_cloud_rays(&far, [0.0; 3], false).unwrap_err();
+    let e = tree
+        .try_insert_point_cloud_rays(&far, [0.0; 3], false)
+        .unwrap_err();
     assert!(matches!(e, Error::OverBudget(_)), "{e}");
     eprintln!("rays: {:?}, {} bytes", start.elapsed(), tree.heap_bytes());
     assert!(tree.heap_bytes() <= 16 << 20);

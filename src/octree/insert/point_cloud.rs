@@ -49,7 +49,12 @@ impl OcTree {
     }
 
     /// A miss per free key and a hit per occupied key, in one Morton-ordered batch.
-    pub(super) fn apply_collected(&mut self, codes: &Collected, skipped: usize, lazy: bool) -> InsertStats {
+    pub(super) fn apply_collected(
+        &mut self,
+        codes: &Collected,
+        skipped: usize,
+        lazy: bool,
+    ) -> InsertStats {
         let (hit, miss) = (self.params.prob_hit_log, self.params.prob_miss_log);
         let mut stats = InsertStats {
             skipped_non_finite: skipped,
