@@ -124,6 +124,11 @@ typedef enum octoslam_status {
    */
   OCTOSLAM_STATUS_REJECTED = 8,
   /**
+   * Going on would exceed a configured memory budget (the map's `max_memory_bytes`); the
+   * call changed nothing.
+   */
+  OCTOSLAM_STATUS_OVER_BUDGET = 9,
+  /**
    * A required pointer argument is NULL.
    */
   OCTOSLAM_STATUS_NULL_ARGUMENT = 100,
@@ -142,6 +147,12 @@ typedef enum octoslam_status {
    */
   OCTOSLAM_STATUS_POISONED = 103,
 } octoslam_status;
+
+/**
+ * A shared handle on a pipeline's octree (opaque; only ever used through a pointer). It stays
+ * valid after the pipeline is freed (it then reads the last map).
+ */
+typedef struct octoslam_map_reader octoslam_map_reader;
 
 /**
  * An OctoMap 1.9.7-compatible occupancy octree (opaque; only ever used through a pointer).
@@ -514,6 +525,12 @@ typedef struct octoslam_slam_config {
    * Pose of the first scan (and after `octoslam_slam_reset()`). Default (0, 0, 0).
    */
   struct octoslam_planar_pose initial_pose;
+  /**
+   * Memory budget of each map (bytes, `[map] max_memory_bytes`): a scan whose insertion
+   * could take the octree past it is refused with `OCTOSLAM_STATUS_OVER_BUDGET`. Default
+   * 8 GiB.
+   */
+  uint64_t max_memory_bytes;
 } octoslam_slam_config;
 
 /**
@@ -878,6 +895,68 @@ extern "C" {
 #endif // __cplusplus
 
 /**
+ * Creates a reader on the pipeline's octree, for use on any thread while the pipeline maps.
+ *
+ * Returns `OCTOSLAM_STATUS_OK` with the reader in `*out`; `OCTOSLAM_STATUS_NULL_ARGUMENT`;
+ * `OCTOSLAM_STATUS_POISONED`. On failure `*out` is left unchanged.
+ *
+ * Ownership: on success the caller owns the new map reader and must release it with `octoslam_map_reader_free()`; octoslam keeps no pointer argument after the call returns.
+ *
+ * Thread safety: calls taking `const octoslam_slam *` may run concurrently on the same pipeline; none may overlap a call taking `octoslam_slam *` on it.
+ *
+ * # Safety
+ * `slam` must be NULL or a live pipeline; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_slam_map_reader(const struct octoslam_slam *slam,
+                                              struct octoslam_map_reader **out);
+
+/**
+ * Copies the map as it is now into a new tree (log-odds and sensor model included), under a
+ * short read lock.
+ *
+ * Returns `OCTOSLAM_STATUS_OK` with the tree in `*out`; `OCTOSLAM_STATUS_NULL_ARGUMENT`;
+ * `OCTOSLAM_STATUS_POISONED` when a panic interrupted an insertion into the map. On failure
+ * `*out` is left unchanged.
+ *
+ * Ownership: on success the caller owns the new tree and must release it with `octoslam_octree_free()`; octoslam keeps no pointer argument after the call returns.
+ *
+ * Thread safety: may be called from any thread at any time.
+ *
+ * # Safety
+ * `reader` must be NULL or a live reader; `out` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_map_reader_copy(const struct octoslam_map_reader *reader,
+                                              struct octoslam_octree **out);
+
+/**
+ * Stores the map's node count (OctoMap `size()`) in `*out_nodes`.
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: may be called from any thread at any time.
+ *
+ * # Safety
+ * `reader` must be NULL or a live reader; `out_nodes` NULL or valid for one write.
+ */
+enum octoslam_status octoslam_map_reader_size(const struct octoslam_map_reader *reader,
+                                              size_t *out_nodes);
+
+/**
+ * Releases a reader (the pipeline and its map are not affected). NULL is a no-op.
+ *
+ * Ownership: takes back the map reader the caller owned; `reader` is invalid afterwards and must not be freed twice.
+ *
+ * Thread safety: may be called from any thread at any time.
+ *
+ * # Safety
+ * `reader` must be NULL or a reader from `octoslam_slam_map_reader()` not freed before, and no
+ * other call may use it during or after this one.
+ */
+void octoslam_map_reader_free(struct octoslam_map_reader *reader);
+
+/**
  * Creates an empty octree with leaf edge `resolution` (m) and OctoMap's default occupancy
  * parameters (hit 0.7, miss 0.4, clamping 0.1192 / 0.971, threshold 0.5).
  *
@@ -1087,7 +1166,10 @@ enum octoslam_status octoslam_octree_cast_ray(const struct octoslam_octree *tree
  * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_NULL_ARGUMENT` (`tree`, `cloud`, or
  * `cloud->xyz` with a count > 0); `OCTOSLAM_STATUS_NON_FINITE` (NaN `options->max_range`);
  * `OCTOSLAM_STATUS_INVALID_ARGUMENT` (misaligned pointer, count too large);
- * `OCTOSLAM_STATUS_POISONED`. On failure the tree and `*out_stats` are unchanged.
+ * `OCTOSLAM_STATUS_OVER_BUDGET` when the rays' key sets or the tree's growth could exceed
+ * the tree's memory budget (`octoslam_octree_set_max_memory_bytes()`, 8 GiB by default; e.g.
+ * many end points kilometres away); `OCTOSLAM_STATUS_POISONED`. On failure the tree and
+ * `*out_stats` are unchanged.
  * `options` and `out_stats` may be NULL.
  *
  * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
@@ -1123,6 +1205,22 @@ enum octoslam_status octoslam_octree_update_node(struct octoslam_octree *tree,
                                                  struct octoslam_point3f point,
                                                  bool occupied,
                                                  float *out_log_odds);
+
+/**
+ * Sets the most bytes `octoslam_octree_insert_point_cloud()` may let the tree and one cloud's
+ * key sets take (8 GiB for a new tree; the tree already held is kept).
+ *
+ * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
+ *
+ * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+ *
+ * Thread safety: needs exclusive access to `tree`: no other call may use it at the same time.
+ *
+ * # Safety
+ * `tree` must be NULL or a live tree.
+ */
+enum octoslam_status octoslam_octree_set_max_memory_bytes(struct octoslam_octree *tree,
+                                                          uint64_t max_bytes);
 
 /**
  * Copies the occupied voxels into `buf`. On entry `*count` is the capacity of `buf` in

@@ -3,7 +3,10 @@
 //! - a bag of bz2 chunks that inflate ≈ 400-fold (`run --max-memory 64M` → a budget error);
 //! - an lz4 chunk that announces 1000 bytes and inflates to 2 GiB (an error at byte 1001);
 //! - a TUM file of 25 000 equal stamps (`eval`: matched without listing 6 × 10⁸ candidates);
-//! - `demo --trials 4294967295` (refused before any allocation).
+//! - `demo --trials 4294967295` (refused before any allocation);
+//! - a gzip CARMEN log inflating ≈ 1000-fold (`run --carmen --max-memory 64M` → a budget error);
+//! - a ScanGraph whose end points lie 1.5 km away (`graph2tree` → the octree's budget error);
+//! - `compare` of a tree whose root is one pruned leaf (2⁴⁸ nodes expanded → refused).
 
 #[path = "tools/hostile_bags.rs"]
 mod hostile_bags;
@@ -168,4 +171,103 @@ fn huge_trial_counts_are_refused() {
     );
     within(&run, 64.0, "demo --trials 4294967295");
     within(&run2, 64.0, "demo --trials 1000 --duration 3600");
+}
+
+#[test]
+fn carmen_gzip_bomb_stops_at_the_budget() {
+    use std::io::Write;
+    let log = scratch("carmen").join("bomb.log.gz");
+    let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    let line = [b"# ".as_slice(), &[b'x'; 4093], b"\n"].concat();
+    for _ in 0..(128 << 10) {
+        gz.write_all(&line).unwrap(); // 512 MiB of comments
+    }
+    std::fs::write(&log, gz.finish().unwrap()).unwrap();
+    let run = octoslam(&[
+        "run",
+        "--carmen",
+        log.to_str().unwrap(),
+        "--max-memory",
+        "64M",
+    ]);
+    assert!(!run.success);
+    assert!(
+        run.stderr.contains("CARMEN log (decompressed, line")
+            && run
+                .stderr
+                .contains("over the memory budget of 67108864 bytes"),
+        "{}",
+        run.stderr
+    );
+    within(&run, 64.0, "CARMEN gzip bomb, --max-memory 64M");
+}
+
+/// A ScanGraph of one node: `n` end points on a circle of `radius` (m), identity pose.
+fn graph_bytes(n: usize, radius: f32) -> Vec<u8> {
+    use octoslam::octree::io::ScanGraph;
+    use octoslam::octree::octomath::Pose6D;
+    let points = (0..n)
+        .map(|i| {
+            let a = i as f32 / n as f32 * std::f32::consts::TAU;
+            [radius * a.cos(), radius * a.sin(), 1.0]
+        })
+        .collect();
+    let mut g = ScanGraph::new();
+    g.add_node(points, Pose6D::IDENTITY);
+    g.to_bytes().unwrap()
+}
+
+#[test]
+fn kilometre_far_scan_graph_is_refused_by_the_octree_budget() {
+    let dir = scratch("graph2tree");
+    let graph = dir.join("far.graph");
+    std::fs::write(&graph, graph_bytes(100_000, 1500.0)).unwrap();
+    let out = dir.join("far.bt");
+    let (g, o) = (graph.to_str().unwrap(), out.to_str().unwrap());
+    let run = octoslam(&["graph2tree", "-i", g, "-o", o, "-res", "0.05"]);
+    assert!(!run.success);
+    assert!(
+        run.stderr.contains("scan 1: ") && run.stderr.contains("max_memory_bytes"),
+        "{}",
+        run.stderr
+    );
+    within(&run, 96.0, "graph2tree, 10^5 end points 1.5 km away");
+    let simple = octoslam(&[
+        "graph2tree",
+        "-i",
+        g,
+        "-o",
+        o,
+        "-res",
+        "0.05",
+        "-simple",
+        "--max-memory",
+        "256M",
+    ]);
+    assert!(
+        !simple.success && simple.stderr.contains("over the memory budget"),
+        "{}",
+        simple.stderr
+    );
+    within(&simple, 96.0, "graph2tree -simple, --max-memory 256M");
+}
+
+#[test]
+fn compare_refuses_to_expand_a_pruned_root() {
+    let dir = scratch("compare");
+    // A .ot whose root is a leaf: header, then the root's log-odds and an empty child mask.
+    let mut ot = b"# Octomap OcTree file\nid OcTree\nsize 1\nres 0.1\ndata\n".to_vec();
+    ot.extend_from_slice(&1.0f32.to_le_bytes());
+    ot.push(0);
+    let tree = dir.join("root.ot");
+    std::fs::write(&tree, ot).unwrap();
+    let t = tree.to_str().unwrap();
+    let run = octoslam(&["compare", t, t]);
+    assert!(!run.success);
+    assert!(
+        run.stderr.contains("would take") && run.stderr.contains("--max-memory"),
+        "{}",
+        run.stderr
+    );
+    within(&run, 64.0, "compare of a pruned root");
 }

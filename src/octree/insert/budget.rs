@@ -227,17 +227,23 @@ impl OcTree {
         self.apply_collected(&prepared.codes, prepared.skipped, lazy)
     }
 
-    /// [`OcTree::insert_point_cloud_rays`] within the budget: before each ray, its cells times
-    /// the 16 nodes of a path must fit. Rays inserted before a refusal stay.
+    /// [`OcTree::insert_point_cloud_rays`] within the budget: first every cell of every ray as a
+    /// new node must fit (else nothing changes), then before each ray its cells times the 16
+    /// nodes of a path (rays inserted before such a refusal stay).
     ///
     /// # Errors
-    /// [`Error::OverBudget`] naming the ray.
+    /// [`Error::OverBudget`], naming the ray when one is refused.
     pub fn try_insert_point_cloud_rays(
         &mut self,
         points: &[Point3f],
         origin: Point3f,
         lazy: bool,
     ) -> Result<usize> {
+        let cells = points
+            .iter()
+            .map(|&p| self.ray_cells_bound(origin, p))
+            .fold(0u64, u64::saturating_add);
+        self.check_new_nodes(cells)?;
         let mut failed = 0;
         for (i, &p) in points.iter().enumerate() {
             let cells = self.ray_cells_bound(origin, p);

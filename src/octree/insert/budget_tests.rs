@@ -57,8 +57,19 @@ fn kilometre_far_endpoints_are_refused_quickly() {
         .try_insert_point_cloud_rays(&far, [0.0; 3], false)
         .unwrap_err();
     assert!(matches!(e, Error::OverBudget(_)), "{e}");
-    eprintln!("rays: {:?}, {} bytes", start.elapsed(), tree.heap_bytes());
     assert!(tree.heap_bytes() <= 16 << 20);
+    assert!(tree.is_empty(), "refused before the first ray");
+    // A budget the cloud's cells fit in as nodes: rays go in until one could exceed it.
+    let few = ring(10, 1500.0);
+    tree.set_max_memory_bytes(40 << 20);
+    let e = tree
+        .try_insert_point_cloud_rays(&few, [0.0; 3], false)
+        .unwrap_err();
+    assert!(
+        e.to_string().starts_with("over the memory budget: ray "),
+        "{e}"
+    );
+    assert!(tree.heap_bytes() <= 40 << 20);
     assert!(start.elapsed().as_secs_f64() < 5.0);
 }
 

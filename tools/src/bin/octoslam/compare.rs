@@ -1,12 +1,18 @@
 //! `octoslam compare a.ot b.ot` — OctoMap's `compare_octrees`: expands both trees to full
 //! resolution, checks equal resolution, leaf count and metric size, and prints the summed
 //! per-leaf Kullback–Leibler divergence of tree 2's occupancy from tree 1's.
+//!
+//! A pruned leaf at depth d expands into a full subtree of (8^(17−d) − 8)/7 nodes: before
+//! expanding, both trees' expanded size (8 bytes a node, [`BLOCK_BYTES`] per block of eight)
+//! must fit in `--max-memory`, else the command stops with [`Error::OverBudget`] (a tree whose
+//! root is one pruned leaf would expand to 2⁴⁸ nodes).
 
 use std::path::PathBuf;
 
 use octoslam::octree::io::format_g;
-use octoslam::octree::{probability, OcTree};
+use octoslam::octree::{probability, OcTree, BLOCK_BYTES};
 use octoslam::{Error, Result};
+use octoslam_tools::io::parse_bytes;
 
 use crate::tree_file::read_tree;
 
@@ -17,6 +23,33 @@ pub struct Args {
     tree1: PathBuf,
     /// Second tree.
     tree2: PathBuf,
+    /// Most bytes the two expanded trees may take (e.g. 512M, 8G).
+    #[arg(long, default_value = "8G", value_parser = parse_bytes)]
+    max_memory: u64,
+}
+
+/// Bytes `tree` takes once expanded to full resolution (module docs).
+pub fn expanded_bytes(tree: &OcTree) -> u128 {
+    let histogram = tree.leaf_depth_histogram();
+    let nodes: u128 = (0..=16)
+        .map(|d| {
+            let below = (8u128.pow(17 - d as u32) - 8) / 7;
+            histogram[d] as u128 * below
+        })
+        .sum();
+    (tree.size() as u128 + nodes) * u128::from(BLOCK_BYTES) / 8
+}
+
+/// Refuses to expand trees beyond `max_memory` bytes together.
+fn check_expansion(t1: &OcTree, t2: &OcTree, max_memory: u64) -> Result<()> {
+    let bytes = expanded_bytes(t1) + expanded_bytes(t2);
+    if bytes > u128::from(max_memory) {
+        return Err(Error::OverBudget(format!(
+            "the trees expanded to full resolution would take {bytes} bytes, over --max-memory \
+             {max_memory}"
+        )));
+    }
+    Ok(())
 }
 
 /// Runs the subcommand.
@@ -28,6 +61,7 @@ pub fn run(a: &Args) -> Result<()> {
         return Err(Error::invalid("Tree resolutions don't match!"));
     }
     println!("Expanding octrees... ");
+    check_expansion(&t1, &t2, a.max_memory)?;
     t1.expand();
     t2.expand();
     let (n1, n2) = (t1.num_leaf_nodes(), t2.num_leaf_nodes());
@@ -71,4 +105,32 @@ fn kld_sum(t1: &OcTree, t2: &OcTree) -> Result<f64> {
         sum += kld;
     }
     Ok(sum)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use octoslam::octree::OcTreeKey;
+
+    #[test]
+    fn expansion_is_counted_and_refused_over_the_budget() {
+        let mut tree = OcTree::new(0.1).unwrap();
+        for i in 0..8u16 {
+            let key = OcTreeKey([32768 + (i & 1), 32768 + (i >> 1 & 1), 32768 + (i >> 2)]);
+            tree.set_node_value(key, 2.0, false).unwrap();
+        }
+        let full = expanded_bytes(&tree);
+        tree.prune();
+        assert_eq!(tree.size(), 16, "the eight leaves became one at depth 15");
+        assert_eq!(
+            expanded_bytes(&tree),
+            full,
+            "expanding gives back the eight leaves"
+        );
+        assert_eq!(full, 24 * 8);
+        assert!(check_expansion(&tree, &tree, 1 << 20).is_ok());
+        let e = check_expansion(&tree, &tree, 100).unwrap_err();
+        assert!(matches!(e, Error::OverBudget(_)), "{e}");
+        assert!(e.to_string().contains("--max-memory"), "{e}");
+    }
 }

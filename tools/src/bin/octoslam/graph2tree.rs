@@ -1,6 +1,11 @@
 //! `octoslam graph2tree` — OctoMap's `graph2tree`: inserts every scan of a ScanGraph into an
 //! octree and writes `OUT.ot` (lossless), `OUT_ml.ot` (max likelihood + pruned) and `OUT`
 //! (`.bt` via `writeBinary`), with the same options, file names and statistics.
+//!
+//! Beyond graph2tree: the tree's memory budget `--max-memory` (docs/design.md §17.6). A scan
+//! whose rays or whose growth of the tree could exceed it stops the command with
+//! [`Error::OverBudget`] naming the scan (kilometre-far end points end in an error within
+//! a second, not in minutes of tracing and gigabytes).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -11,7 +16,7 @@ use octoslam::octree::octomath::{Pose6D, Quaternion};
 use octoslam::octree::{InsertOptions, OcTree, OccupancyParams};
 use octoslam::{Error, Result};
 
-use octoslam_tools::io::Outputs;
+use octoslam_tools::io::{parse_bytes, Outputs};
 
 use crate::tree_file::{named, read_bytes, write_file};
 
@@ -57,6 +62,9 @@ pub struct Args {
     /// Sensor model `p_miss p_hit`.
     #[arg(long = "sensor", num_args = 2, value_names = ["P_MISS", "P_HIT"])]
     sensor: Option<Vec<f64>>,
+    /// Most bytes the tree and one scan's key sets may take (e.g. 512M, 8G).
+    #[arg(long = "max-memory", default_value = "8G", value_parser = parse_bytes)]
+    max_memory: u64,
 }
 
 const LONG_SPELLINGS: [&str; 8] = [
@@ -169,8 +177,9 @@ pub fn run(a: &Args) -> Result<()> {
     println!("\nCreating tree\n===========================");
     let mut tree = OcTree::new(a.res)?;
     *tree.params_mut() = params;
+    tree.set_max_memory_bytes(a.max_memory);
     let start = Instant::now();
-    let log = insert_scans(a, &graph, &mut tree, npoints);
+    let log = insert_scans(a, &graph, &mut tree, npoints)?;
     let secs = start.elapsed().as_secs_f64();
     if let Some(text) = log {
         write_file(&with_suffix(&a.output, ".log"), text.as_bytes())?;
@@ -185,7 +194,12 @@ pub fn run(a: &Args) -> Result<()> {
     write_outputs(a, &mut tree)
 }
 
-fn insert_scans(a: &Args, graph: &ScanGraph, tree: &mut OcTree, npoints: usize) -> Option<String> {
+fn insert_scans(
+    a: &Args,
+    graph: &ScanGraph,
+    tree: &mut OcTree,
+    npoints: usize,
+) -> Result<Option<String>> {
     let mut log = a.log.then(|| {
         let comp = if a.compress_ml { 2 } else { 1 };
         format!(
@@ -208,11 +222,17 @@ fn insert_scans(a: &Args, graph: &ScanGraph, tree: &mut OcTree, npoints: usize) 
             total
         };
         print!("({current}/{of}) ");
-        if a.simple {
-            tree.insert_point_cloud_rays(&node.points, node.pose.trans, false);
+        let inserted = if a.simple {
+            tree.try_insert_point_cloud_rays(&node.points, node.pose.trans, false)
+                .map(|_| ())
         } else {
-            tree.insert_point_cloud(&node.points, node.pose.trans, &opts);
-        }
+            tree.try_insert_point_cloud(&node.points, node.pose.trans, &opts)
+                .map(|_| ())
+        };
+        inserted.map_err(|e| match e {
+            Error::OverBudget(m) => Error::OverBudget(format!("scan {current}: {m}")),
+            other => other,
+        })?;
         if a.compress_ml {
             tree.to_max_likelihood();
             tree.prune();
@@ -229,7 +249,7 @@ fn insert_scans(a: &Args, graph: &ScanGraph, tree: &mut OcTree, npoints: usize) 
             break;
         }
     }
-    log
+    Ok(log)
 }
 
 /// `OUT`, `OUT.ot`, `OUT_ml.ot` (and `OUT.log`) checked against the input before any work.
