@@ -22,6 +22,7 @@
 //! The simulator, bag / CARMEN / TUM io, evaluation, plots and the `octoslam` command-line
 //! program are the workspace member `octoslam-tools` (`tools/`); the library needs none of them.
 #![deny(missing_docs)]
+#![deny(unsafe_op_in_unsafe_fn)]
 
 /// The cxx bridge behind the C++ facade `include/octoslam.hpp` (feature `cxx`).
 #[cfg(feature = "cxx")]

@@ -24,7 +24,7 @@ impl RsMapReader {
 
     /// Occupied leaf centers, flat x, y, z.
     pub fn occupied_centers(&self) -> BridgeResult<Vec<f32>> {
-        guard(|| Ok(occupied_centers(&self.0.read()?)))
+        guard(|| Ok(occupied_centers(&*self.0.read()?)))
     }
 
     /// The 2D slice over `[z_min, z_max]` (`crate::octree::OcTree::grid_slice`).
@@ -50,7 +50,7 @@ impl RsMapReader {
                 let mut copy = self.0.read()?.clone();
                 Ok(copy.write_bt())
             }
-            f => encode(&self.0.read()?, f),
+            f => encode(&*self.0.read()?, f),
         })
     }
 

@@ -135,7 +135,7 @@ impl RsSlam {
 
     /// The octree as `.bt` (0, `writeBinary` on a copy) or `.ot` (1) bytes.
     pub fn map_bytes(&self, format: u8) -> BridgeResult<Vec<u8>> {
-        self.read(|s| encode(&s.map_handle().read()?, format))
+        self.read(|s| encode(&*s.map_handle().read()?, format))
     }
 
     /// A reader on the live map.

@@ -86,7 +86,8 @@ fn check_aligned<T>(p: *const T, name: &str) -> FfiResult<()> {
 /// A non-NULL `p` must point to a live `T` that nothing mutates for `'a`.
 pub(crate) unsafe fn arg_ref<'a, T>(p: *const T, name: &str) -> FfiResult<&'a T> {
     check_aligned(p, name)?;
-    p.as_ref().ok_or_else(|| Failure::null(name))
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    unsafe { p.as_ref() }.ok_or_else(|| Failure::null(name))
 }
 
 /// `&mut T` from a caller pointer, checked like [`arg_ref`].
@@ -95,7 +96,8 @@ pub(crate) unsafe fn arg_ref<'a, T>(p: *const T, name: &str) -> FfiResult<&'a T>
 /// A non-NULL `p` must point to a live `T` that nothing else accesses for `'a`.
 pub(crate) unsafe fn arg_mut<'a, T>(p: *mut T, name: &str) -> FfiResult<&'a mut T> {
     check_aligned(p, name)?;
-    p.as_mut().ok_or_else(|| Failure::null(name))
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    unsafe { p.as_mut() }.ok_or_else(|| Failure::null(name))
 }
 
 /// A slice of `len` elements at `p`; NULL is allowed only with `len == 0`.
@@ -119,7 +121,8 @@ pub(crate) unsafe fn arg_slice<'a, T>(p: *const T, len: usize, name: &str) -> Ff
             "`{name}`: length {len} is too large"
         )));
     }
-    Ok(std::slice::from_raw_parts(p, len))
+    // SAFETY: non-NULL, aligned, ≤ `isize::MAX` bytes (checked); `len` elements per `# Safety`.
+    Ok(unsafe { std::slice::from_raw_parts(p, len) })
 }
 
 /// A file path from a NUL-terminated string (any bytes on Unix; UTF-8 elsewhere).
@@ -130,7 +133,8 @@ pub(crate) unsafe fn arg_path(p: *const c_char, name: &str) -> FfiResult<PathBuf
     if p.is_null() {
         return Err(Failure::null(name));
     }
-    let bytes = CStr::from_ptr(p).to_bytes();
+    // SAFETY: non-NULL (checked above) and NUL-terminated (`# Safety`).
+    let bytes = unsafe { CStr::from_ptr(p) }.to_bytes();
     if bytes.is_empty() {
         return Err(Failure::invalid(format!("`{name}` is an empty path")));
     }
@@ -170,7 +174,8 @@ impl<T> Out<T> {
     /// # Safety
     /// The pointer given to [`Out::new`] must be valid for one write of `T`.
     pub unsafe fn write(self, value: T) {
-        self.0.write(value);
+        // SAFETY: the pointer given to `Out::new` is valid for one write (contract).
+        unsafe { self.0.write(value) };
     }
 }
 
@@ -185,7 +190,8 @@ pub(crate) fn into_handle<H>(handle: H) -> *mut H {
 /// `p` must be NULL or a pointer from [`into_handle`] not freed before.
 pub(crate) unsafe fn free_handle<H>(p: *mut H) {
     if !p.is_null() {
-        drop(Box::from_raw(p));
+        // SAFETY: from `Box::into_raw`, freed once (this function's contract).
+        drop(unsafe { Box::from_raw(p) });
     }
 }
 
@@ -198,6 +204,7 @@ mod tests {
     fn panics_become_a_status_and_a_message() {
         let s = status_boundary(|| panic!("boom"));
         assert_eq!(s, octoslam_status::Panic);
+        // SAFETY: test code: live handles and valid pointers made above.
         let msg = unsafe { CStr::from_ptr(last_error_ptr()) };
         assert_eq!(msg.to_str().unwrap(), "internal panic: boom");
         assert_eq!(value_boundary(7, || panic!("again")), 7);
@@ -207,9 +214,11 @@ mod tests {
     fn failures_keep_their_status_and_detail() {
         let s = status_boundary(|| Err(Error::format("bad \0 byte").into()));
         assert_eq!(s, octoslam_status::Format);
+        // SAFETY: test code: live handles and valid pointers made above.
         let msg = unsafe { CStr::from_ptr(last_error_ptr()) };
         assert_eq!(msg.to_str().unwrap(), "malformed data: bad   byte");
         assert_eq!(status_boundary(|| Ok(())), octoslam_status::Ok);
+        // SAFETY: test code: live handles and valid pointers made above.
         let still = unsafe { CStr::from_ptr(last_error_ptr()) };
         assert_eq!(still, msg, "success leaves the message");
     }
@@ -221,12 +230,14 @@ mod tests {
         assert_eq!(s, octoslam_status::Panic);
         let s = status_boundary(|| g.get().map(|_| ()));
         assert_eq!(s, octoslam_status::Poisoned);
+        // SAFETY: test code: live handles and valid pointers made above.
         let msg = unsafe { CStr::from_ptr(last_error_ptr()) };
         assert_eq!(msg.to_str().unwrap(), "handle poisoned by an earlier panic");
     }
 
     #[test]
     fn argument_checks() {
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe {
             assert_eq!(
                 arg_ref::<f32>(std::ptr::null(), "x").unwrap_err().status,

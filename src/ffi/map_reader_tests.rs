@@ -18,6 +18,7 @@ use std::ptr::null_mut;
 fn reader_on(s: *mut octoslam_slam) -> *mut octoslam_map_reader {
     let mut r = null_mut();
     assert_eq!(
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { octoslam_slam_map_reader(s, &mut r) },
         octoslam_status::Ok
     );
@@ -26,6 +27,7 @@ fn reader_on(s: *mut octoslam_slam) -> *mut octoslam_map_reader {
 
 fn nodes(r: *const octoslam_map_reader) -> Result<usize, octoslam_status> {
     let mut n = 0;
+    // SAFETY: test code: live handles and valid pointers made above.
     match unsafe { octoslam_map_reader_size(r, &mut n) } {
         octoslam_status::Ok => Ok(n),
         st => Err(st),
@@ -48,9 +50,11 @@ fn readers_on_other_threads_see_the_map_grow() {
                     last = n;
                     let mut t = null_mut();
                     assert_eq!(
+                        // SAFETY: test code: live handles and valid pointers made above.
                         unsafe { octoslam_map_reader_copy(r, &mut t) },
                         octoslam_status::Ok
                     );
+                    // SAFETY: test code: live handles and valid pointers made above.
                     unsafe { octoslam_octree_free(t) };
                 }
             })
@@ -59,8 +63,10 @@ fn readers_on_other_threads_see_the_map_grow() {
     drive(s, 15);
     readers.into_iter().for_each(|h| h.join().unwrap());
     assert!(nodes(r).unwrap() > 1000);
+    // SAFETY: test code: live handles and valid pointers made above.
     unsafe { octoslam_slam_free(s) };
     assert!(nodes(r).unwrap() > 1000, "a reader outlives its pipeline");
+    // SAFETY: test code: live handles and valid pointers made above.
     unsafe { octoslam_map_reader_free(r) };
 }
 
@@ -72,18 +78,23 @@ fn a_panic_during_insertion_poisons_the_map_for_its_readers() {
     PANIC_IN_INSERT.with(|p| p.set(true));
     let ranges = room_ranges(0.06, 0.0, 0.0);
     let mut e = octoslam_estimate::default();
+    // SAFETY: test code: live handles and valid pointers made above.
     let st = unsafe { octoslam_slam_process(s, &input(0.3, &ranges), &mut e) };
     assert_eq!(st, octoslam_status::Panic);
     assert_eq!(nodes(r), Err(octoslam_status::Poisoned));
     let mut t = null_mut();
     assert_eq!(
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { octoslam_map_reader_copy(r, &mut t) },
         octoslam_status::Poisoned
     );
     assert!(t.is_null());
     // The pipeline that panicked is poisoned too; only `_free` works on it.
+    // SAFETY: test code: live handles and valid pointers made above.
     assert_eq!(unsafe { octoslam_slam_reset(s) }, octoslam_status::Poisoned);
+    // SAFETY: test code: live handles and valid pointers made above.
     unsafe { octoslam_slam_free(s) };
+    // SAFETY: test code: live handles and valid pointers made above.
     unsafe { octoslam_map_reader_free(r) };
 }
 
@@ -100,12 +111,15 @@ fn a_huge_prior_is_refused_and_the_next_scan_works() {
     let mut with_prior = input(0.3, &ranges);
     with_prior.prior = &huge;
     let mut e = octoslam_estimate::default();
+    // SAFETY: test code: live handles and valid pointers made above.
     let st = unsafe { octoslam_slam_process(s, &with_prior, &mut e) };
     assert_eq!(st, octoslam_status::Rejected);
     let mut high = input(0.3, &ranges);
     high.altitude.value = 3e38;
+    // SAFETY: test code: live handles and valid pointers made above.
     let st = unsafe { octoslam_slam_process(s, &high, &mut e) };
     assert_eq!(st, octoslam_status::Rejected);
+    // SAFETY: test code: live handles and valid pointers made above.
     let st = unsafe { octoslam_slam_process(s, &input(0.3, &ranges), &mut e) };
     assert_eq!(st, octoslam_status::Ok);
     assert!(
@@ -118,6 +132,7 @@ fn a_huge_prior_is_refused_and_the_next_scan_works() {
         e.map_from_base_xyz[2], 1.0,
         "3e38 m never entered the trajectory"
     );
+    // SAFETY: test code: live handles and valid pointers made above.
     unsafe { octoslam_slam_free(s) };
 }
 
@@ -127,6 +142,7 @@ fn configurations_over_the_budget_are_refused() {
         CString::new("[map]\nmode = \"2d\"\n[grid]\nmap_size = 1048576\nmap_max_size = 1048576\n")
             .unwrap();
     let mut s = null_mut();
+    // SAFETY: test code: live handles and valid pointers made above.
     let st = unsafe { octoslam_slam_new_from_toml(toml.as_ptr(), &mut s) };
     assert_eq!(st, octoslam_status::Config);
     assert!(s.is_null());
@@ -136,6 +152,7 @@ fn configurations_over_the_budget_are_refused() {
 fn kilometre_far_points_are_over_the_budget() {
     let mut tree = null_mut();
     assert_eq!(
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { octoslam_octree_new(0.05, &mut tree) },
         octoslam_status::Ok
     );
@@ -152,14 +169,17 @@ fn kilometre_far_points_are_over_the_budget() {
     };
     let start = std::time::Instant::now();
     let st =
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { octoslam_octree_insert_point_cloud(tree, &cloud, std::ptr::null(), null_mut()) };
     assert_eq!(st, octoslam_status::OverBudget);
     assert!(start.elapsed().as_secs_f64() < 1.0);
     let mut counts = Default::default();
     assert_eq!(
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { octoslam_octree_counts(tree, &mut counts) },
         octoslam_status::Ok
     );
     assert_eq!(counts.nodes, 0, "nothing was inserted");
+    // SAFETY: test code: live handles and valid pointers made above.
     unsafe { octoslam_octree_free(tree) };
 }

@@ -36,7 +36,8 @@ impl octoslam_octree {
 /// # Safety
 /// A non-NULL `p` must be a live handle that no call mutates for `'a`.
 pub(crate) unsafe fn tree_ref<'a>(p: *const octoslam_octree) -> FfiResult<&'a OcTree> {
-    arg_ref(p, "tree")?.inner.get()
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    unsafe { arg_ref(p, "tree") }?.inner.get()
 }
 
 /// Runs `f` on the tree behind `p` for changing it (poisoning it if `f` panics).
@@ -47,7 +48,8 @@ pub(crate) unsafe fn tree_update<R>(
     p: *mut octoslam_octree,
     f: impl FnOnce(&mut OcTree) -> FfiResult<R>,
 ) -> FfiResult<R> {
-    arg_mut(p, "tree")?.inner.update(f)
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    unsafe { arg_mut(p, "tree") }?.inner.update(f)
 }
 
 /// Creates an empty octree with leaf edge `resolution` (m) and OctoMap's default occupancy
@@ -71,7 +73,8 @@ pub unsafe extern "C" fn octoslam_octree_new(
     status_boundary(|| {
         let out = Out::new(out, "out")?;
         let tree = OcTree::new(resolution)?;
-        out.write(octoslam_octree::boxed(tree));
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(octoslam_octree::boxed(tree)) };
         Ok(())
     })
 }
@@ -86,7 +89,10 @@ pub unsafe extern "C" fn octoslam_octree_new(
 /// `tree` must be NULL or a tree from this library that has not been freed.
 #[no_mangle]
 pub unsafe extern "C" fn octoslam_octree_free(tree: *mut octoslam_octree) {
-    value_boundary((), || free_handle(tree))
+    value_boundary((), || {
+        // SAFETY: NULL or a handle from `into_handle` not freed before (`# Safety`).
+        unsafe { free_handle(tree) }
+    })
 }
 
 /// Stores the leaf edge length (m) in `*out`.
@@ -107,8 +113,10 @@ pub unsafe extern "C" fn octoslam_octree_resolution(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let t = tree_ref(tree)?;
-        out.write(t.resolution());
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let t = unsafe { tree_ref(tree) }?;
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(t.resolution()) };
         Ok(())
     })
 }
@@ -146,15 +154,19 @@ pub unsafe extern "C" fn octoslam_octree_counts(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let t = tree_ref(tree)?;
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let t = unsafe { tree_ref(tree) }?;
         let (occupied_leafs, free_leafs) = t.occupied_free_leafs();
         let leafs = occupied_leafs + free_leafs;
-        out.write(octoslam_node_counts {
-            nodes: t.size(),
-            leafs,
-            occupied_leafs,
-            free_leafs,
-        });
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe {
+            out.write(octoslam_node_counts {
+                nodes: t.size(),
+                leafs,
+                occupied_leafs,
+                free_leafs,
+            })
+        };
         Ok(())
     })
 }
@@ -190,13 +202,17 @@ pub unsafe extern "C" fn octoslam_octree_memory(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let t = tree_ref(tree)?;
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let t = unsafe { tree_ref(tree) }?;
         let (octomap_memory_usage, heap_bytes) = (t.memory_usage(), t.heap_bytes());
-        out.write(octoslam_memory_figures {
-            octomap_memory_usage,
-            heap_bytes,
-            full_grid_bytes: t.memory_full_grid(),
-        });
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe {
+            out.write(octoslam_memory_figures {
+                octomap_memory_usage,
+                heap_bytes,
+                full_grid_bytes: t.memory_full_grid(),
+            })
+        };
         Ok(())
     })
 }
@@ -209,6 +225,7 @@ mod tests {
 
     #[test]
     fn a_panic_while_updating_poisons_the_handle() {
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe {
             let mut t = std::ptr::null_mut();
             assert_eq!(octoslam_octree_new(0.1, &mut t), octoslam_status::Ok);
@@ -230,6 +247,7 @@ mod tests {
 
     #[test]
     fn outputs_are_untouched_on_failure() {
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe {
             let marker = 0x5a5a_usize as *mut octoslam_octree;
             let mut t = marker;

@@ -87,12 +87,14 @@ pub unsafe extern "C" fn octoslam_octree_read_path(
     status_boundary(|| {
         let (out, path, f) = (
             Out::new(out, "out")?,
-            arg_path(path, "path")?,
+            // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+            unsafe { arg_path(path, "path") }?,
             parse_format(format)?,
         );
         let data = std::fs::read(&path).map_err(|e| io_failure(&path, e))?;
         let tree = decode(&data, f)?;
-        out.write(octoslam_octree::boxed(tree));
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(octoslam_octree::boxed(tree)) };
         Ok(())
     })
 }
@@ -120,11 +122,13 @@ pub unsafe extern "C" fn octoslam_octree_read_buffer(
     status_boundary(|| {
         let (out, data, f) = (
             Out::new(out, "out")?,
-            arg_slice(data, len, "data")?,
+            // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+            unsafe { arg_slice(data, len, "data") }?,
             parse_format(format)?,
         );
         let tree = decode(data, f)?;
-        out.write(octoslam_octree::boxed(tree));
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(octoslam_octree::boxed(tree)) };
         Ok(())
     })
 }
@@ -149,8 +153,10 @@ pub unsafe extern "C" fn octoslam_octree_write_path(
 ) -> octoslam_status {
     status_boundary(|| {
         let (t, path, f) = (
-            tree_ref(tree)?,
-            arg_path(path, "path")?,
+            // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+            unsafe { tree_ref(tree) }?,
+            // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+            unsafe { arg_path(path, "path") }?,
             parse_format(format)?,
         );
         std::fs::write(&path, encode(t, f)).map_err(|e| io_failure(&path, e))
@@ -182,8 +188,15 @@ pub unsafe extern "C" fn octoslam_octree_write_buffer(
     len: *mut usize,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (t, len, f) = (tree_ref(tree)?, arg_mut(len, "len")?, parse_format(format)?);
-        fill_buffer(&encode(t, f), buf, len)
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let (t, len, f) = (
+            unsafe { tree_ref(tree) }?,
+            unsafe { arg_mut(len, "len") }?,
+            parse_format(format)?,
+        );
+        // SAFETY: `buf` / `len` valid per `# Safety`.
+        unsafe { fill_buffer(&encode(t, f), buf, len) }
     })
 }
 
@@ -200,7 +213,8 @@ pub(crate) unsafe fn fill_buffer(bytes: &[u8], buf: *mut u8, len: &mut usize) ->
         return Err(Failure::new(octoslam_status::BufferTooSmall, msg));
     }
     if !buf.is_null() {
-        std::ptr::copy_nonoverlapping(bytes.as_ptr(), buf, bytes.len());
+        // SAFETY: `buf` holds at least `len` bytes (checked above) and is not our memory.
+        unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), buf, bytes.len()) };
     }
     *len = bytes.len();
     Ok(())

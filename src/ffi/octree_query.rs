@@ -45,7 +45,8 @@ pub unsafe extern "C" fn octoslam_octree_occupancy(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let t = tree_ref(tree)?;
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let t = unsafe { tree_ref(tree) }?;
         let found = t.search_point(point.into(), 0)?;
         let occ = found.map_or(
             octoslam_occupancy {
@@ -60,7 +61,8 @@ pub unsafe extern "C" fn octoslam_octree_occupancy(
                 occupied: t.params().is_occupied(n.value),
             },
         );
-        out.write(occ);
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(occ) };
         Ok(())
     })
 }
@@ -129,7 +131,9 @@ pub unsafe extern "C" fn octoslam_octree_cast_ray(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let (t, ray) = (tree_ref(tree)?, arg_ref(ray, "ray")?);
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let (t, ray) = (unsafe { tree_ref(tree) }?, unsafe { arg_ref(ray, "ray") }?);
         if ray.max_range.is_nan() {
             return Err(Error::NonFinite("ray->max_range is NaN".into()).into());
         }
@@ -145,11 +149,14 @@ pub unsafe extern "C" fn octoslam_octree_cast_ray(
             RayStop::MaxRange => octoslam_ray_stop::MaxRange,
             RayStop::MapBorder => octoslam_ray_stop::MapBorder,
         };
-        out.write(octoslam_ray_hit {
-            end: r.end.into(),
-            hit: r.hit,
-            stop,
-        });
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe {
+            out.write(octoslam_ray_hit {
+                end: r.end.into(),
+                hit: r.hit,
+                stop,
+            })
+        };
         Ok(())
     })
 }

@@ -53,19 +53,19 @@ pub struct octoslam_insert_stats {
 /// is an error; the points themselves may be anything (non-finite ones are skipped).
 unsafe fn cloud_points<'a>(cloud: &octoslam_point_cloud) -> FfiResult<&'a [Point3f]> {
     let floats = cloud.count.saturating_mul(3);
-    let flat = arg_slice(cloud.xyz, floats, "cloud->xyz")?;
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    let flat = unsafe { arg_slice(cloud.xyz, floats, "cloud->xyz") }?;
     // [f32; 3] has the size and alignment of 3 consecutive f32, so the cast keeps the layout.
-    Ok(std::slice::from_raw_parts(
-        flat.as_ptr().cast::<Point3f>(),
-        cloud.count,
-    ))
+    // SAFETY: non-NULL, aligned, ≤ `isize::MAX` bytes (checked); `len` elements per `# Safety`.
+    Ok(unsafe { std::slice::from_raw_parts(flat.as_ptr().cast::<Point3f>(), cloud.count) })
 }
 
 unsafe fn insert_options(options: *const octoslam_insert_options) -> FfiResult<InsertOptions> {
     if options.is_null() {
         return Ok(InsertOptions::default());
     }
-    let o = arg_ref(options, "options")?;
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    let o = unsafe { arg_ref(options, "options") }?;
     if o.max_range.is_nan() {
         return Err(crate::Error::NonFinite("options->max_range is NaN".into()).into());
     }
@@ -106,19 +106,27 @@ pub unsafe extern "C" fn octoslam_octree_insert_point_cloud(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::optional(out_stats, "out_stats")?;
-        let cloud = arg_ref(cloud, "cloud")?;
-        let (points, opts) = (cloud_points(cloud)?, insert_options(options)?);
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let cloud = unsafe { arg_ref(cloud, "cloud") }?;
+        // SAFETY: the struct's pointers are NULL or valid per `# Safety`.
+        let (points, opts) = (unsafe { cloud_points(cloud) }?, unsafe {
+            insert_options(options)
+        }?);
         let origin = Point3f::from(cloud.sensor_origin);
-        let s = tree_update(tree, |t| {
-            Ok(t.try_insert_point_cloud(points, origin, &opts)?)
-        })?;
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let s = unsafe {
+            tree_update(tree, |t| {
+                Ok(t.try_insert_point_cloud(points, origin, &opts)?)
+            })
+        }?;
         let stats = octoslam_insert_stats {
             free_cells: s.free,
             occupied_cells: s.occupied,
             skipped_non_finite: s.skipped_non_finite,
         };
         if let Some(out) = out {
-            out.write(stats);
+            // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+            unsafe { out.write(stats) };
         }
         Ok(())
     })
@@ -147,11 +155,15 @@ pub unsafe extern "C" fn octoslam_octree_update_node(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::optional(out_log_odds, "out_log_odds")?;
-        let v = tree_update(tree, |t| {
-            Ok(t.integrate_point(point.into(), occupied, false)?)
-        })?;
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let v = unsafe {
+            tree_update(tree, |t| {
+                Ok(t.integrate_point(point.into(), occupied, false)?)
+            })
+        }?;
         if let Some(out) = out {
-            out.write(v);
+            // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+            unsafe { out.write(v) };
         }
         Ok(())
     })

@@ -70,7 +70,11 @@ pub unsafe extern "C" fn octoslam_octree_occupied_voxels(
     count: *mut usize,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (t, count) = (tree_ref(tree)?, arg_mut(count, "count")?);
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let (t, count) = (unsafe { tree_ref(tree) }?, unsafe {
+            arg_mut(count, "count")
+        }?);
         let out = Out::optional(buf, "buf")?;
         let voxels: Vec<octoslam_voxel> = occupied(t).collect();
         let capacity = std::mem::replace(count, voxels.len());
@@ -82,7 +86,8 @@ pub unsafe extern "C" fn octoslam_octree_occupied_voxels(
             return Err(Failure::new(octoslam_status::BufferTooSmall, msg));
         }
         if out.is_some() {
-            std::ptr::copy_nonoverlapping(voxels.as_ptr(), buf, voxels.len());
+            // SAFETY: `buf` holds at least `len` bytes (checked above) and is not our memory.
+            unsafe { std::ptr::copy_nonoverlapping(voxels.as_ptr(), buf, voxels.len()) };
         }
         Ok(())
     })
@@ -109,9 +114,11 @@ pub unsafe extern "C" fn octoslam_octree_for_each_occupied(
     user: *mut c_void,
 ) -> octoslam_status {
     status_boundary(|| {
-        let t = tree_ref(tree)?;
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let t = unsafe { tree_ref(tree) }?;
         let callback = callback.ok_or_else(|| Failure::null("callback"))?;
-        occupied(t).for_each(|v| callback(user, v.x, v.y, v.z, v.size));
+        // SAFETY: the caller's callback is valid for `user_data` (`# Safety`).
+        occupied(t).for_each(|v| unsafe { callback(user, v.x, v.y, v.z, v.size) });
         Ok(())
     })
 }

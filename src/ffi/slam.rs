@@ -34,7 +34,8 @@ pub struct octoslam_slam {
 /// # Safety
 /// A non-NULL `p` must be a live handle that no call mutates for `'a`.
 pub(crate) unsafe fn slam_ref<'a>(p: *const octoslam_slam) -> FfiResult<&'a Slam> {
-    arg_ref(p, "slam")?.inner.get()
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    unsafe { arg_ref(p, "slam") }?.inner.get()
 }
 
 /// Runs `f` on the pipeline behind `p` for changing it (poisoning it if `f` panics).
@@ -45,7 +46,8 @@ pub(crate) unsafe fn slam_update<R>(
     p: *mut octoslam_slam,
     f: impl FnOnce(&mut Slam) -> FfiResult<R>,
 ) -> FfiResult<R> {
-    arg_mut(p, "slam")?.inner.update(f)
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    unsafe { arg_mut(p, "slam") }?.inner.update(f)
 }
 
 fn boxed(config: SlamConfig) -> FfiResult<*mut octoslam_slam> {
@@ -75,9 +77,11 @@ pub unsafe extern "C" fn octoslam_slam_new(
     out: *mut *mut octoslam_slam,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (out, config) = (Out::new(out, "out")?, arg_ref(config, "config")?);
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let (out, config) = (Out::new(out, "out")?, unsafe { arg_ref(config, "config") }?);
         let handle = boxed(to_slam_config(config)?)?;
-        out.write(handle);
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(handle) };
         Ok(())
     })
 }
@@ -106,11 +110,13 @@ pub unsafe extern "C" fn octoslam_slam_new_from_toml(
         if toml.is_null() {
             return Err(Failure::null("toml"));
         }
-        let text = CStr::from_ptr(toml).to_str().map_err(|e| {
+        // SAFETY: non-NULL (checked above) and NUL-terminated (`# Safety`).
+        let text = unsafe { CStr::from_ptr(toml) }.to_str().map_err(|e| {
             Failure::new(octoslam_status::Config, format!("TOML is not UTF-8: {e}"))
         })?;
         let handle = boxed(SlamConfig::from_toml_str(text)?)?;
-        out.write(handle);
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(handle) };
         Ok(())
     })
 }
@@ -126,7 +132,10 @@ pub unsafe extern "C" fn octoslam_slam_new_from_toml(
 /// `slam` must be NULL or a pipeline from this library that has not been freed.
 #[no_mangle]
 pub unsafe extern "C" fn octoslam_slam_free(slam: *mut octoslam_slam) {
-    value_boundary((), || free_handle(slam))
+    value_boundary((), || {
+        // SAFETY: NULL or a handle from `into_handle` not freed before (`# Safety`).
+        unsafe { free_handle(slam) }
+    })
 }
 
 /// Empties the maps and returns to the configured initial pose, forgetting the last stamp
@@ -142,7 +151,10 @@ pub unsafe extern "C" fn octoslam_slam_free(slam: *mut octoslam_slam) {
 /// `slam` must be NULL or a live pipeline.
 #[no_mangle]
 pub unsafe extern "C" fn octoslam_slam_reset(slam: *mut octoslam_slam) -> octoslam_status {
-    status_boundary(|| slam_update(slam, |s| Ok(s.reset()?)))
+    status_boundary(|| {
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        unsafe { slam_update(slam, |s| Ok(s.reset()?)) }
+    })
 }
 
 /// Stores the current pose T = (x, y, yaw) (the last registered one, or the initial pose) in
@@ -164,8 +176,10 @@ pub unsafe extern "C" fn octoslam_slam_pose(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let pose = slam_ref(slam)?.pose();
-        out.write(pose.into());
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let pose = unsafe { slam_ref(slam) }?.pose();
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(pose.into()) };
         Ok(())
     })
 }
@@ -187,7 +201,10 @@ pub unsafe extern "C" fn octoslam_slam_set_initial_pose(
     slam: *mut octoslam_slam,
     pose: octoslam_planar_pose,
 ) -> octoslam_status {
-    status_boundary(|| slam_update(slam, |s| Ok(s.set_initial_pose(pose.into())?)))
+    status_boundary(|| {
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        unsafe { slam_update(slam, |s| Ok(s.set_initial_pose(pose.into())?)) }
+    })
 }
 
 #[cfg(test)]
@@ -197,6 +214,7 @@ mod tests {
 
     #[test]
     fn create_from_toml_pose_and_reset() {
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe {
             let mut s = null_mut();
             let toml = b"[initial_pose]\nx = 1.5\nyaw = 0.25\n\0";
@@ -232,6 +250,7 @@ mod tests {
 
     #[test]
     fn bad_configurations_leave_out_untouched() {
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe {
             let marker = 0x5a5a_usize as *mut octoslam_slam;
             let mut s = marker;
@@ -266,6 +285,7 @@ mod tests {
 
     #[test]
     fn a_panic_while_updating_poisons_the_pipeline() {
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe {
             let mut s = null_mut();
             assert_eq!(

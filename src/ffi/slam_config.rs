@@ -263,7 +263,8 @@ pub unsafe extern "C" fn octoslam_slam_config_default(
     status_boundary(|| {
         let out = Out::new(out, "out")?;
         check_struct_size(struct_size)?;
-        out.write(octoslam_slam_config::from(&SlamConfig::default()));
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(octoslam_slam_config::from(&SlamConfig::default())) };
         Ok(())
     })
 }
@@ -275,8 +276,10 @@ mod tests {
     fn default_config() -> octoslam_slam_config {
         let mut c = std::mem::MaybeUninit::<octoslam_slam_config>::uninit();
         let size = std::mem::size_of::<octoslam_slam_config>();
+        // SAFETY: test code: live handles and valid pointers made above.
         let s = unsafe { octoslam_slam_config_default(size, c.as_mut_ptr()) };
         assert_eq!(s, octoslam_status::Ok);
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { c.assume_init() }
     }
 
@@ -340,8 +343,10 @@ mod tests {
         let e = to_slam_config(&c).unwrap_err();
         assert_eq!(e.status, octoslam_status::InvalidArgument);
         let mut out = good;
+        // SAFETY: test code: live handles and valid pointers made above.
         let s = unsafe { octoslam_slam_config_default(4, &mut out) };
         assert_eq!(s, octoslam_status::InvalidArgument);
+        // SAFETY: test code: live handles and valid pointers made above.
         let s = unsafe { octoslam_slam_config_default(64, std::ptr::null_mut()) };
         assert_eq!(s, octoslam_status::NullArgument);
     }

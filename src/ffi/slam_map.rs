@@ -58,8 +58,10 @@ pub unsafe extern "C" fn octoslam_slam_map_copy(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let tree = slam_ref(slam)?.map_handle().read()?.clone();
-        out.write(octoslam_octree::boxed(tree));
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let tree = unsafe { slam_ref(slam) }?.map_handle().read()?.clone();
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(octoslam_octree::boxed(tree)) };
         Ok(())
     })
 }
@@ -85,8 +87,10 @@ pub unsafe extern "C" fn octoslam_slam_map_write_path(
 ) -> octoslam_status {
     status_boundary(|| {
         let (s, path, f) = (
-            slam_ref(slam)?,
-            arg_path(path, "path")?,
+            // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+            unsafe { slam_ref(slam) }?,
+            // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+            unsafe { arg_path(path, "path") }?,
             parse_format(format)?,
         );
         let bytes = encode(&*s.map_handle().read()?, f);
@@ -119,9 +123,16 @@ pub unsafe extern "C" fn octoslam_slam_map_write_buffer(
     len: *mut usize,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (s, len, f) = (slam_ref(slam)?, arg_mut(len, "len")?, parse_format(format)?);
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let (s, len, f) = (
+            unsafe { slam_ref(slam) }?,
+            unsafe { arg_mut(len, "len") }?,
+            parse_format(format)?,
+        );
         let bytes = encode(&*s.map_handle().read()?, f);
-        fill_buffer(&bytes, buf, len)
+        // SAFETY: `buf` / `len` valid per `# Safety`.
+        unsafe { fill_buffer(&bytes, buf, len) }
     })
 }
 
@@ -147,9 +158,11 @@ pub unsafe extern "C" fn octoslam_slam_map_read_path(
     format: octoslam_format,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (path, f) = (arg_path(path, "path")?, parse_format(format)?);
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let (path, f) = (unsafe { arg_path(path, "path") }?, parse_format(format)?);
         let data = std::fs::read(&path).map_err(|e| io_failure(&path, e))?;
-        slam_update(slam, |s| load(s, &data, f))
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        unsafe { slam_update(slam, |s| load(s, &data, f)) }
     })
 }
 
@@ -176,8 +189,13 @@ pub unsafe extern "C" fn octoslam_slam_map_read_buffer(
     format: octoslam_format,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (data, f) = (arg_slice(data, len, "data")?, parse_format(format)?);
-        slam_update(slam, |s| load(s, data, f))
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let (data, f) = (
+            unsafe { arg_slice(data, len, "data") }?,
+            parse_format(format)?,
+        );
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        unsafe { slam_update(slam, |s| load(s, data, f)) }
     })
 }
 
@@ -194,23 +212,23 @@ mod tests {
 
     unsafe fn bytes(s: *const octoslam_slam, format: octoslam_format) -> Vec<u8> {
         let mut len = 0;
-        assert_eq!(
-            octoslam_slam_map_write_buffer(s, format, null_mut(), &mut len),
-            octoslam_status::Ok
-        );
+        // SAFETY: `s` is a live pipeline (the caller's contract); `len` is a local.
+        let st = unsafe { octoslam_slam_map_write_buffer(s, format, null_mut(), &mut len) };
+        assert_eq!(st, octoslam_status::Ok);
         let mut buf = vec![0u8; len];
         let mut short = len - 1;
-        let st = octoslam_slam_map_write_buffer(s, format, buf.as_mut_ptr(), &mut short);
+        // SAFETY: as above; `buf` holds `len` > `short` bytes.
+        let st = unsafe { octoslam_slam_map_write_buffer(s, format, buf.as_mut_ptr(), &mut short) };
         assert_eq!((st, short), (octoslam_status::BufferTooSmall, len));
-        assert_eq!(
-            octoslam_slam_map_write_buffer(s, format, buf.as_mut_ptr(), &mut len),
-            octoslam_status::Ok
-        );
+        // SAFETY: as above; `buf` holds `len` bytes.
+        let st = unsafe { octoslam_slam_map_write_buffer(s, format, buf.as_mut_ptr(), &mut len) };
+        assert_eq!(st, octoslam_status::Ok);
         buf
     }
 
     #[test]
     fn buffers_copies_and_reloads_agree() {
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe {
             let s = new_slam();
             drive(s, 3);
@@ -239,6 +257,7 @@ mod tests {
 
     #[test]
     fn files_and_a_foreign_resolution() {
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe {
             let s = new_slam();
             drive(s, 2);

@@ -109,7 +109,8 @@ pub struct octoslam_slam_input {
 /// # Safety
 /// `scan.ranges` must be NULL or point to `scan.count` readable floats.
 unsafe fn laser_scan(scan: &octoslam_laser_scan) -> FfiResult<LaserScan> {
-    let ranges = arg_slice(scan.ranges, scan.count, "input->scan.ranges")?;
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    let ranges = unsafe { arg_slice(scan.ranges, scan.count, "input->scan.ranges") }?;
     Ok(LaserScan {
         stamp: scan.stamp,
         angle_min: scan.angle_min,
@@ -158,7 +159,8 @@ unsafe fn motion_prior(p: *const octoslam_motion_prior) -> FfiResult<Option<Moti
     if p.is_null() {
         return Ok(None);
     }
-    let p = arg_ref(p, "input->prior")?;
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    let p = unsafe { arg_ref(p, "input->prior") }?;
     match p.kind {
         OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT => Ok(Some(MotionPrior::OdometryIncrement {
             dx: p.dx,
@@ -200,12 +202,15 @@ pub unsafe extern "C" fn octoslam_slam_process(
     out: *mut octoslam_estimate,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (out, input) = (Out::new(out, "out")?, arg_ref(input, "input")?);
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let (out, input) = (Out::new(out, "out")?, unsafe { arg_ref(input, "input") }?);
         let (scan, alt) = (
-            laser_scan(&input.scan)?,
+            // SAFETY: the struct's pointers are NULL or valid per `# Safety`.
+            unsafe { laser_scan(&input.scan) }?,
             altitude_from_c(&input.altitude, "input->altitude")?,
         );
-        let prior = motion_prior(input.prior)?;
+        // SAFETY: the struct's pointers are NULL or valid per `# Safety`.
+        let prior = unsafe { motion_prior(input.prior) }?;
         let a = &input.attitude;
         let attitude = Attitude {
             stamp: a.stamp,
@@ -213,8 +218,11 @@ pub unsafe extern "C" fn octoslam_slam_process(
             pitch: a.pitch,
             ..Attitude::default()
         };
-        let estimate = slam_update(slam, |s| Ok(s.process(&scan, &attitude, &alt, prior)?))?;
-        out.write(octoslam_estimate::from(&estimate));
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let estimate =
+            unsafe { slam_update(slam, |s| Ok(s.process(&scan, &attitude, &alt, prior)?)) }?;
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(octoslam_estimate::from(&estimate)) };
         Ok(())
     })
 }
@@ -279,6 +287,7 @@ pub(crate) mod tests {
     /// A default pipeline, as C gets it from "".
     pub(crate) fn new_slam() -> *mut octoslam_slam {
         let mut s = null_mut();
+        // SAFETY: test code: live handles and valid pointers made above.
         let st = unsafe { octoslam_slam_new_from_toml(crate::ffi::boundary::EMPTY_C_STR, &mut s) };
         assert_eq!(st, octoslam_status::Ok);
         s
@@ -289,6 +298,7 @@ pub(crate) mod tests {
         let mut e = octoslam_estimate::default();
         for k in 0..n {
             let ranges = room_ranges(0.02 * k as f64, 0.0, 0.0);
+            // SAFETY: test code: live handles and valid pointers made above.
             let st = unsafe { octoslam_slam_process(s, &input(0.1 * k as f64, &ranges), &mut e) };
             assert_eq!(st, octoslam_status::Ok, "scan {k}");
         }
@@ -309,8 +319,10 @@ pub(crate) mod tests {
         assert!(e.covariance.iter().all(|v| v.is_finite()));
         assert!(e.covariance[0] > 0.0 && e.covariance[4] > 0.0 && e.covariance[8] > 0.0);
         let mut p = octoslam_planar_pose::default();
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { octoslam_slam_pose(s, &mut p) };
         assert_eq!(p, e.pose);
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { octoslam_slam_free(s) };
     }
 
@@ -324,6 +336,7 @@ pub(crate) mod tests {
             ..Default::default()
         };
         let mut e = marker;
+        // SAFETY: test code: live handles and valid pointers made above.
         let process = |inp: &octoslam_slam_input, e: &mut octoslam_estimate| unsafe {
             octoslam_slam_process(s, inp, e)
         };
@@ -348,15 +361,18 @@ pub(crate) mod tests {
         assert_eq!(process(&null_ranges, &mut e), octoslam_status::NullArgument);
         assert_eq!(e, marker);
         let mut p = octoslam_planar_pose::default();
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { octoslam_slam_pose(s, &mut p) };
         assert_eq!(p, before.pose);
         ranges[..10].fill(f32::NAN);
         assert_eq!(process(&input(1.0, &ranges), &mut e), octoslam_status::Ok);
         assert_eq!(e.beams_skipped, 10);
         assert_eq!(
+            // SAFETY: test code: live handles and valid pointers made above.
             unsafe { octoslam_slam_process(s, null(), &mut e) },
             octoslam_status::NullArgument
         );
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { octoslam_slam_free(s) };
     }
 }

@@ -54,10 +54,12 @@ mod tests {
     fn every_status_has_its_message_through_c() {
         for s in octoslam_status::ALL {
             let msg = CStr::from_bytes_with_nul(s.message()).unwrap();
+            // SAFETY: test code: live handles and valid pointers made above.
             let via_c = unsafe { CStr::from_ptr(octoslam_status_str(s as c_int)) };
             assert_eq!(via_c, msg);
         }
         for bad in [-1, 10, 99, 104, c_int::MAX, c_int::MIN] {
+            // SAFETY: test code: live handles and valid pointers made above.
             let m = unsafe { CStr::from_ptr(octoslam_status_str(bad)) };
             assert_eq!(m.to_bytes(), b"unknown status code");
         }
@@ -65,6 +67,7 @@ mod tests {
 
     #[test]
     fn the_last_error_message_is_never_null() {
+        // SAFETY: test code: live handles and valid pointers made above.
         assert!(!unsafe { octoslam_last_error_message() }.is_null());
     }
 }

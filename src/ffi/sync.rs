@@ -103,7 +103,8 @@ pub struct octoslam_sensor_sync {
 /// # Safety
 /// A non-NULL `p` must be a live handle that no call mutates for `'a`.
 pub(crate) unsafe fn sync_ref<'a>(p: *const octoslam_sensor_sync) -> FfiResult<&'a SensorSync> {
-    arg_ref(p, "sync")?.inner.get()
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    unsafe { arg_ref(p, "sync") }?.inner.get()
 }
 
 /// Runs `f` on the synchroniser behind `p` for changing it (poisoning it if `f` panics).
@@ -114,7 +115,8 @@ pub(crate) unsafe fn sync_update<R>(
     p: *mut octoslam_sensor_sync,
     f: impl FnOnce(&mut SensorSync) -> FfiResult<R>,
 ) -> FfiResult<R> {
-    arg_mut(p, "sync")?.inner.update(f)
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    unsafe { arg_mut(p, "sync") }?.inner.update(f)
 }
 
 /// Fills `*out` with the default limits (those of `octoslam run` and the ROS node) and
@@ -137,7 +139,8 @@ pub unsafe extern "C" fn octoslam_sync_config_default(
     status_boundary(|| {
         let out = Out::new(out, "out")?;
         check_struct_size(struct_size)?;
-        out.write(octoslam_sync_config::from(&SyncConfig::default()));
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(octoslam_sync_config::from(&SyncConfig::default())) };
         Ok(())
     })
 }
@@ -162,11 +165,15 @@ pub unsafe extern "C" fn octoslam_sensor_sync_new(
     out: *mut *mut octoslam_sensor_sync,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (out, config) = (Out::new(out, "out")?, arg_ref(config, "config")?);
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let (out, config) = (Out::new(out, "out")?, unsafe { arg_ref(config, "config") }?);
         let sync = SensorSync::new(to_sync_config(config)?)?;
-        out.write(into_handle(octoslam_sensor_sync {
-            inner: Guarded::new(sync),
-        }));
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe {
+            out.write(into_handle(octoslam_sensor_sync {
+                inner: Guarded::new(sync),
+            }))
+        };
         Ok(())
     })
 }
@@ -181,7 +188,10 @@ pub unsafe extern "C" fn octoslam_sensor_sync_new(
 /// `sync` must be NULL or a synchroniser from this library that has not been freed.
 #[no_mangle]
 pub unsafe extern "C" fn octoslam_sensor_sync_free(sync: *mut octoslam_sensor_sync) {
-    value_boundary((), || free_handle(sync))
+    value_boundary((), || {
+        // SAFETY: NULL or a handle from `into_handle` not freed before (`# Safety`).
+        unsafe { free_handle(sync) }
+    })
 }
 
 /// Drops every buffered reading (after a reset or a stamp jump). A stream that has sent
@@ -200,10 +210,13 @@ pub unsafe extern "C" fn octoslam_sensor_sync_clear(
     sync: *mut octoslam_sensor_sync,
 ) -> octoslam_status {
     status_boundary(|| {
-        sync_update(sync, |s| {
-            s.clear();
-            Ok(())
-        })
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        unsafe {
+            sync_update(sync, |s| {
+                s.clear();
+                Ok(())
+            })
+        }
     })
 }
 
@@ -215,8 +228,10 @@ pub(crate) mod tests {
     pub(crate) fn default_config() -> octoslam_sync_config {
         let mut c = std::mem::MaybeUninit::<octoslam_sync_config>::uninit();
         let size = std::mem::size_of::<octoslam_sync_config>();
+        // SAFETY: test code: live handles and valid pointers made above.
         let s = unsafe { octoslam_sync_config_default(size, c.as_mut_ptr()) };
         assert_eq!(s, octoslam_status::Ok);
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { c.assume_init() }
     }
 
@@ -226,6 +241,7 @@ pub(crate) mod tests {
         assert_eq!(to_sync_config(&c).unwrap(), SyncConfig::default());
         let marker = 0x5a5a_usize as *mut octoslam_sensor_sync;
         let mut s = marker;
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe {
             let bad = octoslam_sync_config { wait_s: -1.0, ..c };
             assert_eq!(
@@ -261,6 +277,7 @@ pub(crate) mod tests {
     fn a_panic_while_updating_poisons_the_synchroniser() {
         let c = default_config();
         let mut s = null_mut();
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe {
             assert_eq!(octoslam_sensor_sync_new(&c, &mut s), octoslam_status::Ok);
             let st =

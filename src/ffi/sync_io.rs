@@ -135,7 +135,8 @@ fn stamped_pose_to_c(stamp: f64, pose: &Iso3) -> octoslam_stamped_pose {
 /// `out` must be NULL or valid for one write.
 unsafe fn report(out: Option<Out<octoslam_push_result>>, result: PushResult) {
     if let Some(out) = out {
-        out.write(result.into());
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(result.into()) };
     }
 }
 
@@ -160,8 +161,10 @@ pub unsafe extern "C" fn octoslam_sensor_sync_push_imu(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::optional(out, "out")?;
-        let result = sync_update(sync, |s| Ok(s.push_imu(Attitude::from(&reading))))?;
-        report(out, result);
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let result = unsafe { sync_update(sync, |s| Ok(s.push_imu(Attitude::from(&reading)))) }?;
+        // SAFETY: the caller's callback is valid for `user_data` (`# Safety`).
+        unsafe { report(out, result) };
         Ok(())
     })
 }
@@ -189,8 +192,10 @@ pub unsafe extern "C" fn octoslam_sensor_sync_push_altitude(
     status_boundary(|| {
         let out = Out::optional(out, "out")?;
         let altitude = altitude_from_c(&reading, "reading")?;
-        let result = sync_update(sync, |s| Ok(s.push_altitude(altitude)))?;
-        report(out, result);
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let result = unsafe { sync_update(sync, |s| Ok(s.push_altitude(altitude))) }?;
+        // SAFETY: the caller's callback is valid for `user_data` (`# Safety`).
+        unsafe { report(out, result) };
         Ok(())
     })
 }
@@ -217,8 +222,10 @@ pub unsafe extern "C" fn octoslam_sensor_sync_push_odometry(
     status_boundary(|| {
         let out = Out::optional(out, "out")?;
         let pose = stamped_pose(&reading)?;
-        let result = sync_update(sync, |s| Ok(s.push_odometry(pose)))?;
-        report(out, result);
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let result = unsafe { sync_update(sync, |s| Ok(s.push_odometry(pose))) }?;
+        // SAFETY: the caller's callback is valid for `user_data` (`# Safety`).
+        unsafe { report(out, result) };
         Ok(())
     })
 }
@@ -246,8 +253,10 @@ pub unsafe extern "C" fn octoslam_sensor_sync_settled(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let settled = sync_ref(sync)?.settled(t, newest_scan);
-        out.write(settled);
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let settled = unsafe { sync_ref(sync) }?.settled(t, newest_scan);
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(settled) };
         Ok(())
     })
 }
@@ -276,8 +285,10 @@ pub unsafe extern "C" fn octoslam_sensor_sync_attitude(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let attitude = sync_ref(sync)?.attitude_at(t)?;
-        out.write(octoslam_imu_reading::from(&attitude));
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let attitude = unsafe { sync_ref(sync) }?.attitude_at(t)?;
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(octoslam_imu_reading::from(&attitude)) };
         Ok(())
     })
 }
@@ -304,8 +315,10 @@ pub unsafe extern "C" fn octoslam_sensor_sync_altitude(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let altitude = sync_ref(sync)?.altitude_at(t)?;
-        out.write(altitude_to_c(&altitude));
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let altitude = unsafe { sync_ref(sync) }?.altitude_at(t)?;
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(altitude_to_c(&altitude)) };
         Ok(())
     })
 }
@@ -339,9 +352,11 @@ pub unsafe extern "C" fn octoslam_sensor_sync_odometry(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let pose = sync_ref(sync)?.odometry_at(t);
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let pose = unsafe { sync_ref(sync) }?.odometry_at(t);
         let pose = pose.ok_or_else(|| no_odometry(format!("{t} s")))?;
-        out.write(stamped_pose_to_c(t, &pose));
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(stamped_pose_to_c(t, &pose)) };
         Ok(())
     })
 }
@@ -369,17 +384,21 @@ pub unsafe extern "C" fn octoslam_sensor_sync_odometry_increment(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let prior = sync_ref(sync)?.odometry_increment(t_prev, t);
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let prior = unsafe { sync_ref(sync) }?.odometry_increment(t_prev, t);
         let Some(MotionPrior::OdometryIncrement { dx, dy, dyaw }) = prior else {
             return Err(no_odometry(format!("both {t_prev} s and {t} s")));
         };
-        out.write(octoslam_motion_prior {
-            kind: OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT,
-            dx,
-            dy,
-            dyaw,
-            yaw_rate: 0.0,
-        });
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe {
+            out.write(octoslam_motion_prior {
+                kind: OCTOSLAM_MOTION_PRIOR_ODOMETRY_INCREMENT,
+                dx,
+                dy,
+                dyaw,
+                yaw_rate: 0.0,
+            })
+        };
         Ok(())
     })
 }

@@ -13,6 +13,7 @@ fn new_sync(use_odometry: bool) -> *mut octoslam_sensor_sync {
     };
     let mut s = null_mut();
     assert_eq!(
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { octoslam_sensor_sync_new(&c, &mut s) },
         octoslam_status::Ok
     );
@@ -31,15 +32,15 @@ fn imu(stamp: f64, roll: f64) -> octoslam_imu_reading {
 
 unsafe fn push_imu(s: *mut octoslam_sensor_sync, r: octoslam_imu_reading) -> octoslam_push_result {
     let mut out = octoslam_push_result::Stored;
-    assert_eq!(
-        octoslam_sensor_sync_push_imu(s, r, &mut out),
-        octoslam_status::Ok
-    );
+    // SAFETY: `s` is a live synchroniser (the caller's contract); `out` is a local.
+    let st = unsafe { octoslam_sensor_sync_push_imu(s, r, &mut out) };
+    assert_eq!(st, octoslam_status::Ok);
     out
 }
 
 #[test]
 fn imu_readings_in_attitude_out_with_the_rules_of_the_core() {
+    // SAFETY: test code: live handles and valid pointers made above.
     unsafe {
         let s = new_sync(false);
         let mut a = octoslam_imu_reading::default();
@@ -98,6 +99,7 @@ fn imu_readings_in_attitude_out_with_the_rules_of_the_core() {
 
 #[test]
 fn altitude_readings_in_and_out() {
+    // SAFETY: test code: live handles and valid pointers made above.
     unsafe {
         let s = new_sync(false);
         let mut h = octoslam_altitude::default();
@@ -157,6 +159,7 @@ fn altitude_readings_in_and_out() {
 
 #[test]
 fn odometry_poses_in_increments_out() {
+    // SAFETY: test code: live handles and valid pointers made above.
     unsafe {
         let s = new_sync(true);
         let half = std::f64::consts::FRAC_1_SQRT_2;

@@ -91,6 +91,7 @@ mod tests {
 
     #[test]
     fn version_matches_cargo() {
+        // SAFETY: test code: live handles and valid pointers made above.
         let v = unsafe { CStr::from_ptr(octoslam_version()) };
         assert_eq!(v.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
         let parts: Vec<u32> = env!("CARGO_PKG_VERSION")
@@ -98,6 +99,7 @@ mod tests {
             .map(|p| p.parse().unwrap())
             .collect();
         assert_eq!(
+            // SAFETY: test code: live handles and valid pointers made above.
             unsafe { octoslam_version_number() },
             parts[0] * 1_000_000 + parts[1] * 1000 + parts[2]
         );
