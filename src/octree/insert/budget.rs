@@ -1,5 +1,5 @@
-//! The octree's memory budget (docs/design.md §17.6): insertion that could take the tree or
-//! the scan's key sets past [`OcTree::max_memory_bytes`] is refused with
+//! The octree's memory budget (docs/design.md §17.6, eqs. (47)–(48)): insertion that could
+//! take the tree or the scan's key sets past [`OcTree::max_memory_bytes`] is refused with
 //! [`Error::OverBudget`] before anything changes, so a cloud with kilometre-far endpoints or a
 //! map grown past its limit ends in an error instead of minutes of tracing or an allocation
 //! abort. Within the budget the checked calls give exactly the unchecked calls' tree.

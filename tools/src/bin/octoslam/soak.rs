@@ -1,5 +1,5 @@
 //! `octoslam soak`: a long simulated 40 Hz flight (UTM-30LX) fed in-process to one SLAM, to show
-//! that memory stays bounded and the pose keeps up (docs/results.md §12, docs/design.md §17.7).
+//! that memory stays bounded and the pose keeps up (docs/results.md §12, docs/design.md §17.6).
 //!
 //! The trajectory, IMU and altimeter streams of the whole flight are simulated first (a fixed
 //! part of the input, ≈ 80 bytes per IMU sample); the scans are simulated one block of
