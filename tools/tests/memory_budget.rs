@@ -4,7 +4,7 @@
 //! - an lz4 chunk that announces 1000 bytes and inflates to 2 GiB (an error at byte 1001);
 //! - a TUM file of 25 000 equal stamps (`eval`: matched without listing 6 × 10⁸ candidates);
 //! - `demo --trials 4294967295` (refused before any allocation);
-//! - a gzip CARMEN log inflating ≈ 1000-fold (`run --carmen --max-memory 64M` → a budget error);
+//! - a gzip CARMEN log inflating ≈ 1000-fold (`run --carmen --max-memory 16M` → a budget error);
 //! - a ScanGraph whose end points lie 1.5 km away (`graph2tree` → the octree's budget error);
 //! - `compare` of a tree whose root is one pruned leaf (2⁴⁸ nodes expanded → refused).
 
@@ -177,10 +177,10 @@ fn huge_trial_counts_are_refused() {
 fn carmen_gzip_bomb_stops_at_the_budget() {
     use std::io::Write;
     let log = scratch("carmen").join("bomb.log.gz");
-    let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::fast());
     let line = [b"# ".as_slice(), &[b'x'; 4093], b"\n"].concat();
-    for _ in 0..(128 << 10) {
-        gz.write_all(&line).unwrap(); // 512 MiB of comments
+    for _ in 0..(24 << 10) {
+        gz.write_all(&line).unwrap(); // 96 MiB of comments
     }
     std::fs::write(&log, gz.finish().unwrap()).unwrap();
     let run = octoslam(&[
@@ -188,18 +188,18 @@ fn carmen_gzip_bomb_stops_at_the_budget() {
         "--carmen",
         log.to_str().unwrap(),
         "--max-memory",
-        "64M",
+        "16M",
     ]);
     assert!(!run.success);
     assert!(
         run.stderr.contains("CARMEN log (decompressed, line")
             && run
                 .stderr
-                .contains("over the memory budget of 67108864 bytes"),
+                .contains("over the memory budget of 16777216 bytes"),
         "{}",
         run.stderr
     );
-    within(&run, 64.0, "CARMEN gzip bomb, --max-memory 64M");
+    within(&run, 48.0, "CARMEN gzip bomb, --max-memory 16M");
 }
 
 /// A ScanGraph of one node: `n` end points on a circle of `radius` (m), identity pose.
