@@ -85,7 +85,7 @@ impl BoundsConfig {
     /// # Errors
     /// [`Error::Rejected`] naming the bound.
     pub fn check_altitude(&self, what: &str, value: f64) -> Result<()> {
-        if !(value.abs() <= self.max_altitude) {
+        if value.is_nan() || value.abs() > self.max_altitude {
             return rejected(format!(
                 "{what} {value} m beyond bounds.max_altitude = {} m",
                 self.max_altitude

@@ -187,6 +187,11 @@ pub unsafe extern "C" fn octoslam_octree_set_max_memory_bytes(
 ) -> octoslam_status {
     status_boundary(|| {
         // SAFETY: `tree` is NULL or a live tree used by this call alone (the caller's contract).
-        unsafe { tree_update(tree, |t| Ok(t.set_max_memory_bytes(max_bytes))) }
+        unsafe {
+            tree_update(tree, |t| {
+                t.set_max_memory_bytes(max_bytes);
+                Ok(())
+            })
+        }
     })
 }
