@@ -27,8 +27,8 @@ use crate::octree::octomath::{Point3f, Vector3};
 use crate::octree::tree::OcTree;
 use crate::{Error, Result};
 
-/// Default budget of a tree: 8 GiB (a 40 Hz flight of an hour through a warehouse holds
-/// ≈ 0.1 GiB, docs/results.md §12).
+/// Default budget of a tree: 8 GiB (the whole process of an hour's 40 Hz flight through a
+/// warehouse peaks at ≈ 70 MB, docs/results.md §12).
 pub const DEFAULT_MAX_MEMORY_BYTES: u64 = 8 << 30;
 
 /// Bytes of one block of eight children (an inner block; a leaf block is smaller).
