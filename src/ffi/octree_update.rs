@@ -1,5 +1,6 @@
-//! Changing an octree: [`octoslam_octree_insert_point_cloud`] (OctoMap `insertPointCloud`)
-//! and [`octoslam_octree_update_node`] (OctoMap `updateNode(point, occupied)`), with the
+//! Changing an octree: [`octoslam_octree_insert_point_cloud`] (OctoMap `insertPointCloud`,
+//! within the tree's memory budget, [`octoslam_octree_set_max_memory_bytes`]) and
+//! [`octoslam_octree_update_node`] (OctoMap `updateNode(point, occupied)`), with the
 //! [`octoslam_point_cloud`], [`octoslam_insert_options`] and [`octoslam_insert_stats`] structs.
 
 use std::ffi::c_float;
@@ -52,19 +53,19 @@ pub struct octoslam_insert_stats {
 /// is an error; the points themselves may be anything (non-finite ones are skipped).
 unsafe fn cloud_points<'a>(cloud: &octoslam_point_cloud) -> FfiResult<&'a [Point3f]> {
     let floats = cloud.count.saturating_mul(3);
-    let flat = arg_slice(cloud.xyz, floats, "cloud->xyz")?;
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    let flat = unsafe { arg_slice(cloud.xyz, floats, "cloud->xyz") }?;
     // [f32; 3] has the size and alignment of 3 consecutive f32, so the cast keeps the layout.
-    Ok(std::slice::from_raw_parts(
-        flat.as_ptr().cast::<Point3f>(),
-        cloud.count,
-    ))
+    // SAFETY: non-NULL, aligned, ≤ `isize::MAX` bytes (checked); `len` elements per `# Safety`.
+    Ok(unsafe { std::slice::from_raw_parts(flat.as_ptr().cast::<Point3f>(), cloud.count) })
 }
 
 unsafe fn insert_options(options: *const octoslam_insert_options) -> FfiResult<InsertOptions> {
     if options.is_null() {
         return Ok(InsertOptions::default());
     }
-    let o = arg_ref(options, "options")?;
+    // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+    let o = unsafe { arg_ref(options, "options") }?;
     if o.max_range.is_nan() {
         return Err(crate::Error::NonFinite("options->max_range is NaN".into()).into());
     }
@@ -83,7 +84,10 @@ unsafe fn insert_options(options: *const octoslam_insert_options) -> FfiResult<I
 /// Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_NULL_ARGUMENT` (`tree`, `cloud`, or
 /// `cloud->xyz` with a count > 0); `OCTOSLAM_STATUS_NON_FINITE` (NaN `options->max_range`);
 /// `OCTOSLAM_STATUS_INVALID_ARGUMENT` (misaligned pointer, count too large);
-/// `OCTOSLAM_STATUS_POISONED`. On failure the tree and `*out_stats` are unchanged.
+/// `OCTOSLAM_STATUS_OVER_BUDGET` when the rays' key sets or the tree's growth could exceed
+/// the tree's memory budget (`octoslam_octree_set_max_memory_bytes()`, 8 GiB by default; e.g.
+/// many end points kilometres away); `OCTOSLAM_STATUS_POISONED`. On failure the tree and
+/// `*out_stats` are unchanged.
 /// `options` and `out_stats` may be NULL.
 ///
 /// Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
@@ -102,17 +106,27 @@ pub unsafe extern "C" fn octoslam_octree_insert_point_cloud(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::optional(out_stats, "out_stats")?;
-        let cloud = arg_ref(cloud, "cloud")?;
-        let (points, opts) = (cloud_points(cloud)?, insert_options(options)?);
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let cloud = unsafe { arg_ref(cloud, "cloud") }?;
+        // SAFETY: the struct's pointers are NULL or valid per `# Safety`.
+        let (points, opts) = (unsafe { cloud_points(cloud) }?, unsafe {
+            insert_options(options)
+        }?);
         let origin = Point3f::from(cloud.sensor_origin);
-        let s = tree_update(tree, |t| Ok(t.insert_point_cloud(points, origin, &opts)))?;
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let s = unsafe {
+            tree_update(tree, |t| {
+                Ok(t.try_insert_point_cloud(points, origin, &opts)?)
+            })
+        }?;
         let stats = octoslam_insert_stats {
             free_cells: s.free,
             occupied_cells: s.occupied,
             skipped_non_finite: s.skipped_non_finite,
         };
         if let Some(out) = out {
-            out.write(stats);
+            // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+            unsafe { out.write(stats) };
         }
         Ok(())
     })
@@ -141,12 +155,43 @@ pub unsafe extern "C" fn octoslam_octree_update_node(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::optional(out_log_odds, "out_log_odds")?;
-        let v = tree_update(tree, |t| {
-            Ok(t.integrate_point(point.into(), occupied, false)?)
-        })?;
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let v = unsafe {
+            tree_update(tree, |t| {
+                Ok(t.integrate_point(point.into(), occupied, false)?)
+            })
+        }?;
         if let Some(out) = out {
-            out.write(v);
+            // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+            unsafe { out.write(v) };
         }
         Ok(())
+    })
+}
+
+/// Sets the most bytes `octoslam_octree_insert_point_cloud()` may let the tree and one cloud's
+/// key sets take (8 GiB for a new tree; the tree already held is kept).
+///
+/// Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
+///
+/// Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
+///
+/// Thread safety: needs exclusive access to `tree`: no other call may use it at the same time.
+///
+/// # Safety
+/// `tree` must be NULL or a live tree.
+#[no_mangle]
+pub unsafe extern "C" fn octoslam_octree_set_max_memory_bytes(
+    tree: *mut octoslam_octree,
+    max_bytes: u64,
+) -> octoslam_status {
+    status_boundary(|| {
+        // SAFETY: `tree` is NULL or a live tree used by this call alone (the caller's contract).
+        unsafe {
+            tree_update(tree, |t| {
+                t.set_max_memory_bytes(max_bytes);
+                Ok(())
+            })
+        }
     })
 }

@@ -118,6 +118,10 @@ pub struct octoslam_slam_config {
     pub altitude_offset: f64,
     /// Pose of the first scan (and after `octoslam_slam_reset()`). Default (0, 0, 0).
     pub initial_pose: octoslam_planar_pose,
+    /// Memory budget of each map (bytes, `[map] max_memory_bytes`): a scan whose insertion
+    /// could take the octree past it is refused with `OCTOSLAM_STATUS_OVER_BUDGET`. Default
+    /// 8 GiB.
+    pub max_memory_bytes: u64,
 }
 
 fn mode_value(mode: MapMode) -> octoslam_map_mode {
@@ -182,6 +186,7 @@ impl From<&SlamConfig> for octoslam_slam_config {
             },
             altitude_offset: c.frames.altitude_offset,
             initial_pose: c.initial_pose.into(),
+            max_memory_bytes: m.max_memory_bytes,
         }
     }
 }
@@ -214,6 +219,7 @@ pub(crate) fn to_slam_config(c: &octoslam_slam_config) -> FfiResult<SlamConfig> 
     m.map_update_distance_thresh = c.map_update_distance_thresh;
     m.map_update_angle_thresh = c.map_update_angle_thresh;
     m.widen_unknown_space = c.widen_unknown_space;
+    m.max_memory_bytes = c.max_memory_bytes;
     f.laser_min_dist = c.laser_min_dist;
     f.laser_max_dist = c.laser_max_dist;
     f.laser_z_min_value = c.laser_z_min_value;
@@ -257,7 +263,8 @@ pub unsafe extern "C" fn octoslam_slam_config_default(
     status_boundary(|| {
         let out = Out::new(out, "out")?;
         check_struct_size(struct_size)?;
-        out.write(octoslam_slam_config::from(&SlamConfig::default()));
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(octoslam_slam_config::from(&SlamConfig::default())) };
         Ok(())
     })
 }
@@ -269,8 +276,10 @@ mod tests {
     fn default_config() -> octoslam_slam_config {
         let mut c = std::mem::MaybeUninit::<octoslam_slam_config>::uninit();
         let size = std::mem::size_of::<octoslam_slam_config>();
+        // SAFETY: test code: live handles and valid pointers made above.
         let s = unsafe { octoslam_slam_config_default(size, c.as_mut_ptr()) };
         assert_eq!(s, octoslam_status::Ok);
+        // SAFETY: test code: live handles and valid pointers made above.
         unsafe { c.assume_init() }
     }
 
@@ -334,8 +343,10 @@ mod tests {
         let e = to_slam_config(&c).unwrap_err();
         assert_eq!(e.status, octoslam_status::InvalidArgument);
         let mut out = good;
+        // SAFETY: test code: live handles and valid pointers made above.
         let s = unsafe { octoslam_slam_config_default(4, &mut out) };
         assert_eq!(s, octoslam_status::InvalidArgument);
+        // SAFETY: test code: live handles and valid pointers made above.
         let s = unsafe { octoslam_slam_config_default(64, std::ptr::null_mut()) };
         assert_eq!(s, octoslam_status::NullArgument);
     }

@@ -42,11 +42,13 @@ pub unsafe extern "C" fn octoslam_slam_map_kind(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let kind = match slam_ref(slam)?.config().map.kind {
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let kind = match unsafe { slam_ref(slam) }?.config().map.kind {
             MapKind::Occupancy => OCTOSLAM_MAP_KIND_OCCUPANCY,
             MapKind::Sdf => OCTOSLAM_MAP_KIND_SDF,
         };
-        out.write(kind);
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(kind) };
         Ok(())
     })
 }
@@ -70,7 +72,12 @@ pub unsafe extern "C" fn octoslam_slam_sdf_write_path(
     path: *const c_char,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (s, path) = (slam_ref(slam)?, arg_path(path, "path")?);
+        let (s, path) = (
+            // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+            unsafe { slam_ref(slam) }?,
+            // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+            unsafe { arg_path(path, "path") }?,
+        );
         Ok(s.save_sdf_map(&path)?)
     })
 }
@@ -98,11 +105,17 @@ pub unsafe extern "C" fn octoslam_slam_sdf_write_buffer(
     len: *mut usize,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (s, len) = (slam_ref(slam)?, arg_mut(len, "len")?);
+        let (s, len) = (
+            // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+            unsafe { slam_ref(slam) }?,
+            // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+            unsafe { arg_mut(len, "len") }?,
+        );
         let map = s
             .sdf_map()
             .ok_or_else(|| Failure::invalid("the pipeline has no signed-distance map"))?;
-        fill_buffer(&map.encode(), buf, len)
+        // SAFETY: `buf` / `len` valid per `# Safety`.
+        unsafe { fill_buffer(&map.encode(), buf, len) }
     })
 }
 
@@ -126,8 +139,10 @@ pub unsafe extern "C" fn octoslam_slam_sdf_read_path(
     path: *const c_char,
 ) -> octoslam_status {
     status_boundary(|| {
-        let path = arg_path(path, "path")?;
-        slam_update(slam, |s| Ok(s.load_sdf_map(&path)?))
+        // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+        let path = unsafe { arg_path(path, "path") }?;
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        unsafe { slam_update(slam, |s| Ok(s.load_sdf_map(&path)?)) }
     })
 }
 
@@ -151,8 +166,10 @@ pub unsafe extern "C" fn octoslam_slam_sdf_read_buffer(
     len: usize,
 ) -> octoslam_status {
     status_boundary(|| {
-        let data = arg_slice(data, len, "data")?;
-        slam_update(slam, |s| Ok(s.load_sdf_map_bytes(data)?))
+        // SAFETY: `data` NULL or valid for reading `len` bytes per `# Safety`.
+        let data = unsafe { arg_slice(data, len, "data") }?;
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        unsafe { slam_update(slam, |s| Ok(s.load_sdf_map_bytes(data)?)) }
     })
 }
 
@@ -177,8 +194,10 @@ pub unsafe extern "C" fn octoslam_slam_sdf_surface_copy(
 ) -> octoslam_status {
     status_boundary(|| {
         let out = Out::new(out, "out")?;
-        let tree = slam_ref(slam)?.sdf_surface_octree()?;
-        out.write(octoslam_octree::boxed(tree));
+        // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+        let tree = unsafe { slam_ref(slam) }?.sdf_surface_octree()?;
+        // SAFETY: `Out` checked it non-NULL and aligned; valid for one write per `# Safety`.
+        unsafe { out.write(octoslam_octree::boxed(tree)) };
         Ok(())
     })
 }
@@ -201,7 +220,12 @@ pub unsafe extern "C" fn octoslam_slam_sdf_surface_write_bt(
     path: *const c_char,
 ) -> octoslam_status {
     status_boundary(|| {
-        let (s, path) = (slam_ref(slam)?, arg_path(path, "path")?);
+        let (s, path) = (
+            // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
+            unsafe { slam_ref(slam) }?,
+            // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
+            unsafe { arg_path(path, "path") }?,
+        );
         Ok(s.save_sdf_surface_bt(&path)?)
     })
 }

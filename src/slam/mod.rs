@@ -25,7 +25,7 @@
 //! let altitude = Altitude { stamp: 0.1, value: 1.2, kind: AltitudeKind::DownwardRange };
 //! let estimate = slam.process(&scan, &Attitude::default(), &altitude, None)?;
 //! assert!(estimate.diagnostics.mapped);
-//! let bytes = slam.map_handle().bytes_bt(); // what a publisher thread sends
+//! let bytes = slam.map_handle().bytes_bt()?; // what a publisher thread sends
 //! # let _ = bytes;
 //! # Ok::<(), octoslam::Error>(())
 //! ```
@@ -35,6 +35,8 @@ mod floor;
 mod known_pose;
 mod maps;
 pub mod motion;
+#[cfg(test)]
+pub(crate) use maps::test_hooks as maps_test_hooks;
 mod projection;
 mod sdf_access;
 mod sdf_maps;
@@ -116,8 +118,10 @@ impl Slam {
     ///
     /// # Errors
     /// [`Error::Rejected`] for a stamp going backwards, a non-finite attitude, altitude or prior,
-    /// a bad scan header, or a scan without usable beams; the grid's errors when a mapped scan
-    /// leaves its maximum size. On every error the pose and the maps are unchanged.
+    /// a prior, altitude or pose beyond `[bounds]` ([`crate::config::BoundsConfig`]), a bad scan
+    /// header, or a scan without usable beams; the grid's errors when a mapped scan leaves its
+    /// maximum size; the octree's [`Error::OverBudget`] / [`Error::Poisoned`]. On every error
+    /// the pose and the maps are unchanged.
     pub fn process(
         &mut self,
         scan: &LaserScan,
@@ -128,6 +132,9 @@ impl Slam {
         // Nothing changes before `commit`: on an error the pose and the maps stay as they were.
         let last_stamp = self.track.stamp;
         sensors::check_inputs(scan.stamp, last_stamp, attitude, altitude, prior.as_ref())?;
+        let bounds = &self.config.bounds;
+        bounds.check_prior(prior.as_ref())?;
+        bounds.check_altitude("altitude reading", altitude.value)?;
         let mut clock = Stopwatch::start();
         // Endpoints dᵢ = (rᵢ cos αᵢ, rᵢ sin αᵢ, 0), turned by roll φ and pitch θ from the IMU,
         // d'ᵢ = Ry(θ)·Rx(φ)·dᵢ, at height z from the altitude sensor, so that T ⊗ dᵢ =
@@ -149,6 +156,7 @@ impl Slam {
         let gyro = matches!(prior, Some(MotionPrior::YawRate(_)));
         let tilt_model = velocity_model && self.config.matcher.tilt_acceleration;
         let matcher = self.config.matcher.for_prediction(gyro, tilt_model);
+        bounds.check_pose("predicted", predicted.x, predicted.y, predicted.yaw)?;
         // Gauss–Newton, coarse to fine: ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)],
         // H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [∇M ∂(T⊗dᵢ)/∂T], ∇M interpolated bilinearly (docs/design.md
         // §6.2, eq. (18); ∇M: §5.1, eqs. (11)–(12)).
@@ -156,6 +164,8 @@ impl Slam {
             .maps
             .register(&prepared.matched(), &predicted, &matcher)?;
         let matching = clock.lap();
+        let m = &matched.pose;
+        bounds.check_pose("matched", m.x, m.y, m.yaw)?;
         // A match that puts its endpoints in free space is rejected: keep the prediction and
         // do not map the scan (docs/design.md §8.5).
         let rejected = self.rejects(&matched);
@@ -216,6 +226,7 @@ impl Slam {
             }
             AltitudeKind::Z => (h, self.track.floor),
         };
+        self.config.bounds.check_altitude("base height z", z)?;
         let filter = &self.config.filter;
         let below = (altitude.kind == AltitudeKind::DownwardRange).then_some(-h);
         let prepared = PreparedScan {
@@ -337,7 +348,10 @@ impl Slam {
     }
 
     /// The octree as `.bt` bytes, as it is (OctoMap `writeBinaryConst`).
-    pub fn map_bytes_bt(&self) -> Vec<u8> {
+    ///
+    /// # Errors
+    /// [`Error::Poisoned`] after a panic during an insertion.
+    pub fn map_bytes_bt(&self) -> Result<Vec<u8>> {
         self.maps.handle().bytes_bt()
     }
 

@@ -7,7 +7,8 @@
 //! SLAM subcommands: `sim` (a simulated flight → bag), `run` (replay a bag or CARMEN log),
 //! `eval` (trajectory metrics), `demo` (the paper's Fig. 2 experiment with a report folder),
 //! `bench-accuracy` (the accuracy matrix: worlds × sensors × pilots × held-out seeds),
-//! `sdf-view` (pictures of a signed-distance map file).
+//! `sdf-view` (pictures of a signed-distance map file), `soak` (a long simulated flight:
+//! memory and time per scan).
 
 mod bench_accuracy;
 mod compare;
@@ -20,6 +21,7 @@ mod info;
 mod run;
 mod sdf_view;
 mod sim;
+mod soak;
 mod tree_file;
 mod view;
 
@@ -59,6 +61,8 @@ enum Command {
     /// The accuracy matrix: worlds × sensors × pilots × seeds, 3D map vs 2D map, with tables,
     /// CSV and plots.
     BenchAccuracy(bench_accuracy::Args),
+    /// A long simulated 40 Hz flight in-process: memory and time per scan as CSV.
+    Soak(soak::Args),
 }
 
 fn main() {
@@ -76,6 +80,7 @@ fn main() {
         Command::Demo(a) => demo::run(&a),
         Command::SdfView(a) => sdf_view::run(&a),
         Command::BenchAccuracy(a) => bench_accuracy::run(&a),
+        Command::Soak(a) => soak::run(&a),
     };
     if let Err(e) = result {
         eprintln!("octoslam: error: {e}");

@@ -188,7 +188,7 @@ pub fn run_trial(
                 Some(map_quality(&tree, q.reference, &distance)?)
             } else {
                 let handle = slam.map_handle();
-                let tree = handle.read();
+                let tree = handle.read()?;
                 Some(map_quality(&tree, q.reference, &distance)?)
             }
         }
@@ -216,7 +216,7 @@ pub fn run_trial(
         trajectory: out.trajectory,
         scans: (out.stats.scans, out.stats.used, out.stats.mapped),
         wall: out.stats.wall,
-        map_bt: options.keep_bt.then(|| slam.map_bytes_bt()),
+        map_bt: options.keep_bt.then(|| slam.map_bytes_bt()).transpose()?,
         sdf,
     })
 }
