@@ -139,7 +139,7 @@ fn run_slam(flight: &Flight, kind: MapKind) -> (Samples, Vec<f64>, Maps) {
         println!("{rejected} scans rejected by Slam::process");
     }
     let handle = slam.map_handle();
-    let tree = handle.read();
+    let tree = handle.read().expect("the map is not poisoned");
     let maps = Maps {
         octree_bytes: tree.heap_bytes(),
         sdf_bytes: slam.sdf_map().map(|m| m.heap_bytes()),

@@ -16,15 +16,20 @@ fn new_sdf_slam() -> *mut octoslam_slam {
     s
 }
 
+/// # Safety
+/// `s` must be a live pipeline.
 unsafe fn sdf_bytes(s: *const octoslam_slam) -> Vec<u8> {
     let mut len = 0;
-    let st = octoslam_slam_sdf_write_buffer(s, null_mut(), &mut len);
+    // SAFETY: `s` is live (the caller's contract); `len` is a local.
+    let st = unsafe { octoslam_slam_sdf_write_buffer(s, null_mut(), &mut len) };
     assert_eq!(st, octoslam_status::Ok);
     let mut buf = vec![0u8; len];
     let mut short = len - 1;
-    let st = octoslam_slam_sdf_write_buffer(s, buf.as_mut_ptr(), &mut short);
+    // SAFETY: `buf` holds `len` > `short` bytes.
+    let st = unsafe { octoslam_slam_sdf_write_buffer(s, buf.as_mut_ptr(), &mut short) };
     assert_eq!((st, short), (octoslam_status::BufferTooSmall, len));
-    let st = octoslam_slam_sdf_write_buffer(s, buf.as_mut_ptr(), &mut len);
+    // SAFETY: `buf` holds `len` bytes.
+    let st = unsafe { octoslam_slam_sdf_write_buffer(s, buf.as_mut_ptr(), &mut len) };
     assert_eq!(st, octoslam_status::Ok);
     buf
 }

@@ -42,7 +42,7 @@ fn imu(k: u32) -> Attitude {
     let t = 0.02 * f64::from(k);
     Attitude {
         stamp: t,
-        roll: 0.1 * (3.0 * t).sin() + if k % 2 == 0 { 0.01 } else { -0.01 },
+        roll: 0.1 * (3.0 * t).sin() + if k.is_multiple_of(2) { 0.01 } else { -0.01 },
         pitch: -0.05 + 0.02 * t,
         yaw: Some(1.0 + 0.3 * t),
         yaw_rate: Some(0.3),
