@@ -140,9 +140,10 @@ void rejectedInputsChangeNothing() {
   CHECK((slam.pose() - Eigen::Vector3d(1, 2, 0.5)).norm() == 0.0);
 }
 
-// A yaw-rate prior is the core's YawRate: with rate 0 it keeps the default matcher's
-// constant-velocity prediction and gives the same poses as no prior, bit for bit; an odometry
-// increment of zero replaces that prediction (the start is the last pose), so it may differ.
+// A yaw-rate prior is the core's YawRate: its yaw is weighed as a gyro's (docs/design.md §8.2,
+// eq. (51)), so with rate 0 the poses differ from those without a prior, but both track the
+// truth; an odometry increment of zero replaces the velocity prediction (the start is the last
+// pose), so it may differ too.
 void yawRatePrior() {
   octoslam::Slam none, rate;
   const octoslam::MotionPrior zero_rate = octoslam::MotionPrior::yawRate(0.0);
@@ -152,7 +153,8 @@ void yawRatePrior() {
     const octoslam::Estimate a = none.process(scanAt(stamp, x, 0, 0), kLevel, heightAt(stamp));
     const octoslam::Estimate b =
         rate.process(scanAt(stamp, x, 0, 0), kLevel, heightAt(stamp), &zero_rate);
-    CHECK((a.pose - b.pose).norm() == 0.0);
+    CHECK(std::hypot(a.pose.x() - x, a.pose.y()) < 0.05 && std::abs(a.pose.z()) < 0.02);
+    CHECK(std::hypot(b.pose.x() - x, b.pose.y()) < 0.05 && std::abs(b.pose.z()) < 0.02);
   }
   const octoslam::MotionPrior nan_rate = octoslam::MotionPrior::yawRate(std::nan(""));
   const Eigen::Vector3d before = rate.pose();
