@@ -73,7 +73,8 @@ pub struct Args {
     #[arg(long, conflicts_with = "from_runs")]
     resume: bool,
     /// The SLAM settings every run starts from (a TOML file as `octoslam run --config` reads;
-    /// each method then sets its map mode and mapping policy). Default: the defaults.
+    /// each method then sets its map mode and mapping policy; `[map] kind = "sdf"` flies the
+    /// matrix on signed-distance maps). Default: the defaults.
     #[arg(long, value_name = "FILE.toml")]
     pub config: Option<PathBuf>,
     /// Only these methods, comma separated (`2d_threshold`, `3d_threshold`, `2d_constant`,

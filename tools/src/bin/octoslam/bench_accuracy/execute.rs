@@ -171,7 +171,7 @@ fn run_job(
             reference: &reference,
         }),
         base: &plan.config,
-        kind: octoslam::config::MapKind::Occupancy,
+        kind: plan.config.map.kind,
     };
     let stats = flight_stats(&flight);
     plan.methods_for(&job.world)
