@@ -165,6 +165,7 @@ fn write_seed_corpus() {
     .unwrap();
     put("graph", "log2graph_random.graph", &graph);
     seed_sdf();
+    seed_abi();
 }
 
 /// Replaces the trailer with the CRC-32 of the (edited) body.
@@ -267,4 +268,155 @@ fn seed_messages() {
         seed.extend(bytes);
         put("ros_msg", &format!("{name}.bin"), &seed);
     }
+}
+
+/// A program of the `abi` target (`tools/src/fuzzing/abi.rs`): operation bytes and values.
+#[derive(Default)]
+struct AbiProgram(Vec<u8>);
+
+impl AbiProgram {
+    /// Operation codes, in the order of the target's `OPS`.
+    const SLAM_DEFAULT: u8 = 0;
+    const SLAM_TOML: u8 = 1;
+    const PROCESS: u8 = 2;
+    const MAP_ROUND_TRIP: u8 = 5;
+    const TREE_NEW: u8 = 7;
+    const TREE_READ_BYTES: u8 = 8;
+    const TREE_INSERT: u8 = 9;
+    const TREE_QUERY: u8 = 10;
+    const TREE_WRITE: u8 = 11;
+    const MAP_COPY: u8 = 12;
+    const READERS: u8 = 13;
+    const SYNC: u8 = 14;
+
+    fn op(&mut self, op: u8) -> &mut Self {
+        self.0.push(op);
+        self
+    }
+    fn byte(&mut self, b: u8) -> &mut Self {
+        self.0.push(b);
+        self
+    }
+    fn u16(&mut self, v: u16) -> &mut Self {
+        self.0.extend(v.to_le_bytes());
+        self
+    }
+    /// A value in centimetre steps (the reader's plausible mode).
+    fn value(&mut self, v: f64) -> &mut Self {
+        self.0.push(1);
+        self.0.extend(((v * 100.0).round() as i16).to_le_bytes());
+        self
+    }
+    /// Any f64 bit pattern (the reader's raw mode).
+    fn raw(&mut self, v: f64) -> &mut Self {
+        self.0.push(0);
+        self.0.extend(v.to_le_bytes());
+        self
+    }
+    /// A 200-beam scan at 2 m (constant ranges), level and 1.2 m up, at `stamp`.
+    fn scan(&mut self, stamp: f64) -> &mut Self {
+        self.op(Self::PROCESS).u16(200).byte(0x11).value(2.0);
+        self.value(stamp)
+            .value(-1.0)
+            .value(0.01)
+            .value(0.1)
+            .value(10.0);
+        self.byte(0).value(0.0).value(0.0).value(0.0).value(0.0);
+        self.value(stamp).value(0.0).value(0.0);
+        self.value(stamp).value(1.2).byte(0)
+    }
+}
+
+/// Programs of the C ABI target: a pipeline mapping scans, written, read back and queried; a
+/// pipeline from TOML; a tree filled with points (one far); the sensor synchroniser; a huge
+/// stamp and a NaN scan.
+fn seed_abi() {
+    let mut slam = AbiProgram::default();
+    slam.op(AbiProgram::SLAM_DEFAULT);
+    for k in 1..=5 {
+        slam.scan(0.1 * k as f64);
+    }
+    slam.op(AbiProgram::MAP_ROUND_TRIP)
+        .byte(1)
+        .u16(u16::MAX)
+        .byte(2);
+    slam.op(AbiProgram::MAP_COPY);
+    slam.op(AbiProgram::READERS).byte(1);
+    slam.op(AbiProgram::TREE_QUERY);
+    slam.value(0.5)
+        .value(0.0)
+        .value(1.2)
+        .value(1.0)
+        .value(0.0)
+        .value(0.0);
+    slam.value(5.0).byte(0).value(2.0).value(0.0).value(1.2);
+    slam.op(AbiProgram::TREE_WRITE).byte(1).u16(100).byte(0);
+    put("abi", "slam_maps_and_writes.bin", &slam.0);
+
+    let mut toml = AbiProgram::default();
+    let text = b"mode = \"2d\"\nresolution = 0.1\n";
+    toml.op(AbiProgram::SLAM_TOML).byte(text.len() as u8);
+    toml.0.extend(text);
+    toml.scan(0.1).scan(0.2);
+    put("abi", "slam_from_toml_2d.bin", &toml.0);
+
+    let mut tree = AbiProgram::default();
+    tree.op(AbiProgram::TREE_NEW).value(0.05);
+    tree.op(AbiProgram::TREE_INSERT).byte(3);
+    for p in [[1.0, 0.0, 0.5], [0.0, 2.0, 0.5], [300.0, 0.0, 0.0]] {
+        p.iter().for_each(|&c| {
+            tree.value(c);
+        });
+    }
+    tree.value(0.0)
+        .value(0.0)
+        .value(0.5)
+        .value(-1.0)
+        .byte(0)
+        .byte(1);
+    tree.value(0.2).value(0.2).value(0.2).byte(1);
+    tree.op(AbiProgram::TREE_WRITE).byte(1).u16(4096).byte(0);
+    let tiny =
+        std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/tiny.bt")).unwrap();
+    tree.op(AbiProgram::TREE_READ_BYTES).u16(tiny.len() as u16);
+    tree.0.extend(&tiny);
+    tree.byte(1);
+    put("abi", "tree_insert_and_read.bin", &tree.0);
+
+    let mut sync = AbiProgram::default();
+    sync.op(AbiProgram::SYNC);
+    sync.value(0.05)
+        .value(0.5)
+        .value(0.1)
+        .value(1.0)
+        .u16(256)
+        .u16(0);
+    for t in [0.1, 0.2] {
+        sync.value(t).value(0.01).value(-0.02).value(0.0).value(0.1);
+        sync.value(t).value(1.2).byte(0);
+        sync.value(t).value(0.0).value(0.0).value(0.0);
+        sync.value(0.0).value(0.0).value(0.0).value(1.0);
+        sync.value(t);
+        sync.op(AbiProgram::SYNC);
+    }
+    put("abi", "sensor_sync.bin", &sync.0);
+
+    let mut hostile = AbiProgram::default();
+    hostile.op(AbiProgram::SLAM_DEFAULT);
+    hostile
+        .op(AbiProgram::PROCESS)
+        .u16(1081)
+        .byte(0x31)
+        .raw(f64::NAN);
+    hostile
+        .raw(1e308)
+        .value(-1.0)
+        .raw(f64::MIN_POSITIVE)
+        .value(0.1)
+        .raw(f64::INFINITY);
+    hostile.byte(1).raw(1e308).value(0.0).value(0.0).value(0.0);
+    hostile.raw(1e308).raw(f64::NAN).value(0.0);
+    hostile.raw(1e308).raw(3e38).byte(0);
+    hostile.scan(0.1);
+    put("abi", "hostile_values.bin", &hostile.0);
 }

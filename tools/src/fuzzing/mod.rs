@@ -5,6 +5,10 @@
 //!
 //! Entry points: [`TARGETS`] (name → function), one function per target.
 
+mod abi;
+
+pub use abi::abi;
+
 use crate::io::ros_msg::{
     ImuMsg, LaserScanMsg, OdometryMsg, PoseStampedMsg, RangeMsg, RosMessage, TfMessageMsg,
 };
@@ -22,7 +26,7 @@ pub type Target = fn(&[u8]);
 
 /// Every target: its name (a `fuzz/fuzz_targets/NAME.rs` and a `fuzz/corpus/NAME/` folder) and
 /// its function.
-pub const TARGETS: [(&str, Target); 10] = [
+pub const TARGETS: [(&str, Target); 11] = [
     ("bag", bag),
     ("bag_chunk", bag_chunk),
     ("ros_msg", ros_msg),
@@ -33,6 +37,7 @@ pub const TARGETS: [(&str, Target); 10] = [
     ("ot", ot),
     ("graph", graph),
     ("sdf", sdf),
+    ("abi", abi),
 ];
 
 /// A whole bag → [`crate::io::read_sensor_log_bytes`] with the default topics.
