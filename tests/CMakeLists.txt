@@ -93,10 +93,13 @@ function(octoslam_link_adapters name source)
         "OCTOSLAM_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
 endfunction()
 
-# c_STEM_plain and c_STEM_valgrind: tests/c/STEM.c as C99 without sanitizers, run as it is
-# and under valgrind.
+# c_STEM_plain and c_STEM_valgrind: tests/c/STEM.c as C99 without sanitizers (with fewer
+# scans), run as it is and under valgrind.
 function(octoslam_add_valgrind_test stem src)
     octoslam_add_api_test(c_${stem}_plain "${src}" c_std_99 OFF octoslam::octoslam)
+    # Valgrind runs a scan ~50x slower: the SLAM tests drive 20 scans there instead of 60
+    # (tests/c/slam_room.h), the same paths through the library.
+    target_compile_definitions(c_${stem}_plain PRIVATE SCANS=20)
     octoslam_test_scratch(c_${stem}_valgrind scratch)
     add_test(NAME c_${stem}_valgrind
              COMMAND "${OCTOSLAM_RUN_API_TEST}" "${OCTOSLAM_VALGRIND_EXECUTABLE}"

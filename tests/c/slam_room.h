@@ -17,7 +17,11 @@
 
 #define PI 3.14159265358979323846
 #define BEAMS 720
+/* Scans a test drives through the room; the valgrind builds pass a smaller count (tests/CMakeLists.txt):
+ * the same code paths at a twentieth of valgrind's cost per scan. */
+#ifndef SCANS
 #define SCANS 60
+#endif
 
 /* The room: x in [X_LO, X_HI], y in [Y_LO, Y_HI] (m), walls from the floor up; asymmetric so
  * that no two poses see the same ranges. */
