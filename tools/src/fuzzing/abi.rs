@@ -248,22 +248,30 @@ unsafe fn replace_tree(
     }
 }
 
+/// A configuration struct filled by its `*_config_default(struct_size, out)` function.
+///
+/// # Safety
+/// `fill` writes a whole `T` when it returns `Ok` for `size_of::<T>()`.
+unsafe fn defaulted<T>(fill: unsafe extern "C" fn(usize, *mut T) -> octoslam_status) -> Option<T> {
+    let mut out = MaybeUninit::<T>::zeroed();
+    // SAFETY: `out` is local storage of the size passed; on `Ok` it is initialised (caller).
+    unsafe {
+        (fill(std::mem::size_of::<T>(), out.as_mut_ptr()) == octoslam_status::Ok)
+            .then(|| out.assume_init())
+    }
+}
+
 /// A pipeline with the default configuration and the program's budget.
 ///
 /// # Safety
 /// `h.slam` is NULL or live.
 unsafe fn new_default_slam(h: &mut Handles) {
-    let mut config = MaybeUninit::<octoslam_slam_config>::zeroed();
-    // SAFETY: `config` is local storage of the size passed; `h.slam` is NULL or live.
+    // SAFETY: the filler writes a whole configuration of the size it is given.
+    let Some(mut config) = (unsafe { defaulted(octoslam_slam_config_default) }) else {
+        return;
+    };
+    // SAFETY: `h.slam` is NULL or live.
     unsafe {
-        if octoslam_slam_config_default(
-            std::mem::size_of::<octoslam_slam_config>(),
-            config.as_mut_ptr(),
-        ) != octoslam_status::Ok
-        {
-            return;
-        }
-        let mut config = config.assume_init();
         config.max_memory_bytes = ABI_BUDGET;
         octoslam_slam_free(h.slam);
         h.slam = ptr::null_mut();
@@ -492,15 +500,9 @@ unsafe fn sync(input: &mut Reader, h: &mut Handles) {
     // SAFETY: the handle is NULL or live; out-pointers point to local storage.
     unsafe {
         if h.sync.is_null() {
-            let mut config = MaybeUninit::<octoslam_sync_config>::zeroed();
-            if octoslam_sync_config_default(
-                std::mem::size_of::<octoslam_sync_config>(),
-                config.as_mut_ptr(),
-            ) != octoslam_status::Ok
-            {
+            let Some(mut config) = defaulted(octoslam_sync_config_default) else {
                 return;
-            }
-            let mut config = config.assume_init();
+            };
             config.nearest_tolerance_s = input.f64();
             config.attitude_window_s = input.f64();
             config.wait_s = input.f64();
