@@ -56,7 +56,11 @@ fn to_fields(config: &SlamConfig) -> Result<ConfigFields> {
     let base_from_laser = iso3_from_xyz_rpy(b.x, b.y, b.z, b.roll, b.pitch, b.yaw);
     Ok(ConfigFields {
         mode: u8::from(map.mode == MapMode::TwoD),
-        mapping: u8::from(map.effective_mapping() == MappingPolicy::Threshold),
+        mapping: match map.effective_mapping() {
+            MappingPolicy::Threshold => 1,
+            MappingPolicy::Off => 2,
+            _ => 0,
+        },
         map_kind: u8::from(map.kind == MapKind::Sdf),
         map_resolution: map.map_resolution,
         map_multi_res_levels: i32::try_from(map.map_multi_res_levels).unwrap_or(i32::MAX),
@@ -97,6 +101,7 @@ pub fn to_slam_config(fields: &ConfigFields) -> Result<SlamConfig> {
     c.map.mapping = match fields.mapping {
         0 => MappingPolicy::Constant,
         1 => MappingPolicy::Threshold,
+        2 => MappingPolicy::Off,
         m => return Err(Error::Config(format!("map: mapping value {m}"))),
     };
     c.map.kind = match fields.map_kind {

@@ -35,6 +35,11 @@ pub enum MappingPolicy {
     /// Only after moving more than `map_update_distance_thresh` or turning more than
     /// `map_update_angle_thresh` since the last insertion (hector_mapping's behaviour).
     Threshold,
+    /// Never: scans are registered against the map (a loaded prior map, `Slam::load_map`) and
+    /// never inserted, the octree and the 2D grid stay as they are (localization in a known
+    /// map, docs/design.md §19). Mode "3d" only: the 2D grid is filled by inserted scans
+    /// alone, never from a loaded octree.
+    Off,
 }
 
 /// The map: mode, mapping policy, resolution, OctoMap sensor model, ranges. Each field's doc
@@ -207,6 +212,12 @@ impl MapConfig {
         let positive = |v: Option<f64>| v.map_or(true, |v| v.is_finite() && v > 0.0);
         if !positive(self.max_range) || !positive(self.no_return_clear_distance) {
             return bad("max_range and no_return_clear_distance must be finite and > 0");
+        }
+        if self.mapping == MappingPolicy::Off && self.mode == MapMode::TwoD {
+            return bad(
+                "mapping = \"off\" needs mode \"3d\": the 2D grid is filled only by inserted \
+                 scans, never from a loaded octree, so mode \"2d\" cannot localize in a loaded map",
+            );
         }
         if self.max_memory_bytes < MIN_MEMORY_BYTES || self.max_memory_bytes > i64::MAX as u64 {
             return bad("max_memory_bytes must be in [1 MiB, 2^63 - 1]");

@@ -5,16 +5,17 @@
 //! Entry points: [`SlamConfig`] (`from_toml_str`, `to_toml_string`, `load`, `save`,
 //! `validate`; the default and the preset [`SlamConfig::for_planar_logs`]); the sections
 //! [`MapConfig`] (with [`MapMode`], [`MappingPolicy`]), [`FramesConfig`] (with [`MountPose`])
-//! [`AltitudeConfig`] and [`BoundsConfig`] live in [`map`], [`frames`], [`altitude`] and
-//! [`bounds`]; [`removed`] lists the
+//! [`AltitudeConfig`], [`BoundsConfig`] and [`LocalizationConfig`] live in [`map`], [`frames`],
+//! [`altitude`], [`bounds`] and [`localization`]; [`removed`] lists the
 //! keys this version no longer reads. hector_slam's own matcher is
 //! [`MatcherConfig::hector`].
 //!
 //! ```toml
 //! [map]                       # what is mapped, when, and how (MapConfig)
 //! mode = "3d"                 # "3d": OctoSLAM on the octree; "2d": the Hector baseline
-//! mapping = "auto"            # "constant", "threshold" (map_update_*_thresh) or "auto":
-//!                             # constant in 3d, threshold in 2d
+//! mapping = "auto"            # "constant", "threshold" (map_update_*_thresh), "auto":
+//!                             # constant in 3d, threshold in 2d; "off": localize in a
+//!                             # loaded map without changing it (mode 3d)
 //! map_resolution = 0.05
 //! [filter]                    # beam filter (crate::scan::FilterConfig)
 //! laser_max_dist = 5.6
@@ -24,6 +25,7 @@
 //! [altitude]                  # floor_step_threshold, max_climb_rate (AltitudeConfig)
 //! [bounds]                    # max_prior_step, max_prior_turn, max_altitude, max_position
 //! [initial_pose]              # x, y, yaw
+//! [localization]              # search_radius, search_yaw: the start in a loaded map
 //! ```
 //!
 //! `map.map_resolution` and `map.map_multi_res_levels` are the single source of the map's
@@ -33,6 +35,7 @@
 pub mod altitude;
 pub mod bounds;
 pub mod frames;
+pub mod localization;
 pub mod map;
 pub mod map_kind;
 pub mod removed;
@@ -40,6 +43,7 @@ pub mod removed;
 pub use altitude::AltitudeConfig;
 pub use bounds::BoundsConfig;
 pub use frames::{FramesConfig, MountPose};
+pub use localization::LocalizationConfig;
 pub use map::{MapConfig, MapMode, MappingPolicy};
 pub use map_kind::MapKind;
 
@@ -73,6 +77,8 @@ pub struct SlamConfig {
     pub bounds: BoundsConfig,
     /// Pose T = (x, y, ψ) of the first scan (m, m, rad). Default the origin.
     pub initial_pose: PlanarPose,
+    /// The search that starts tracking in a loaded prior map ([`localization`]).
+    pub localization: LocalizationConfig,
 }
 
 /// Writes `over` into `base`, table by table (keys of `over` win).
@@ -133,6 +139,7 @@ impl SlamConfig {
         self.grid.validate()?;
         self.altitude.validate()?;
         self.bounds.validate()?;
+        self.localization.validate()?;
         if self.grid.map_resolution != self.map.map_resolution
             || self.grid.map_multi_res_levels != self.map.map_multi_res_levels
         {

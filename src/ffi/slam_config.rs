@@ -33,6 +33,9 @@ pub const OCTOSLAM_MAPPING_CONSTANT: octoslam_mapping_policy = 2;
 /// Only after moving more than `map_update_distance_thresh` or turning more than
 /// `map_update_angle_thresh` since the last insertion (`mapping = "threshold"`).
 pub const OCTOSLAM_MAPPING_THRESHOLD: octoslam_mapping_policy = 3;
+/// Never: scans are registered against a loaded prior map and never inserted (`mapping =
+/// "off"`, mode 3d only): localization in a known map.
+pub const OCTOSLAM_MAPPING_OFF: octoslam_mapping_policy = 4;
 
 /// The registered part of a pose, T = (x, y, yaw): the base in the map frame (m, m, rad).
 #[repr(C)]
@@ -92,7 +95,8 @@ pub struct octoslam_slam_config {
     pub struct_size: usize,
     /// `OCTOSLAM_MAP_MODE_3D` (default) or `OCTOSLAM_MAP_MODE_2D`.
     pub mode: octoslam_map_mode,
-    /// `OCTOSLAM_MAPPING_AUTO` (default), `_CONSTANT` or `_THRESHOLD`.
+    /// `OCTOSLAM_MAPPING_AUTO` (default), `_CONSTANT`, `_THRESHOLD` or `_OFF` (localization in
+    /// a map loaded with `octoslam_slam_map_read_path()`, mode 3d).
     pub mapping: octoslam_mapping_policy,
     /// Finest cell edge (m): the octree's leaf and the 2D grid's finest cell. Default 0.05.
     pub map_resolution: f64,
@@ -136,6 +140,7 @@ fn mapping_value(policy: MappingPolicy) -> octoslam_mapping_policy {
         MappingPolicy::Auto => OCTOSLAM_MAPPING_AUTO,
         MappingPolicy::Constant => OCTOSLAM_MAPPING_CONSTANT,
         MappingPolicy::Threshold => OCTOSLAM_MAPPING_THRESHOLD,
+        MappingPolicy::Off => OCTOSLAM_MAPPING_OFF,
     }
 }
 
@@ -154,8 +159,9 @@ fn parse_mapping(v: octoslam_mapping_policy) -> crate::Result<MappingPolicy> {
         OCTOSLAM_MAPPING_AUTO => Ok(MappingPolicy::Auto),
         OCTOSLAM_MAPPING_CONSTANT => Ok(MappingPolicy::Constant),
         OCTOSLAM_MAPPING_THRESHOLD => Ok(MappingPolicy::Threshold),
+        OCTOSLAM_MAPPING_OFF => Ok(MappingPolicy::Off),
         other => Err(Error::Config(format!(
-            "mapping {other} (1 = AUTO, 2 = CONSTANT, 3 = THRESHOLD)"
+            "mapping {other} (1 = AUTO, 2 = CONSTANT, 3 = THRESHOLD, 4 = OFF)"
         ))),
     }
 }

@@ -22,6 +22,14 @@ use crate::slam::Slam;
 /// malformed bytes (`FORMAT` / `UNSUPPORTED_TREE_TYPE`) or another resolution
 /// (`INVALID_ARGUMENT`).
 fn check_loadable(slam: &Slam, data: &[u8], f: Format) -> FfiResult<()> {
+    let max = slam.config().map.max_memory_bytes;
+    if data.len() as u64 > max {
+        return Err(crate::Error::OverBudget(format!(
+            "map bytes: {} bytes, over [map] max_memory_bytes = {max}",
+            data.len()
+        ))
+        .into());
+    }
     let tree = decode(data, f)?;
     let want = slam.config().map.map_resolution;
     if tree.resolution() != want {

@@ -267,6 +267,8 @@ impl Maps {
     /// `readBinary` does). The 2D grid is not touched.
     pub(crate) fn load(&mut self, path: &Path) -> Result<()> {
         let format = map_format(path)?;
+        let size = std::fs::metadata(path)?.len();
+        check_load_budget(&format!("map file {}", path.display()), size, &self.config)?;
         let data = std::fs::read(path)?;
         self.load_bytes(&data, format).map_err(|e| match e {
             Error::InvalidArgument(msg) => {
@@ -292,6 +294,7 @@ impl Maps {
     }
 
     fn load_bytes(&mut self, data: &[u8], format: MapFormat) -> Result<()> {
+        check_load_budget("map bytes", data.len() as u64, &self.config)?;
         let mut tree = empty_octree(&self.config)?;
         match format {
             // readBinary into a tree with our sensor model: leaves take our clamping values.
@@ -308,6 +311,8 @@ impl Maps {
                 self.config.map_resolution
             )));
         }
+        let held = tree.heap_bytes() as u64;
+        check_load_budget("the loaded tree", held, &self.config)?;
         self.octree.replace(tree);
         Ok(())
     }
@@ -352,6 +357,18 @@ fn prepare_octree(
         .free
         .extend(tree.try_compute_update(&beyond, origin, &clear_opts)?.free);
     tree.try_prepare_update(&update)
+}
+
+/// A map file (or the tree read from it) of `bytes` must fit in `[map] max_memory_bytes`,
+/// checked before reading and after parsing, so that a hostile file is refused whole.
+fn check_load_budget(what: &str, bytes: u64, config: &MapConfig) -> Result<()> {
+    let max = config.max_memory_bytes;
+    if bytes > max {
+        return Err(Error::OverBudget(format!(
+            "{what}: {bytes} bytes, over [map] max_memory_bytes = {max}"
+        )));
+    }
+    Ok(())
 }
 
 enum MapFormat {

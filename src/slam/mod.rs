@@ -33,6 +33,7 @@
 mod estimate;
 mod floor;
 mod known_pose;
+mod localization;
 mod maps;
 pub mod motion;
 #[cfg(test)]
@@ -47,7 +48,7 @@ pub use maps::MapHandle;
 pub use projection::{PreparedScan, StabilizedBeams};
 pub use sdf_access::SdfMapRef;
 
-use crate::config::{MapConfig, MapMode, MappingPolicy, SlamConfig};
+use crate::config::{MapConfig, MapKind, MapMode, MappingPolicy, SlamConfig};
 use crate::grid2d::GridPyramid;
 use crate::matching::MatchResult;
 use crate::math::{wrap_angle, Iso3};
@@ -57,6 +58,7 @@ use crate::scan::{
 use crate::{Error, Result};
 use estimate::Stopwatch;
 use floor::FloorTrack;
+use localization::LocalizationStart;
 use maps::Maps;
 use motion::{displaced, tilt_acceleration, Kinematics};
 use std::path::Path;
@@ -91,6 +93,8 @@ pub struct Slam {
     base_from_laser: Iso3,
     maps: Maps,
     track: Track,
+    /// The search that starts tracking in a loaded prior map (docs/design.md §19).
+    start: LocalizationStart,
 }
 
 impl Slam {
@@ -107,6 +111,7 @@ impl Slam {
                 pose: config.initial_pose,
                 ..Track::default()
             },
+            start: LocalizationStart::default(),
             config,
         })
     }
@@ -156,6 +161,8 @@ impl Slam {
         let gyro = matches!(prior, Some(MotionPrior::YawRate(_)));
         let tilt_model = velocity_model && self.config.matcher.tilt_acceleration;
         let matcher = self.config.matcher.for_prediction(gyro, tilt_model);
+        // After a map load or a pose set in a prior map: the localization start (eq. (54)).
+        let matcher = self.start.matcher(matcher, &self.config.localization);
         bounds.check_pose("predicted", predicted.x, predicted.y, predicted.yaw)?;
         // Gauss–Newton, coarse to fine: ΔT = H⁻¹ Σ [∇M(T⊗dᵢ) ∂(T⊗dᵢ)/∂T]ᵀ [1 − M(T⊗dᵢ)],
         // H = Σ [∇M ∂(T⊗dᵢ)/∂T]ᵀ [∇M ∂(T⊗dᵢ)/∂T], ∇M interpolated bilinearly (docs/design.md
@@ -266,10 +273,11 @@ impl Slam {
     /// Constant: always. Threshold: on the first scan, then after moving more than
     /// `map_update_distance_thresh` or turning more than `map_update_angle_thresh`, and in mode
     /// "3d" after a height or roll/pitch change beyond `map_update_height_thresh` /
-    /// `map_update_tilt_thresh` (when set).
+    /// `map_update_tilt_thresh` (when set). Off: never.
     fn wants_map(&self, here: &MappedAt) -> bool {
         let map = &self.config.map;
         match (map.effective_mapping(), self.track.last_mapped) {
+            (MappingPolicy::Off, _) => false,
             (MappingPolicy::Constant | MappingPolicy::Auto, _) | (_, None) => true,
             (MappingPolicy::Threshold, Some(last)) => {
                 let (pose, at) = (&here.pose, &last.pose);
@@ -298,6 +306,7 @@ impl Slam {
         }
         self.track.pose = matched.pose;
         self.track.stamp = Some(stamp);
+        self.start.registered();
         if mapped.is_some() {
             self.track.last_mapped = mapped;
             self.track.scans_mapped += 1;
@@ -309,14 +318,41 @@ impl Slam {
         self.track.pose
     }
 
-    /// Sets T for the next match; the maps and the mapping policy's reference stay.
+    /// Sets T for the next match; the maps and the mapping policy's reference stay. With a
+    /// prior map loaded ([`Slam::load_map`]) the next scan starts with the localization
+    /// search around `pose` (`[localization]`, docs/design.md §19).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] for a non-finite pose; nothing changes then.
     pub fn set_initial_pose(&mut self, pose: PlanarPose) -> Result<()> {
         if ![pose.x, pose.y, pose.yaw].iter().all(|v| v.is_finite()) {
             return Err(Error::invalid(format!("initial pose {pose:?}")));
         }
         self.track.pose = pose;
         self.track.kinematics = Kinematics::default();
+        self.start.pose_set();
         Ok(())
+    }
+
+    /// Whether a prior map was loaded into the registration target ([`Slam::load_map`] in mode
+    /// "3d" with the occupancy map; [`Slam::reset`] forgets it).
+    pub fn has_prior_map(&self) -> bool {
+        self.start.has_prior_map()
+    }
+
+    /// Whether the next registered scan runs the localization search (docs/design.md §19).
+    pub fn localization_pending(&self) -> bool {
+        self.start.is_pending()
+    }
+
+    /// Arms the localization start after a load into the registration target: the octree is
+    /// it in mode "3d" with the occupancy map; in mode "2d" (the grid) and with the
+    /// signed-distance map it is only the recorded 3D map.
+    fn map_loaded(&mut self) {
+        let map = &self.config.map;
+        if map.mode == MapMode::ThreeD && map.kind == MapKind::Occupancy {
+            self.start.map_loaded();
+        }
     }
 
     /// Empties the maps and returns to the configured initial pose, forgetting the last stamp.
@@ -329,6 +365,7 @@ impl Slam {
             pose: self.config.initial_pose,
             ..Track::default()
         };
+        self.start.cleared();
         Ok(())
     }
 
@@ -369,13 +406,20 @@ impl Slam {
     }
 
     /// Replaces the octree by a `.bt` / `.ot` file of the configured resolution (the pose and
-    /// the 2D grid stay as they are).
+    /// the 2D grid stay as they are), e.g. a prior map to localize in (`[map] mapping =
+    /// "off"` keeps it unchanged; "constant" / "threshold" map on top of it). In mode "3d" with
+    /// the occupancy map the octree is the registration target and the next scan starts with
+    /// the localization search ([`Slam::set_initial_pose`], docs/design.md §19); in mode "2d"
+    /// the grid is the target and a loaded octree is only the recorded 3D map.
     ///
     /// # Errors
     /// [`Error::InvalidArgument`] for another extension or resolution, [`Error::Io`],
-    /// [`Error::Format`] for a malformed file; the map is unchanged then.
+    /// [`Error::Format`] for a malformed file, [`Error::OverBudget`] for a file or tree larger
+    /// than `[map] max_memory_bytes`; the map is unchanged then.
     pub fn load_map(&mut self, path: impl AsRef<Path>) -> Result<()> {
-        self.maps.load(path.as_ref())
+        self.maps.load(path.as_ref())?;
+        self.map_loaded();
+        Ok(())
     }
 
     /// [`Slam::load_map`] from the bytes of a `.bt` or `.ot` file, the format told by its
@@ -383,9 +427,12 @@ impl Slam {
     ///
     /// # Errors
     /// [`Error::Format`] for bytes that are neither or are malformed, [`Error::InvalidArgument`]
-    /// for another resolution; the map is unchanged then.
+    /// for another resolution, [`Error::OverBudget`] beyond `[map] max_memory_bytes`; the map
+    /// is unchanged then.
     pub fn load_map_bytes(&mut self, data: &[u8]) -> Result<()> {
-        self.maps.load_map_bytes(data)
+        self.maps.load_map_bytes(data)?;
+        self.map_loaded();
+        Ok(())
     }
 }
 

@@ -6,7 +6,7 @@
 //! Entry points: [`simulate`] with a [`SimConfig`] → [`Flight`] (its beams' true endpoints:
 //! [`Flight::beam_endpoints`]); [`World::by_name`] and the true surface
 //! ([`World::distance_to_surface`], [`World::surface_samples`]);
-//! [`Trajectory::generate`], the pilots [`PilotStyle`]; the sensor models [`SensorModel`], [`ImuModel`],
+//! the true surfaces as an octree, [`truth_octree`]; [`Trajectory::generate`], the pilots [`PilotStyle`]; the sensor models [`SensorModel`], [`ImuModel`],
 //! [`AltimeterModel`]; the primitives in [`geometry`].
 //!
 //! ```
@@ -44,6 +44,7 @@ mod planner;
 mod profile;
 mod seeding;
 mod trajectory;
+mod truth_map;
 mod wobble;
 mod world;
 pub mod worlds;
@@ -54,4 +55,5 @@ pub use imu::ImuModel;
 pub use laser::{LaserModel, RangeNoise, SensorModel};
 pub use pilot_style::PilotStyle;
 pub use trajectory::{tilt_for_acceleration, Trajectory, TrajectoryConfig, VehicleState, GRAVITY};
+pub use truth_map::truth_octree;
 pub use world::World;

@@ -1,6 +1,7 @@
 //! `octoslam run (--bag F | --carmen F [--odometry none|auto|odom-lines|laser-lines]) [topics]
-//! [--mode 3d|2d] [--mapping constant|threshold] [--map-kind occupancy|sdf] [--config F.toml]
-//! [--trajectory out.tum] [--map out.bt] [--diagnostics out.csv]` — replays
+//! [--mode 3d|2d] [--mapping constant|threshold|off] [--map-kind occupancy|sdf] [--config F.toml]
+//! [--map-in prior.bt] [--initial-pose x,y,yaw] [--trajectory out.tum] [--map out.bt]
+//! [--diagnostics out.csv]` — replays
 //! recorded sensor data through the SLAM with a progress bar, writes the trajectory, the map and
 //! the per-scan diagnostics, and ends with a summary: scans used and skipped by reason, beams skipped by reason, time per scan, real-time
 //! factor, where the laser transform came from, and the error against the ground truth (bag
@@ -46,6 +47,8 @@ pub enum Mapping {
     Constant,
     /// Insert after 0.4 m or 0.9 rad of motion (hector_mapping).
     Threshold,
+    /// Insert nothing: localize in the `--map-in` map without changing it (mode 3d).
+    Off,
 }
 
 /// `--map-kind`.
@@ -105,8 +108,17 @@ pub struct Args {
     #[arg(long)]
     config: Option<PathBuf>,
     /// Start at the first ground-truth (or corrected) pose instead of the configured one.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "initial_pose")]
     init_from_ground_truth: bool,
+    /// Start at this pose `x,y,yaw` (m, m, rad) instead of the configured one; with `--map-in`
+    /// the first scan searches ±`[localization] search_radius` / `search_yaw` around it.
+    #[arg(long, value_name = "X,Y,YAW", value_parser = initial_pose, allow_hyphen_values = true)]
+    initial_pose: Option<PlanarPose>,
+    /// Prior map (`.bt` or `.ot`, of the configured resolution) loaded before the first scan:
+    /// with `--mapping off` the run localizes in it without changing it; otherwise the scans
+    /// are mapped on top of it.
+    #[arg(long, value_name = "PRIOR.bt")]
+    map_in: Option<PathBuf>,
     /// Write the estimated `map_from_base` per scan as TUM.
     #[arg(long, value_name = "OUT.tum")]
     trajectory: Option<PathBuf>,
@@ -247,6 +259,7 @@ fn configure(a: &Args, input: &mut Input) -> Result<SlamConfig> {
     match a.mapping {
         Some(Mapping::Constant) => config.map.mapping = MappingPolicy::Constant,
         Some(Mapping::Threshold) => config.map.mapping = MappingPolicy::Threshold,
+        Some(Mapping::Off) => config.map.mapping = MappingPolicy::Off,
         None => {}
     }
     match a.map_kind {
@@ -274,6 +287,9 @@ fn configure(a: &Args, input: &mut Input) -> Result<SlamConfig> {
         })?;
         config.initial_pose = planar(&start);
     }
+    if let Some(pose) = a.initial_pose {
+        config.initial_pose = pose;
+    }
     config.validate()?;
     Ok(config)
 }
@@ -296,6 +312,34 @@ fn window(text: &str) -> std::result::Result<f64, String> {
     }
 }
 
+/// `--initial-pose`: three finite numbers `x,y,yaw`.
+fn initial_pose(text: &str) -> std::result::Result<PlanarPose, String> {
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|v| v.trim().parse::<f64>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|e| format!("{text:?}: {e}"))?;
+    match values[..] {
+        [x, y, yaw] if values.iter().all(|v| v.is_finite()) => Ok(PlanarPose::new(x, y, yaw)),
+        _ => Err(format!("{text:?} is not x,y,yaw (three finite numbers)")),
+    }
+}
+
+/// Loads `--map-in` into the pipeline (nothing changes on an error).
+fn load_prior(a: &Args, slam: &mut Slam, notes: &mut Vec<String>) -> Result<()> {
+    let Some(path) = &a.map_in else {
+        if slam.config().map.mapping == MappingPolicy::Off {
+            notes.push("mapping off without --map-in: the scans meet an empty map".into());
+        }
+        return Ok(());
+    };
+    slam.load_map(path).map_err(with_path(path))?;
+    let tree = slam.map_handle();
+    let nodes = tree.read()?.size();
+    notes.push(format!("prior map: {} ({nodes} nodes)", path.display()));
+    Ok(())
+}
+
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     outputs::check(a)?;
@@ -305,6 +349,7 @@ pub fn run(a: &Args) -> Result<()> {
     };
     let config = configure(a, &mut input)?;
     let mut slam = Slam::new(config.clone())?;
+    load_prior(a, &mut slam, &mut input.notes)?;
     let streams = Streams {
         scans: &input.log.scans,
         attitudes: &input.log.attitudes,

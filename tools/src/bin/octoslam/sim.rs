@@ -1,15 +1,20 @@
 //! `octoslam sim --world NAME --seed N [--sensor urg04lx|utm30lx] [--scan-rate HZ] [--duration S]
-//! [--pilot gentle|normal|brisk] [--start-time S] --out F.bag` — simulates a flight through a built-in world and records it as a ROS 1 bag,
+//! [--pilot gentle|normal|brisk] [--start-time S] [--truth-map F.bt] --out F.bag` — simulates a flight through a built-in world and records it as a ROS 1 bag,
 //! stamped from `--start-time` (default 1 s): the scan on `/scan` (frame `laser`), the IMU on
 //! `/imu`, the ultrasonic altitude on `/altitude` (frame `base_link`), the true pose on
-//! `/ground_truth` (`geometry_msgs/PoseStamped` in `map`) and the laser mounting on `/tf_static`.
+//! `/ground_truth` (`geometry_msgs/PoseStamped` in `map`) and the laser mounting on `/tf_static`;
+//! `--truth-map` also writes the world's true surfaces as an OctoMap tree, the prior map of a
+//! localization run (`run --map-in F.bt --mapping off`).
 
 use std::path::PathBuf;
 
+use octoslam::config::MapConfig;
 use octoslam::{Error, Result};
 use octoslam_tools::io::{parse_bytes, write_atomic, write_sensor_log, write_tum_file, Outputs};
 use octoslam_tools::io::{BagTopics, SensorLog, StampedPose};
-use octoslam_tools::sim::{simulate, Flight, PilotStyle, SensorModel, SimConfig, World};
+use octoslam_tools::sim::{
+    simulate, truth_octree, Flight, PilotStyle, SensorModel, SimConfig, World,
+};
 
 use crate::eval::with_path;
 
@@ -115,6 +120,13 @@ pub struct Args {
     /// Also write the ground truth as a TUM trajectory (for `octoslam eval`).
     #[arg(long, value_name = "F.tum")]
     ground_truth_tum: Option<PathBuf>,
+    /// Also write the world's true surfaces as an octree (`.bt` or `.ot`): every voxel a
+    /// surface passes through occupied at the clamping maximum, free space unknown.
+    #[arg(long, value_name = "F.bt")]
+    truth_map: Option<PathBuf>,
+    /// Voxel edge of `--truth-map` (m); the localizing run's `map_resolution` must match.
+    #[arg(long, default_value_t = 0.05)]
+    truth_resolution: f64,
     /// Most bytes the flight's scans may take in memory (e.g. 512M, 4G).
     #[arg(long, default_value = "2G", value_parser = parse_bytes)]
     max_memory: u64,
@@ -205,6 +217,25 @@ pub fn path_length(flight: &Flight) -> f64 {
         .sum()
 }
 
+/// Writes the world's true surfaces at `resolution` to `path` (`.bt` maximum likelihood, or
+/// `.ot` with log-odds), atomically.
+fn write_truth_map(world: &str, resolution: f64, path: &std::path::Path) -> Result<()> {
+    let world = World::by_name(world)?;
+    let mut tree = truth_octree(&world, resolution, &MapConfig::default())?;
+    let ot = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("ot"));
+    let bytes = if ot { tree.write_ot() } else { tree.write_bt() };
+    write_atomic(path, |w| Ok(std::io::Write::write_all(w, &bytes)?)).map_err(with_path(path))?;
+    println!(
+        "{}: true surfaces of {}, {} nodes at {resolution} m",
+        path.display(),
+        world.name(),
+        tree.size()
+    );
+    Ok(())
+}
+
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<()> {
     if !World::NAMES.contains(&a.world.as_str()) {
@@ -218,6 +249,9 @@ pub fn run(a: &Args) -> Result<()> {
     outputs.add(&a.out, &[])?;
     if let Some(path) = &a.ground_truth_tum {
         outputs.add(path, &[])?;
+    }
+    if let Some(path) = &a.truth_map {
+        outputs.add(path, &["bt", "ot"])?;
     }
     let config = SimConfig {
         world: a.world.clone(),
@@ -238,6 +272,9 @@ pub fn run(a: &Args) -> Result<()> {
     .map_err(with_path(&a.out))?;
     if let Some(path) = &a.ground_truth_tum {
         write_tum_file(path, &log.ground_truth).map_err(with_path(path))?;
+    }
+    if let Some(path) = &a.truth_map {
+        write_truth_map(&a.world, a.truth_resolution, path)?;
     }
     let bytes = std::fs::metadata(&a.out)?.len();
     println!(

@@ -55,6 +55,7 @@ pub fn run_tag(mode: MapMode, mapping: MappingPolicy, kind: MapKind) -> String {
 pub fn mapping_name(mapping: MappingPolicy) -> &'static str {
     match mapping {
         MappingPolicy::Threshold => "threshold",
+        MappingPolicy::Off => "off",
         MappingPolicy::Constant | MappingPolicy::Auto => "constant",
     }
 }

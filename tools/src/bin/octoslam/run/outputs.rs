@@ -1,6 +1,6 @@
 //! `octoslam run`'s output paths, checked before anything is read: the trajectory, the map
 //! (`.bt` or `.ot`) and the diagnostics must lie in writable directories and be none of the
-//! inputs (bags, CARMEN log, configuration) nor each other; and the signed-distance outputs,
+//! inputs (bags, CARMEN log, configuration, prior map) nor each other; and the signed-distance outputs,
 //! written after the replay.
 
 use octoslam::slam::Slam;
@@ -19,6 +19,7 @@ pub fn check(a: &Args) -> Result<()> {
     let mut inputs = a.bag.clone();
     inputs.extend(a.carmen.iter().cloned());
     inputs.extend(a.config.iter().cloned());
+    inputs.extend(a.map_in.iter().cloned());
     let mut outputs = Outputs::new(&inputs);
     if let Some(p) = &a.trajectory {
         outputs.add(p, &[])?;

@@ -19,6 +19,7 @@ pub fn describe(config: &SlamConfig) -> String {
     let mapping = match config.map.effective_mapping() {
         MappingPolicy::Constant | MappingPolicy::Auto => "constant mapping",
         MappingPolicy::Threshold => "threshold mapping",
+        MappingPolicy::Off => "no mapping (localization in the loaded map)",
     };
     format!("{mode}, {mapping}")
 }
