@@ -474,7 +474,8 @@ typedef struct octoslam_slam_config {
    */
   octoslam_map_mode mode;
   /**
-   * `OCTOSLAM_MAPPING_AUTO` (default), `_CONSTANT` or `_THRESHOLD`.
+   * `OCTOSLAM_MAPPING_AUTO` (default), `_CONSTANT`, `_THRESHOLD` or `_OFF` (localization in
+   * a map loaded with `octoslam_slam_map_read_path()`, mode 3d).
    */
   octoslam_mapping_policy mapping;
   /**
@@ -873,6 +874,12 @@ typedef struct octoslam_stamped_pose {
  * `map_update_angle_thresh` since the last insertion (`mapping = "threshold"`).
  */
 #define OCTOSLAM_MAPPING_THRESHOLD 3
+
+/**
+ * Never: scans are registered against a loaded prior map and never inserted (`mapping =
+ * "off"`, mode 3d only): localization in a known map.
+ */
+#define OCTOSLAM_MAPPING_OFF 4
 
 /**
  * A range (m) along the base's downward axis to flat ground: z = r·cos(roll)·cos(pitch) +
@@ -1365,7 +1372,9 @@ enum octoslam_status octoslam_slam_pose(const struct octoslam_slam *slam,
 
 /**
  * Sets the pose the next scan is matched from (for example a relocalisation); the maps, the
- * last stamp and the threshold-mapping reference stay.
+ * last stamp and the threshold-mapping reference stay. With a map loaded by
+ * `octoslam_slam_map_read_path()` / `_buffer()` (mode 3d) the next scan starts with the
+ * localization search around `pose` (TOML `[localization]`; defaults cover 0.5 m and 20°).
  *
  * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` for a non-finite value
  * (nothing changes); `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.
@@ -1466,8 +1475,14 @@ enum octoslam_status octoslam_slam_map_write_buffer(const struct octoslam_slam *
  *
  * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_IO`; `OCTOSLAM_STATUS_FORMAT`;
  * `OCTOSLAM_STATUS_UNSUPPORTED_TREE_TYPE`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` (bad format
- * value, empty path, another resolution); `OCTOSLAM_STATUS_NULL_ARGUMENT`;
+ * value, empty path, another resolution); `OCTOSLAM_STATUS_OVER_BUDGET` (a file or tree larger
+ * than `[map] max_memory_bytes`); `OCTOSLAM_STATUS_NULL_ARGUMENT`;
  * `OCTOSLAM_STATUS_POISONED`. On failure the map is unchanged.
+ *
+ * Localization: in mode 3d the loaded map is the registration target; the next
+ * `octoslam_slam_process()` starts with a correlative search around the current pose (TOML
+ * `[localization] search_radius`, `search_yaw`), and with `mapping = OCTOSLAM_MAPPING_OFF`
+ * the map stays as loaded.
  *
  * Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
  *
@@ -1486,7 +1501,7 @@ enum octoslam_status octoslam_slam_map_read_path(struct octoslam_slam *slam,
  *
  * Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_FORMAT`;
  * `OCTOSLAM_STATUS_UNSUPPORTED_TREE_TYPE`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` (bad format
- * value, another resolution);
+ * value, another resolution); `OCTOSLAM_STATUS_OVER_BUDGET`;
  * `OCTOSLAM_STATUS_NULL_ARGUMENT` (`slam`, or `data` with `len` > 0);
  * `OCTOSLAM_STATUS_POISONED`. On failure the map is unchanged.
  *

@@ -24,7 +24,9 @@ pub struct LocalizationConfig {
     /// 20°) holds more look-alike poses in a building of repeated rooms.
     pub candidates: usize,
     /// Candidates whose mean occupancy is within this of the best tie, and the one nearest the
-    /// given pose wins. Default 0.005, the matcher's `correlative_score_tie`.
+    /// given pose wins. Default 0: the given pose is the uncertain one, and a tie rule that
+    /// favours it kept a start 0.35 m off in the office world with the URG-04LX at the
+    /// matcher's 0.005 (docs/results.md §14).
     pub score_tie: f64,
 }
 
@@ -34,7 +36,7 @@ impl Default for LocalizationConfig {
             search_radius: 0.6,
             search_yaw: 0.40,
             candidates: 8,
-            score_tie: 0.005,
+            score_tie: 0.0,
         }
     }
 }

@@ -185,7 +185,9 @@ pub unsafe extern "C" fn octoslam_slam_pose(
 }
 
 /// Sets the pose the next scan is matched from (for example a relocalisation); the maps, the
-/// last stamp and the threshold-mapping reference stay.
+/// last stamp and the threshold-mapping reference stay. With a map loaded by
+/// `octoslam_slam_map_read_path()` / `_buffer()` (mode 3d) the next scan starts with the
+/// localization search around `pose` (TOML `[localization]`; defaults cover 0.5 m and 20°).
 ///
 /// Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` for a non-finite value
 /// (nothing changes); `OCTOSLAM_STATUS_NULL_ARGUMENT`; `OCTOSLAM_STATUS_POISONED`.

@@ -22,14 +22,7 @@ use crate::slam::Slam;
 /// malformed bytes (`FORMAT` / `UNSUPPORTED_TREE_TYPE`) or another resolution
 /// (`INVALID_ARGUMENT`).
 fn check_loadable(slam: &Slam, data: &[u8], f: Format) -> FfiResult<()> {
-    let max = slam.config().map.max_memory_bytes;
-    if data.len() as u64 > max {
-        return Err(crate::Error::OverBudget(format!(
-            "map bytes: {} bytes, over [map] max_memory_bytes = {max}",
-            data.len()
-        ))
-        .into());
-    }
+    check_budget(slam, data.len() as u64)?;
     let tree = decode(data, f)?;
     let want = slam.config().map.map_resolution;
     if tree.resolution() != want {
@@ -37,6 +30,18 @@ fn check_loadable(slam: &Slam, data: &[u8], f: Format) -> FfiResult<()> {
             "the map has resolution {} m, the pipeline {want} m",
             tree.resolution()
         )));
+    }
+    Ok(())
+}
+
+/// Map data of `bytes` must fit in the pipeline's `[map] max_memory_bytes` (`OVER_BUDGET`).
+fn check_budget(slam: &Slam, bytes: u64) -> FfiResult<()> {
+    let max = slam.config().map.max_memory_bytes;
+    if bytes > max {
+        return Err(crate::Error::OverBudget(format!(
+            "map data: {bytes} bytes, over [map] max_memory_bytes = {max}"
+        ))
+        .into());
     }
     Ok(())
 }
@@ -150,8 +155,14 @@ pub unsafe extern "C" fn octoslam_slam_map_write_buffer(
 ///
 /// Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_IO`; `OCTOSLAM_STATUS_FORMAT`;
 /// `OCTOSLAM_STATUS_UNSUPPORTED_TREE_TYPE`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` (bad format
-/// value, empty path, another resolution); `OCTOSLAM_STATUS_NULL_ARGUMENT`;
+/// value, empty path, another resolution); `OCTOSLAM_STATUS_OVER_BUDGET` (a file or tree larger
+/// than `[map] max_memory_bytes`); `OCTOSLAM_STATUS_NULL_ARGUMENT`;
 /// `OCTOSLAM_STATUS_POISONED`. On failure the map is unchanged.
+///
+/// Localization: in mode 3d the loaded map is the registration target; the next
+/// `octoslam_slam_process()` starts with a correlative search around the current pose (TOML
+/// `[localization] search_radius`, `search_yaw`), and with `mapping = OCTOSLAM_MAPPING_OFF`
+/// the map stays as loaded.
 ///
 /// Ownership: the caller keeps ownership of every argument; octoslam keeps no pointer after the call returns.
 ///
@@ -168,9 +179,15 @@ pub unsafe extern "C" fn octoslam_slam_map_read_path(
     status_boundary(|| {
         // SAFETY: NULL or valid per `# Safety`; the callee checks NULL and alignment.
         let (path, f) = (unsafe { arg_path(path, "path") }?, parse_format(format)?);
-        let data = std::fs::read(&path).map_err(|e| io_failure(&path, e))?;
         // SAFETY: NULL or a live handle no other call uses meanwhile (`# Safety`).
-        unsafe { slam_update(slam, |s| load(s, &data, f)) }
+        unsafe {
+            slam_update(slam, |s| {
+                let size = std::fs::metadata(&path).map_err(|e| io_failure(&path, e))?;
+                check_budget(s, size.len())?;
+                let data = std::fs::read(&path).map_err(|e| io_failure(&path, e))?;
+                load(s, &data, f)
+            })
+        }
     })
 }
 
@@ -179,7 +196,7 @@ pub unsafe extern "C" fn octoslam_slam_map_read_path(
 ///
 /// Returns `OCTOSLAM_STATUS_OK`; `OCTOSLAM_STATUS_FORMAT`;
 /// `OCTOSLAM_STATUS_UNSUPPORTED_TREE_TYPE`; `OCTOSLAM_STATUS_INVALID_ARGUMENT` (bad format
-/// value, another resolution);
+/// value, another resolution); `OCTOSLAM_STATUS_OVER_BUDGET`;
 /// `OCTOSLAM_STATUS_NULL_ARGUMENT` (`slam`, or `data` with `len` > 0);
 /// `OCTOSLAM_STATUS_POISONED`. On failure the map is unchanged.
 ///
