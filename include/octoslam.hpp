@@ -55,7 +55,9 @@ class Error : public std::runtime_error {
 
 enum class MapFormat { Bt, Ot };     // .bt = binary (max-likelihood), .ot = full
 enum class MapMode { Map3D, Map2D };  // OctoSLAM / Hector-style baseline
-enum class Mapping { Constant, Threshold };
+// Off: scans are registered against a map given by loadMap() and never inserted (localization
+// in a known map, Map3D only; docs/design.md §19).
+enum class Mapping { Constant, Threshold, Off };
 // What scans are registered against: the occupancy octree / grid, or a signed-distance map
 // (docs/design.md §18; TOML `[map] kind`).
 enum class MapKind { Occupancy, Sdf };
@@ -238,10 +240,13 @@ class Slam {
   Estimate process(const LaserScan& scan, const Attitude& attitude, const Altitude& altitude,
                    const MotionPrior* prior = nullptr);
   Eigen::Vector3d pose() const;  // x, y, yaw
+  // After loadMap() (Map3D) the next scan searches around this pose (TOML [localization]).
   void setInitialPose(const Eigen::Vector3d& x_y_yaw);
   void reset();
   void saveMap(const std::string& path) const;  // format by extension .bt/.ot
-  void loadMap(const std::string& path);        // same resolution as configured
+  // Same resolution as configured; a prior map to localize in (Mapping::Off keeps it as loaded):
+  // the next scan starts with the localization search. Refused files change nothing.
+  void loadMap(const std::string& path);
   std::string mapBytes(MapFormat format) const;
   MapReader mapReader() const;
 

@@ -49,7 +49,7 @@ pub mod ffi {
     struct ConfigFields {
         /// 0 = "3d", 1 = "2d".
         mode: u8,
-        /// 0 = constant, 1 = threshold.
+        /// 0 = constant, 1 = threshold, 2 = off.
         mapping: u8,
         /// 0 = occupancy, 1 = sdf.
         map_kind: u8,

@@ -13,7 +13,7 @@ namespace facade {
 bridge::ConfigFields toFields(const SlamConfig& c) {
   bridge::ConfigFields f;
   f.mode = c.mode == MapMode::Map2D ? 1 : 0;
-  f.mapping = c.mapping == Mapping::Threshold ? 1 : 0;
+  f.mapping = c.mapping == Mapping::Threshold ? 1 : c.mapping == Mapping::Off ? 2 : 0;
   f.map_kind = c.map_kind == MapKind::Sdf ? 1 : 0;
   f.map_resolution = c.map_resolution;
   f.map_multi_res_levels = c.map_multi_res_levels;
@@ -40,7 +40,9 @@ bridge::ConfigFields toFields(const SlamConfig& c) {
 SlamConfig fromFields(const bridge::ConfigFields& f) {
   SlamConfig c;
   c.mode = f.mode == 1 ? MapMode::Map2D : MapMode::Map3D;
-  c.mapping = f.mapping == 1 ? Mapping::Threshold : Mapping::Constant;
+  c.mapping = f.mapping == 1   ? Mapping::Threshold
+              : f.mapping == 2 ? Mapping::Off
+                               : Mapping::Constant;
   c.map_kind = f.map_kind == 1 ? MapKind::Sdf : MapKind::Occupancy;
   c.map_resolution = f.map_resolution;
   c.map_multi_res_levels = f.map_multi_res_levels;

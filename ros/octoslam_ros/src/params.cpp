@@ -42,10 +42,12 @@ void readMode(const ros::NodeHandle& pnh, octoslam::SlamConfig* c) {
     c->mode = mode == "3d" ? octoslam::MapMode::Map3D : octoslam::MapMode::Map2D;
   }
   if (pnh.getParam("mapping", mapping) && mapping != "auto") {
-    if (mapping != "constant" && mapping != "threshold") {
-      throw std::runtime_error("mapping must be constant, threshold or auto");
+    if (mapping != "constant" && mapping != "threshold" && mapping != "off") {
+      throw std::runtime_error("mapping must be constant, threshold, off or auto");
     }
-    c->mapping = mapping == "constant" ? octoslam::Mapping::Constant : octoslam::Mapping::Threshold;
+    c->mapping = mapping == "constant"    ? octoslam::Mapping::Constant
+                 : mapping == "threshold" ? octoslam::Mapping::Threshold
+                                          : octoslam::Mapping::Off;
   } else if (has_mode || mapping == "auto") {
     // "auto" (octoslam's default): constant in 3D, threshold in 2D (hector_mapping's).
     c->mapping = c->mode == octoslam::MapMode::Map3D ? octoslam::Mapping::Constant
@@ -127,6 +129,7 @@ Params loadParams(const ros::NodeHandle& pnh) {
   p.slam = readSlamConfig(pnh);
   readTopicsAndFrames(pnh, &p);
   readTiming(pnh, &p);
+  pnh.param<std::string>("map_file", p.map_file, "");
   return p;
 }
 

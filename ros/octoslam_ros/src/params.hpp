@@ -40,6 +40,9 @@ struct Params {
   bool use_imu_yaw_rate = true; ///< the motion prior without odometry (as `octoslam run`)
   octoslam::SyncConfig sync;  ///< stamp matching (octoslam::SensorSync)
   PoseVariances variances;
+  /// A prior map (.bt / .ot) loaded into the Slam when it is created ("" = none): with
+  /// `mapping: off` the node localizes in it (docs/design.md §19).
+  std::string map_file;
 };
 
 /// Reads the private parameters. Throws std::runtime_error naming a bad parameter, and

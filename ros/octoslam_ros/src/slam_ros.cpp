@@ -57,7 +57,12 @@ SlamRos::SlamRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   // One pose per scan: a queue of 2.5 s at 40 Hz so a subscriber that stalls briefly (a
   // loaded machine, a Python recorder) loses none.
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>(params_.pose_topic, 100);
+  if (!params_.map_file.empty()) {
+    checkPriorMap(params_.map_file);  // a bad ~map_file stops the node here
+    ROS_INFO("octoslam: prior map %s (loaded at the first scan)", params_.map_file.c_str());
+  }
   save_srv_ = pnh_.advertiseService("save_map", &SlamRos::onSaveMap, this);
+  load_srv_ = pnh_.advertiseService("load_map", &SlamRos::onLoadMap, this);
   reset_srv_ = pnh_.advertiseService("reset", &SlamRos::onReset, this);
   pending_timer_ = nh_.createSteadyTimer(ros::WallDuration(params_.pending_timeout / 4),
                                          [this](const ros::SteadyTimerEvent&) { processReady(); });

@@ -4,7 +4,7 @@
 // matching, with the rules of `octoslam run`), runs octoslam::Slam, and publishes the pose (with
 // the core's covariance), tf map → base_frame (or map → odom), and — from MapPublisher's thread,
 // through a MapReader — the map as a point cloud and an occupancy grid slice, and (OctomapPublisher)
-// as octomap_msgs/Octomap; hector_mapping's interface (HectorInterface). Services: save_map (octoslam_ros/SaveMap), reset (std_srvs/Trigger),
+// as octomap_msgs/Octomap; hector_mapping's interface (HectorInterface). Services: save_map (octoslam_ros/SaveMap), load_map (octoslam_ros/LoadMap), reset (std_srvs/Trigger),
 // octomap_binary / octomap_full (octomap_msgs/GetOctomap).
 //
 // Threads: every callback runs on the node handle's callback queue, one at a time (the
@@ -14,6 +14,7 @@
 #pragma once
 
 #include <nav_msgs/Odometry.h>
+#include <octoslam_ros/LoadMap.h>
 #include <octoslam_ros/SaveMap.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
@@ -74,6 +75,8 @@ class SlamRos {
   void onAltitude(const sensor_msgs::Range::ConstPtr& msg);
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
   bool onSaveMap(octoslam_ros::SaveMap::Request& req, octoslam_ros::SaveMap::Response& res);
+  bool onLoadMap(octoslam_ros::LoadMap::Request& req, octoslam_ros::LoadMap::Response& res);
+  void checkPriorMap(const std::string& path) const;  ///< throws octoslam::Error if unloadable
   bool onReset(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void resetSlam();                               ///< map, pose and stamp matching back to start
   bool setPose(double x, double y, double yaw);  ///< the pose the next scan is matched from
@@ -119,7 +122,7 @@ class SlamRos {
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber scan_sub_, imu_sub_, altitude_sub_, odom_sub_;
   ros::Publisher pose_pub_;
-  ros::ServiceServer save_srv_, reset_srv_;
+  ros::ServiceServer save_srv_, load_srv_, reset_srv_;
   std::unique_ptr<MapPublisher> map_publisher_;
   std::unique_ptr<OctomapPublisher> octomap_publisher_;  ///< octomap_msgs topics and services
   std::unique_ptr<HectorInterface> hector_;              ///< hector_mapping's topics and services

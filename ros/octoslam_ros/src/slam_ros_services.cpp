@@ -30,8 +30,18 @@ bool SlamRos::ensureSlam(const std::string& laser_frame, double stamp) {
       return false;
     }
   }
+  std::unique_ptr<octoslam::Slam> slam(new octoslam::Slam(config));
+  if (!params_.map_file.empty()) {
+    try {
+      slam->loadMap(params_.map_file);  // checked at start; the next scan searches (§19)
+    } catch (const octoslam::Error& e) {
+      OCTOSLAM_SKIP(std::string("prior map refused: ") + e.what(), stamp);
+      ROS_ERROR_THROTTLE(5.0, "octoslam: map_file %s: %s", params_.map_file.c_str(), e.what());
+      return false;
+    }
+  }
   std::lock_guard<std::mutex> lock(slam_mutex_);
-  slam_.reset(new octoslam::Slam(config));
+  slam_ = std::move(slam);
   const Eigen::Vector3d t = config.base_from_laser.translation();
   ROS_INFO("octoslam: laser mount %s <- %s at (%.3f, %.3f, %.3f) m", params_.base_frame.c_str(),
            laser_frame.c_str(), t.x(), t.y(), t.z());
@@ -70,6 +80,35 @@ bool SlamRos::onSaveMap(octoslam_ros::SaveMap::Request& req,
   } catch (const octoslam::Error& e) {
     res.message = e.what();
     ROS_WARN("octoslam: save_map %s failed: %s", req.path.c_str(), e.what());
+  }
+  return true;
+}
+
+// Loads `path` into a throw-away Slam of the node's configuration: the same checks (format,
+// resolution, memory budget) as the real load, before any scan has created the Slam.
+void SlamRos::checkPriorMap(const std::string& path) const {
+  octoslam::Slam probe(params_.slam);
+  probe.loadMap(path);
+}
+
+// Before the first scan the path becomes the node's map_file (loaded when the Slam is created);
+// afterwards the octree is replaced at once. A refused file changes nothing.
+bool SlamRos::onLoadMap(octoslam_ros::LoadMap::Request& req,
+                        octoslam_ros::LoadMap::Response& res) {
+  res.success = false;
+  try {
+    if (slam_) {
+      slam_->loadMap(req.path);
+    } else {
+      checkPriorMap(req.path);
+      params_.map_file = req.path;
+    }
+    res.success = true;
+    res.message = "loaded " + req.path + (slam_ ? "" : " (into the pipeline at the first scan)");
+    ROS_INFO("octoslam: %s", res.message.c_str());
+  } catch (const octoslam::Error& e) {
+    res.message = e.what();
+    ROS_WARN("octoslam: load_map %s failed: %s", req.path.c_str(), e.what());
   }
   return true;
 }

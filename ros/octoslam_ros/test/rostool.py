@@ -5,6 +5,7 @@
                                         lines (flushed per message) until SIGINT; touches
                                         OUT.tum.ready once connected to the publisher
   rostool.py save_map SERVICE PATH      calls octoslam_ros/SaveMap; exit 1 unless success
+  rostool.py load_map SERVICE PATH      calls octoslam_ros/LoadMap; exit 1 unless success
   rostool.py reset SERVICE              calls std_srvs/Trigger; exit 1 unless success
   rostool.py wait_service SERVICE [S]   waits up to S seconds (default 30) for a service
   rostool.py has_topic TOPIC [S]        waits up to S seconds for one message on a topic of
@@ -115,6 +116,9 @@ def call(kind, service, *args):
     if kind == "save_map":
         from octoslam_ros.srv import SaveMap
         res = rospy.ServiceProxy(service, SaveMap)(path=args[0])
+    elif kind == "load_map":
+        from octoslam_ros.srv import LoadMap
+        res = rospy.ServiceProxy(service, LoadMap)(path=args[0])
     else:
         from std_srvs.srv import Trigger
         res = rospy.ServiceProxy(service, Trigger)()
@@ -172,7 +176,7 @@ def main(argv):
     cmd = argv[1]
     if cmd == "listen":
         listen(argv[2], argv[3])
-    elif cmd in ("save_map", "reset"):
+    elif cmd in ("save_map", "load_map", "reset"):
         call(cmd, *argv[2:])
     elif cmd == "wait_service":
         rospy.wait_for_service(argv[2], timeout=float(argv[3]) if len(argv) > 3 else 30)

@@ -119,7 +119,9 @@ run_slam() {
     unset "pid_of[$name-play]"
     drain_poses "$d/poses.tum"
     echo "$(( $(cpu_ticks "${pid_of[$slam]}") - cpu0 )) $(getconf CLK_TCK)" >"$d/cpu_ticks"
-    case "$name" in flight-*) probe_map "$name" ;; sdf-*) probe_sdf "$name" ;; esac
+    case "$name" in
+        flight-*) probe_map "$name" ;; sdf-*) probe_sdf "$name" ;; loc-*) probe_load "$name" ;;
+    esac
     stop "$name-listener"
     for t in "${counted[@]}"; do stop "$name-count-$t"; done
     if [ "$kind" = nodelet ]; then stop "$name-loader"; fi
@@ -183,6 +185,37 @@ probe_map() {
     $py "$pkg/test/rostool.py" hector_probe >"$d/hector.txt" 2>&1 ||
         { cat "$d/hector.txt"; fail "$1: hector_mapping interface"; }
     $py "$pkg/test/rostool.py" reset /octoslam/reset >"$d/reset.txt" || fail "$1: reset"
+}
+
+# While a localizing SLAM (`map_file`, `mapping: off`) still runs: load_map refuses a missing
+# file and a map of another resolution, and loads the prior map again (the next scan searches
+# around the current pose; docs/design.md §19).
+probe_load() {
+    local d="$work/runs/$1"
+    if $py "$pkg/test/rostool.py" load_map /octoslam/load_map "$d/no/such.bt" >"$d/load.txt"; then
+        fail "$1: load_map of a missing file succeeded"
+    fi
+    if $py "$pkg/test/rostool.py" load_map /octoslam/load_map "$prior_coarse" >>"$d/load.txt"; then
+        fail "$1: load_map of a 0.1 m map succeeded"
+    fi
+    $py "$pkg/test/rostool.py" load_map /octoslam/load_map "$prior_map" >>"$d/load.txt" ||
+        fail "$1: load_map $prior_map: $(cat "$d/load.txt")"
+    cat "$d/load.txt"
+}
+
+# check_localized NAME BAG OFFLINE.tum BOUND — poses as many as offline, the position RMSE
+# within BOUND (m), nothing mapped.
+check_localized() {
+    local d="$work/runs/$1" online offline n_on n_off
+    read -r _ online n_on < <($py "$pkg/test/bagtool.py" rmse "$2" "$d/poses.tum")
+    read -r _ offline n_off < <($py "$pkg/test/bagtool.py" rmse "$2" "$3")
+    echo "$1: localization RMSE online $online m ($n_on poses), offline $offline m ($n_off poses)"
+    [ "$n_on" -ge $((n_off * 95 / 100)) ] || fail "$1: only $n_on poses (offline $n_off)"
+    awk -v a="$online" -v b="$4" 'BEGIN { exit !(a <= b) }' ||
+        fail "$1: online RMSE $online m over the bound $4 m"
+    awk '$1 == "mapped" && $2 != 0 { exit 1 }' "$d/stats.txt" ||
+        fail "$1: scans were mapped with mapping off: $(cat "$d/stats.txt")"
+    report_stats "$1"
 }
 
 # While a `map_kind: sdf` SLAM still runs: the zero-crossing cloud, with points.
