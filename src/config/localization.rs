@@ -26,7 +26,7 @@ pub struct LocalizationConfig {
     /// Candidates whose mean occupancy is within this of the best tie, and the one nearest the
     /// given pose wins. Default 0: the given pose is the uncertain one, and a tie rule that
     /// favours it kept a start 0.35 m off in the office world with the URG-04LX at the
-    /// matcher's 0.005 (docs/results.md §14).
+    /// matcher's 0.005 (docs/results.md §15).
     pub score_tie: f64,
 }
 

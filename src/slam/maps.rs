@@ -270,10 +270,11 @@ impl Maps {
         let size = std::fs::metadata(path)?.len();
         check_load_budget(&format!("map file {}", path.display()), size, &self.config)?;
         let data = std::fs::read(path)?;
+        let named = |msg: String| format!("map file {}: {msg}", path.display());
         self.load_bytes(&data, format).map_err(|e| match e {
-            Error::InvalidArgument(msg) => {
-                Error::invalid(format!("map file {}: {msg}", path.display()))
-            }
+            Error::InvalidArgument(msg) => Error::InvalidArgument(named(msg)),
+            Error::Format(msg) => Error::Format(named(msg)),
+            Error::OverBudget(msg) => Error::OverBudget(named(msg)),
             other => other,
         })
     }

@@ -8,7 +8,7 @@
 //! Bounds: position RMSE ≤ 0.04 m with the UTM-30LX and ≤ 0.06 m with the URG-04LX in the
 //! truth map; for the SLAM-built map 1.5 × the value measured at the commit that added this
 //! test + 0.03 m (in the comments). `localization_table` (ignored in CI) flies every demo world
-//! and prints the table of docs/results.md §14.
+//! and prints the table of docs/results.md §15.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -243,7 +243,7 @@ fn warehouse_truth_map_offset_start_and_another_flights_map() {
     assert!(f.cross.1 <= bound, "seed B in seed A's map: {:?}", f.cross);
 }
 
-/// The table of docs/results.md §14: every demo world, both lasers, the start offsets of all
+/// The table of docs/results.md §15: every demo world, both lasers, the start offsets of all
 /// four directions in turn. `cargo test --release -p octoslam-tools --test localization --
 /// --ignored --nocapture localization_table`.
 #[test]
@@ -263,4 +263,82 @@ fn localization_table() {
             );
         }
     }
+}
+
+/// `octoslam` with `args`, expected to fail; its stderr.
+fn refused(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_octoslam"))
+        .args(args)
+        .output()
+        .expect("run octoslam");
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(!out.status.success(), "octoslam {args:?} succeeded");
+    stderr
+}
+
+#[test]
+fn foreign_maps_are_refused_whole_and_never_overwritten() {
+    let flights = Flights::new("refusals");
+    let (fine, coarse) = (flights.path("fine.bt"), flights.path("coarse.bt"));
+    let bag = flights.path("flight.bag");
+    octoslam(&[
+        "sim",
+        "--world",
+        "tilted_wall",
+        "--duration",
+        "1",
+        "--out",
+        s(&bag),
+        "--truth-map",
+        s(&fine),
+    ]);
+    let unused = flights.path("unused.bag");
+    octoslam(&[
+        "sim",
+        "--world",
+        "tilted_wall",
+        "--duration",
+        "1",
+        "--out",
+        s(&unused),
+        "--truth-map",
+        s(&coarse),
+        "--truth-resolution",
+        "0.1",
+    ]);
+    let run = |extra: &[&str]| {
+        let mut args = vec!["run", "--bag", s(&bag)];
+        args.extend_from_slice(extra);
+        refused(&args)
+    };
+    let e = run(&["--map-in", s(&coarse), "--mapping", "off"]);
+    assert!(
+        e.contains("resolution 0.1") && e.contains("coarse.bt"),
+        "{e}"
+    );
+    let garbage = flights.path("garbage.bt");
+    std::fs::write(
+        &garbage,
+        b"# Octomap OcTree binary file\nres 0.05\nsize 99\ndata\n\x07",
+    )
+    .unwrap();
+    let e = run(&["--map-in", s(&garbage)]);
+    assert!(e.contains("garbage.bt"), "{e}");
+    let bytes = std::fs::read(&fine).unwrap();
+    let e = run(&["--map-in", s(&fine), "--map", s(&fine)]);
+    assert!(e.contains("input"), "{e}");
+    assert_eq!(
+        std::fs::read(&fine).unwrap(),
+        bytes,
+        "the input is untouched"
+    );
+    let small = flights.path("small.toml");
+    std::fs::write(&small, "[map]\nmax_memory_bytes = 1048576\n").unwrap();
+    let e = run(&["--map-in", s(&fine), "--config", s(&small)]);
+    assert!(e.contains("max_memory_bytes"), "{e}");
+    let e = run(&["--map-in", s(&fine), "--mapping", "off", "--mode", "2d"]);
+    assert!(e.contains("mode \"3d\""), "{e}");
+    let e = run(&["--initial-pose=1,2", "--map-in", s(&fine)]);
+    assert!(e.contains("x,y,yaw"), "{e}");
+    std::fs::remove_dir_all(&flights.dir).unwrap();
 }
