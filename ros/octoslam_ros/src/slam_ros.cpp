@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <stdexcept>
 
 #include "msg_convert.hpp"
 
@@ -58,6 +59,11 @@ SlamRos::SlamRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   // loaded machine, a Python recorder) loses none.
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>(params_.pose_topic, 100);
   if (!params_.map_file.empty()) {
+    if (params_.slam.map_kind == octoslam::MapKind::Sdf) {
+      throw std::runtime_error(
+          "map_file loads an octree, but with map_kind sdf the scans are registered against "
+          "the signed-distance map: use map_kind occupancy to localize in it");
+    }
     checkPriorMap(params_.map_file);  // a bad ~map_file stops the node here
     ROS_INFO("octoslam: prior map %s (loaded at the first scan)", params_.map_file.c_str());
   }
