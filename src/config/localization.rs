@@ -12,16 +12,16 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct LocalizationConfig {
-    /// ± translation of the search in x and in y (m). Default 0.6: an initial pose given
-    /// 0.5 m off the truth, with one coarse cell (0.2 m at the default levels) of margin
-    /// shared with the motion of the first scan. 0 = no localization start.
+    /// ± translation of the search in x and in y (m). Default 0.6: a start 0.5 m off the
+    /// truth plus 0.1 m (half a coarse cell at the default levels) for the motion until the
+    /// first scan. 0 (with `search_yaw` 0) = no localization start.
     pub search_radius: f64,
     /// ± rotation of the search (rad). Default 0.40 (23°): an initial yaw 20° off with 3° of
     /// margin.
     pub search_yaw: f64,
     /// Coarse candidates refined level by level (the best ones, not neighbours of each other).
-    /// Default 8: a wider window than the matcher's correlative start (whose 4 covers 0.5 m /
-    /// 20°) holds more look-alike poses in a building of repeated rooms.
+    /// Default 8, twice the matcher's `correlative_candidates` for a wider window; 16 and 32
+    /// gave the same result as 8 in the one case compared (office, URG-04LX, start off).
     pub candidates: usize,
     /// Candidates whose mean occupancy is within this of the best tie, and the one nearest the
     /// given pose wins. Default 0: the given pose is the uncertain one, and a tie rule that
