@@ -21,7 +21,8 @@ pub struct LocalizationConfig {
     pub search_yaw: f64,
     /// Coarse candidates refined level by level (the best ones, not neighbours of each other).
     /// Default 8, twice the matcher's `correlative_candidates` for a wider window; 16 and 32
-    /// gave the same result as 8 in the one case compared (office, URG-04LX, start off).
+    /// gave the same result as 8 in the one case compared (office, URG-04LX, start off, at
+    /// `score_tie` 0.005).
     pub candidates: usize,
     /// Candidates whose mean occupancy is within this of the best tie, and the one nearest the
     /// given pose wins. Default 0: the given pose is the uncertain one, and a tie rule that
