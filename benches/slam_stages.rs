@@ -1,13 +1,19 @@
-//! Per-stage cost of one OctoSLAM step (issue #4): a simulated UTM-30LX flight (1081 beams,
-//! 270°, 40 Hz) through the office world, 3D mode at 5 cm with constant mapping. Prints the
-//! median time per scan of preprocessing (filter + projection), registration (all levels), map
-//! insertion and the whole `Slam::process` step, and — when built with
-//! `--features octomap-reference` — a plain liboctomap `insertPointCloud` of the same scans'
-//! endpoints (and our own `OcTree::insert_point_cloud` of them) as the reference.
+//! Per-stage cost of one OctoSLAM step: a simulated UTM-30LX flight (1081 beams, 270°, 40 Hz)
+//! through the office world, 3D mode at 5 cm with constant mapping. Prints the time per scan of
+//! preprocessing (filter + projection), registration (all levels), map insertion and the whole
+//! `Slam::process` step; our own `OcTree::insert_point_cloud` of the same scans' endpoints and,
+//! when built with `--features octomap-reference`, liboctomap's `insertPointCloud` of them; and
+//! the 2D grid's step (mode "2d", constant mapping, grid only as hector_mapping maps).
 //!
-//! The same flight is then registered against the 3D signed-distance map (`map.kind = "sdf"`,
-//! docs/design.md §18.9) in the same run, with the same rows, and the maps' memory per m² of
-//! mapped surface (the occupied finest voxels of the occupancy run's octree × s²).
+//! The flight is repeated `OCTOSLAM_BENCH_RUNS` times (default 5): each row gives the median
+//! over the runs of the per-run median (and of the per-run 90th percentile), and the range of
+//! the per-run medians. The machine (CPU model, logical cores, load average at the start) is
+//! printed first, since the figures are only comparable on one machine under one load.
+//!
+//! The same flight is then registered once against the 3D signed-distance map (`map.kind =
+//! "sdf"`, docs/design.md §18.9), with the same rows, and the maps' memory per m² of mapped
+//! surface (the occupied finest voxels of the occupancy run's octree × s²); `OCTOSLAM_BENCH_SDF=0`
+//! skips it.
 //!
 //! `cargo bench --features octomap-reference --bench slam_stages`. `OCTOSLAM_BENCH_SCANS=N`
 //! changes the number of scans (default 300), `OCTOSLAM_BENCH_WORLD=corridor` the world.
@@ -101,9 +107,15 @@ struct Maps {
 }
 
 fn run_slam(flight: &Flight, kind: MapKind) -> (Samples, Vec<f64>, Maps) {
+    run_slam_in(flight, kind, MapMode::ThreeD)
+}
+
+fn run_slam_in(flight: &Flight, kind: MapKind, mode: MapMode) -> (Samples, Vec<f64>, Maps) {
     let mut config = SlamConfig::default();
     config.map.kind = kind;
-    config.map.mode = MapMode::ThreeD;
+    config.map.mode = mode;
+    // The 2D step as hector_mapping's: the grid pyramid only, no octree beside it.
+    config.map.octree_in_2d_mode = mode == MapMode::ThreeD;
     config.map.mapping = MappingPolicy::Constant;
     config.map.map_resolution = 0.05;
     config.frames.base_from_laser = mount_pose(&flight.base_from_laser);
@@ -155,10 +167,12 @@ fn rmse(errors: &[f64]) -> f64 {
 /// The signed-distance run's rows and both maps' memory per m² of surface.
 fn sdf_rows(flight: &Flight, occupancy: &Maps) {
     let (s, errors, maps) = run_slam(flight, MapKind::Sdf);
-    println!("map.kind = \"sdf\" (3D volume pyramid; the octree is built as well):");
-    row("registration (all levels, signed distance)", &s.matching);
-    row("map insertion (volume pyramid + octree)", &s.mapping);
-    row("whole step (Slam::process, wall clock)", &s.step);
+    println!("map.kind = \"sdf\" (3D volume pyramid; the octree is built as well), one run:");
+    let mut rows = Rows::default();
+    rows.add("registration (all levels, signed distance)", &s.matching);
+    rows.add("map insertion (volume pyramid + octree)", &s.mapping);
+    rows.add("whole step (Slam::process, wall clock)", &s.step);
+    rows.print();
     println!(
         "tracking (sdf): {} scans registered, xy RMSE vs ground truth {:.3} m",
         errors.len(),
@@ -207,20 +221,107 @@ fn time_octomap(_: &[(Point3f, Vec<Point3f>)]) -> Option<Vec<Duration>> {
     None
 }
 
-fn row(name: &str, v: &[Duration]) {
-    println!(
-        "{name:<52} {:>10.3} {:>10.3} {:>6}",
-        median_ms(v),
-        p90_ms(v),
-        v.len()
+/// Per-run medians and 90th percentiles of each named row, in the order first added.
+#[derive(Default)]
+struct Rows(Vec<(&'static str, Vec<f64>, Vec<f64>)>);
+
+impl Rows {
+    fn add(&mut self, name: &'static str, v: &[Duration]) {
+        let i = match self.0.iter().position(|(n, ..)| *n == name) {
+            Some(i) => i,
+            None => {
+                self.0.push((name, Vec::new(), Vec::new()));
+                self.0.len() - 1
+            }
+        };
+        self.0[i].1.push(median_ms(v));
+        self.0[i].2.push(p90_ms(v));
+    }
+
+    fn print(&self) {
+        println!(
+            "{:<48} {:>9} {:>9} {:>15} {:>4}",
+            "stage (per scan)", "median ms", "p90 ms", "run medians ms", "runs"
+        );
+        for (name, medians, p90s) in &self.0 {
+            let lo = medians.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = medians.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            println!(
+                "{name:<48} {:>9.3} {:>9.3} {:>15} {:>4}",
+                median_of(medians),
+                median_of(p90s),
+                format!("{lo:.3}–{hi:.3}"),
+                medians.len()
+            );
+        }
+    }
+}
+
+fn median_of(v: &[f64]) -> f64 {
+    let d: Vec<Duration> = v
+        .iter()
+        .map(|ms| Duration::from_secs_f64(ms / 1e3))
+        .collect();
+    median_ms(&d)
+}
+
+/// CPU model, logical cores and the load average, from /proc (Linux; "unknown" elsewhere).
+fn machine() -> String {
+    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let model = cpuinfo
+        .lines()
+        .find_map(|l| {
+            l.strip_prefix("model name")?
+                .split_once(':')
+                .map(|(_, m)| m.trim())
+        })
+        .unwrap_or("unknown CPU")
+        .to_owned();
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    let load: Vec<&str> = load.split_whitespace().take(3).collect();
+    format!(
+        "machine: {model}, {cores} logical cores, load average {} at the start",
+        load.join(" ")
+    )
+}
+
+fn env_usize(name: &str, default: usize) -> usize {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
+/// One repetition of the flight: every row of the table, and the 3D run's tracking and maps.
+fn one_run(
+    flight: &Flight,
+    clouds: &[(Point3f, Vec<Point3f>)],
+    rows: &mut Rows,
+) -> (Vec<f64>, Maps) {
+    let (s, errors, maps) = run_slam(flight, MapKind::Occupancy);
+    rows.add("preprocessing (filter + projection)", &s.filter);
+    rows.add("registration (all levels)", &s.matching);
+    rows.add("map insertion (octree, constant mapping)", &s.mapping);
+    rows.add("whole step (Slam::process, wall clock)", &s.step);
+    rows.add(
+        "our OcTree::insert_point_cloud (same endpoints)",
+        &time_ours(clouds),
     );
+    if let Some(v) = time_octomap(clouds) {
+        rows.add("liboctomap insertPointCloud (same endpoints)", &v);
+    }
+    let (grid, ..) = run_slam_in(flight, MapKind::Occupancy, MapMode::TwoD);
+    rows.add("2D grid: registration", &grid.matching);
+    rows.add("2D grid: map insertion", &grid.mapping);
+    rows.add("2D grid: whole step (wall clock)", &grid.step);
+    (errors, maps)
 }
 
 fn main() {
-    let n: usize = std::env::var("OCTOSLAM_BENCH_SCANS")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(300);
+    println!("{}", machine());
+    let n = env_usize("OCTOSLAM_BENCH_SCANS", 300);
+    let runs = env_usize("OCTOSLAM_BENCH_RUNS", 5).max(1);
     let world = std::env::var("OCTOSLAM_BENCH_WORLD").unwrap_or_else(|_| "office".into());
     let cfg = SimConfig {
         world: world.clone(),
@@ -233,31 +334,27 @@ fn main() {
     flight.scans.truncate(n);
     let beams = flight.scans.first().map_or(0, |s| s.ranges.len());
     println!(
-        "slam_stages: world {world}, {} scans of {beams} beams, 3D mode, 5 cm, constant mapping",
+        "slam_stages: world {world}, {} scans of {beams} beams, 3D mode, 5 cm, constant mapping, \
+         {runs} runs (median of the per-run medians)",
         flight.scans.len()
     );
     let clouds = clouds(&flight);
-    let (s, errors, maps) = run_slam(&flight, MapKind::Occupancy);
-    let rmse = rmse(&errors);
-    println!(
-        "{:<52} {:>10} {:>10} {:>6}",
-        "stage (per scan)", "median ms", "p90 ms", "scans"
-    );
-    row("preprocessing (filter + projection)", &s.filter);
-    row("registration (all levels)", &s.matching);
-    row("map insertion (octree, constant mapping)", &s.mapping);
-    row("whole step (Slam::process, wall clock)", &s.step);
-    row(
-        "reference: our OcTree::insert_point_cloud",
-        &time_ours(&clouds),
-    );
-    match time_octomap(&clouds) {
-        Some(v) => row("reference: liboctomap insertPointCloud", &v),
-        None => println!("reference: liboctomap not built (run with --features octomap-reference)"),
+    let mut rows = Rows::default();
+    let mut last = None;
+    for _ in 0..runs {
+        last = Some(one_run(&flight, &clouds, &mut rows));
     }
+    rows.print();
+    if time_octomap(&[]).is_none() {
+        println!("liboctomap not built (run with --features octomap-reference)");
+    }
+    let Some((errors, maps)) = last else { return };
     println!(
-        "tracking: {} scans registered, xy RMSE vs ground truth {rmse:.3} m",
-        errors.len()
+        "tracking: {} scans registered, xy RMSE vs ground truth {:.3} m (3D run)",
+        errors.len(),
+        rmse(&errors)
     );
-    sdf_rows(&flight, &maps);
+    if std::env::var("OCTOSLAM_BENCH_SDF").as_deref() != Ok("0") {
+        sdf_rows(&flight, &maps);
+    }
 }
