@@ -3,7 +3,10 @@
 //! preprocessing (filter + projection), registration (all levels), map insertion and the whole
 //! `Slam::process` step; our own `OcTree::insert_point_cloud` of the same scans' endpoints and,
 //! when built with `--features octomap-reference`, liboctomap's `insertPointCloud` of them; and
-//! the 2D grid's step (mode "2d", constant mapping, grid only as hector_mapping maps).
+//! the 2D grid's step (mode "2d", constant mapping, grid only as hector_mapping maps). The
+//! stage rows are wall clock (the pipeline's own stopwatch); the rows marked "thread CPU" are
+//! the thread's time on the CPU from /proc (Linux), which a loaded machine's preemption does
+//! not inflate, the measure hector_mapping's figures use.
 //!
 //! The flight is repeated `OCTOSLAM_BENCH_RUNS` times (default 5): each row gives the median
 //! over the runs of the per-run median (and of the per-run 90th percentile), and the range of
@@ -38,6 +41,26 @@ struct Samples {
     matching: Vec<Duration>,
     mapping: Vec<Duration>,
     step: Vec<Duration>,
+    /// The whole step's thread CPU time (empty where /proc gives none).
+    step_cpu: Vec<Duration>,
+}
+
+/// CPU time of the calling thread so far, from `/proc/thread-self/schedstat` (Linux; ns on the
+/// CPU, not counting time preempted by other processes); `None` elsewhere. Reading it costs a
+/// few µs, included in each timed interval.
+fn thread_cpu() -> Option<Duration> {
+    let stat = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns = stat.split_whitespace().next()?.parse().ok()?;
+    Some(Duration::from_nanos(ns))
+}
+
+/// Wall clock and thread CPU time of `f`.
+fn timed<T>(f: impl FnOnce() -> T) -> (T, Duration, Option<Duration>) {
+    let (cpu, t) = (thread_cpu(), Instant::now());
+    let out = f();
+    let wall = t.elapsed();
+    let cpu = thread_cpu().zip(cpu).map(|(b, a)| b.saturating_sub(a));
+    (out, wall, cpu)
 }
 
 fn median_ms(v: &[Duration]) -> f64 {
@@ -132,9 +155,7 @@ fn run_slam_in(flight: &Flight, kind: MapKind, mode: MapMode) -> (Samples, Vec<f
         ) else {
             continue;
         };
-        let t = Instant::now();
-        let est = slam.process(scan, &attitude, &altitude, prior);
-        let step = t.elapsed();
+        let (est, step, cpu) = timed(|| slam.process(scan, &attitude, &altitude, prior));
         let Ok(est) = est else {
             rejected += 1;
             continue;
@@ -144,6 +165,7 @@ fn run_slam_in(flight: &Flight, kind: MapKind, mode: MapMode) -> (Samples, Vec<f
         s.matching.push(times.matching);
         s.mapping.push(times.mapping);
         s.step.push(step);
+        s.step_cpu.extend(cpu);
         let truth = planar(&flight.ground_truth[i].1);
         errors.push((est.pose.x - truth.x).hypot(est.pose.y - truth.y));
     }
@@ -189,35 +211,35 @@ fn sdf_rows(flight: &Flight, occupancy: &Maps) {
     );
 }
 
-fn time_ours(clouds: &[(Point3f, Vec<Point3f>)]) -> Vec<Duration> {
+/// Per-scan wall clock and thread CPU times (the latter empty where /proc gives none).
+type Times = (Vec<Duration>, Vec<Duration>);
+
+fn time_ours(clouds: &[(Point3f, Vec<Point3f>)]) -> Times {
     let mut tree = OcTree::new(0.05).expect("resolution");
     let opts = InsertOptions::default();
-    clouds
-        .iter()
-        .map(|(o, pts)| {
-            let t = Instant::now();
-            tree.insert_point_cloud(pts, *o, &opts);
-            t.elapsed()
-        })
-        .collect()
+    let (mut wall, mut cpu) = (Vec::new(), Vec::new());
+    for (o, pts) in clouds {
+        let (_, w, c) = timed(|| tree.insert_point_cloud(pts, *o, &opts));
+        wall.push(w);
+        cpu.extend(c);
+    }
+    (wall, cpu)
 }
 
 #[cfg(feature = "octomap-reference")]
-fn time_octomap(clouds: &[(Point3f, Vec<Point3f>)]) -> Option<Vec<Duration>> {
+fn time_octomap(clouds: &[(Point3f, Vec<Point3f>)]) -> Option<Times> {
     let mut tree = RefOcTree::new(0.05);
-    let v = clouds
-        .iter()
-        .map(|(o, pts)| {
-            let t = Instant::now();
-            tree.insert_point_cloud(pts, *o, -1.0, false, false);
-            t.elapsed()
-        })
-        .collect();
-    Some(v)
+    let (mut wall, mut cpu) = (Vec::new(), Vec::new());
+    for (o, pts) in clouds {
+        let (_, w, c) = timed(|| tree.insert_point_cloud(pts, *o, -1.0, false, false));
+        wall.push(w);
+        cpu.extend(c);
+    }
+    Some((wall, cpu))
 }
 
 #[cfg(not(feature = "octomap-reference"))]
-fn time_octomap(_: &[(Point3f, Vec<Point3f>)]) -> Option<Vec<Duration>> {
+fn time_octomap(_: &[(Point3f, Vec<Point3f>)]) -> Option<Times> {
     None
 }
 
@@ -236,6 +258,13 @@ impl Rows {
         };
         self.0[i].1.push(median_ms(v));
         self.0[i].2.push(p90_ms(v));
+    }
+
+    /// [`Rows::add`] unless `v` is empty (no thread CPU clock here).
+    fn add_cpu(&mut self, name: &'static str, v: &[Duration]) {
+        if !v.is_empty() {
+            self.add(name, v);
+        }
     }
 
     fn print(&self) {
@@ -304,17 +333,19 @@ fn one_run(
     rows.add("registration (all levels)", &s.matching);
     rows.add("map insertion (octree, constant mapping)", &s.mapping);
     rows.add("whole step (Slam::process, wall clock)", &s.step);
-    rows.add(
-        "our OcTree::insert_point_cloud (same endpoints)",
-        &time_ours(clouds),
-    );
-    if let Some(v) = time_octomap(clouds) {
-        rows.add("liboctomap insertPointCloud (same endpoints)", &v);
+    rows.add_cpu("whole step, thread CPU", &s.step_cpu);
+    let (wall, cpu) = time_ours(clouds);
+    rows.add("our OcTree::insert_point_cloud (same endpoints)", &wall);
+    rows.add_cpu("our insert_point_cloud, thread CPU", &cpu);
+    if let Some((wall, cpu)) = time_octomap(clouds) {
+        rows.add("liboctomap insertPointCloud (same endpoints)", &wall);
+        rows.add_cpu("liboctomap insertPointCloud, thread CPU", &cpu);
     }
     let (grid, ..) = run_slam_in(flight, MapKind::Occupancy, MapMode::TwoD);
     rows.add("2D grid: registration", &grid.matching);
     rows.add("2D grid: map insertion", &grid.mapping);
     rows.add("2D grid: whole step (wall clock)", &grid.step);
+    rows.add_cpu("2D grid: whole step, thread CPU", &grid.step_cpu);
     (errors, maps)
 }
 
