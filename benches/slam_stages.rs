@@ -41,13 +41,15 @@ struct Samples {
     matching: Vec<Duration>,
     mapping: Vec<Duration>,
     step: Vec<Duration>,
-    /// The whole step's thread CPU time (empty where /proc gives none).
-    step_cpu: Vec<Duration>,
+    /// The whole steps' thread CPU time, summed over the flight (`None` where /proc gives
+    /// none).
+    step_cpu: Option<Duration>,
 }
 
 /// CPU time of the calling thread so far, from `/proc/thread-self/schedstat` (Linux; ns on the
-/// CPU, not counting time preempted by other processes); `None` elsewhere. Reading it costs a
-/// few µs, included in each timed interval.
+/// CPU, not counting time preempted by other processes); `None` elsewhere. The kernel may
+/// account it in scheduler ticks (4 ms here), so only sums over many scans are meaningful.
+/// Reading it costs a few µs, included in each timed interval.
 fn thread_cpu() -> Option<Duration> {
     let stat = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
     let ns = stat.split_whitespace().next()?.parse().ok()?;
@@ -165,7 +167,7 @@ fn run_slam_in(flight: &Flight, kind: MapKind, mode: MapMode) -> (Samples, Vec<f
         s.matching.push(times.matching);
         s.mapping.push(times.mapping);
         s.step.push(step);
-        s.step_cpu.extend(cpu);
+        s.step_cpu = cpu.map(|c| s.step_cpu.unwrap_or_default() + c);
         let truth = planar(&flight.ground_truth[i].1);
         errors.push((est.pose.x - truth.x).hypot(est.pose.y - truth.y));
     }
@@ -211,17 +213,18 @@ fn sdf_rows(flight: &Flight, occupancy: &Maps) {
     );
 }
 
-/// Per-scan wall clock and thread CPU times (the latter empty where /proc gives none).
-type Times = (Vec<Duration>, Vec<Duration>);
+/// Per-scan wall clock times, and the thread CPU time summed over all scans (`None` where
+/// /proc gives none).
+type Times = (Vec<Duration>, Option<Duration>);
 
 fn time_ours(clouds: &[(Point3f, Vec<Point3f>)]) -> Times {
     let mut tree = OcTree::new(0.05).expect("resolution");
     let opts = InsertOptions::default();
-    let (mut wall, mut cpu) = (Vec::new(), Vec::new());
+    let (mut wall, mut cpu) = (Vec::new(), Some(Duration::ZERO));
     for (o, pts) in clouds {
         let (_, w, c) = timed(|| tree.insert_point_cloud(pts, *o, &opts));
         wall.push(w);
-        cpu.extend(c);
+        cpu = cpu.zip(c).map(|(a, b)| a + b);
     }
     (wall, cpu)
 }
@@ -229,11 +232,11 @@ fn time_ours(clouds: &[(Point3f, Vec<Point3f>)]) -> Times {
 #[cfg(feature = "octomap-reference")]
 fn time_octomap(clouds: &[(Point3f, Vec<Point3f>)]) -> Option<Times> {
     let mut tree = RefOcTree::new(0.05);
-    let (mut wall, mut cpu) = (Vec::new(), Vec::new());
+    let (mut wall, mut cpu) = (Vec::new(), Some(Duration::ZERO));
     for (o, pts) in clouds {
         let (_, w, c) = timed(|| tree.insert_point_cloud(pts, *o, -1.0, false, false));
         wall.push(w);
-        cpu.extend(c);
+        cpu = cpu.zip(c).map(|(a, b)| a + b);
     }
     Some((wall, cpu))
 }
@@ -248,23 +251,30 @@ fn time_octomap(_: &[(Point3f, Vec<Point3f>)]) -> Option<Times> {
 struct Rows(Vec<(&'static str, Vec<f64>, Vec<f64>)>);
 
 impl Rows {
-    fn add(&mut self, name: &'static str, v: &[Duration]) {
-        let i = match self.0.iter().position(|(n, ..)| *n == name) {
+    fn index(&mut self, name: &'static str) -> usize {
+        match self.0.iter().position(|(n, ..)| *n == name) {
             Some(i) => i,
             None => {
                 self.0.push((name, Vec::new(), Vec::new()));
                 self.0.len() - 1
             }
-        };
+        }
+    }
+
+    fn add(&mut self, name: &'static str, v: &[Duration]) {
+        let i = self.index(name);
         self.0[i].1.push(median_ms(v));
         self.0[i].2.push(p90_ms(v));
     }
 
-    /// [`Rows::add`] unless `v` is empty (no thread CPU clock here).
-    fn add_cpu(&mut self, name: &'static str, v: &[Duration]) {
-        if !v.is_empty() {
-            self.add(name, v);
-        }
+    /// A row of the mean thread CPU time per scan, `total` over `scans` (no 90th percentile:
+    /// the clock's ticks are too coarse per scan); nothing without a thread CPU clock.
+    fn add_cpu(&mut self, name: &'static str, total: Option<Duration>, scans: usize) {
+        let Some(total) = total else { return };
+        let mean = total.as_secs_f64() * 1e3 / scans.max(1) as f64;
+        let i = self.index(name);
+        self.0[i].1.push(mean);
+        self.0[i].2.push(f64::NAN);
     }
 
     fn print(&self) {
@@ -275,10 +285,15 @@ impl Rows {
         for (name, medians, p90s) in &self.0 {
             let lo = medians.iter().copied().fold(f64::INFINITY, f64::min);
             let hi = medians.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let p90 = median_of(p90s);
+            let p90 = if p90.is_nan() {
+                "—".to_owned()
+            } else {
+                format!("{p90:.3}")
+            };
             println!(
-                "{name:<48} {:>9.3} {:>9.3} {:>15} {:>4}",
+                "{name:<48} {:>9.3} {p90:>9} {:>15} {:>4}",
                 median_of(medians),
-                median_of(p90s),
                 format!("{lo:.3}–{hi:.3}"),
                 medians.len()
             );
@@ -287,6 +302,9 @@ impl Rows {
 }
 
 fn median_of(v: &[f64]) -> f64 {
+    if v.iter().any(|x| x.is_nan()) {
+        return f64::NAN;
+    }
     let d: Vec<Duration> = v
         .iter()
         .map(|ms| Duration::from_secs_f64(ms / 1e3))
@@ -333,19 +351,27 @@ fn one_run(
     rows.add("registration (all levels)", &s.matching);
     rows.add("map insertion (octree, constant mapping)", &s.mapping);
     rows.add("whole step (Slam::process, wall clock)", &s.step);
-    rows.add_cpu("whole step, thread CPU", &s.step_cpu);
+    rows.add_cpu("whole step, mean thread CPU", s.step_cpu, s.step.len());
     let (wall, cpu) = time_ours(clouds);
     rows.add("our OcTree::insert_point_cloud (same endpoints)", &wall);
-    rows.add_cpu("our insert_point_cloud, thread CPU", &cpu);
+    rows.add_cpu("our insert_point_cloud, mean thread CPU", cpu, wall.len());
     if let Some((wall, cpu)) = time_octomap(clouds) {
         rows.add("liboctomap insertPointCloud (same endpoints)", &wall);
-        rows.add_cpu("liboctomap insertPointCloud, thread CPU", &cpu);
+        rows.add_cpu(
+            "liboctomap insertPointCloud, mean thread CPU",
+            cpu,
+            wall.len(),
+        );
     }
     let (grid, ..) = run_slam_in(flight, MapKind::Occupancy, MapMode::TwoD);
     rows.add("2D grid: registration", &grid.matching);
     rows.add("2D grid: map insertion", &grid.mapping);
     rows.add("2D grid: whole step (wall clock)", &grid.step);
-    rows.add_cpu("2D grid: whole step, thread CPU", &grid.step_cpu);
+    rows.add_cpu(
+        "2D grid: whole step, mean thread CPU",
+        grid.step_cpu,
+        grid.step.len(),
+    );
     (errors, maps)
 }
 
