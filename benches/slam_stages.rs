@@ -16,7 +16,7 @@
 //! The same flight is then registered once against the 3D signed-distance map (`map.kind =
 //! "sdf"`, docs/design.md §18.9), with the same rows, and the maps' memory per m² of mapped
 //! surface (the occupied finest voxels of the occupancy run's octree × s²); `OCTOSLAM_BENCH_SDF=0`
-//! skips it.
+//! skips it, and `OCTOSLAM_BENCH_ONLY=3d` runs only the 3D pipeline (for profiling).
 //!
 //! `cargo bench --features octomap-reference --bench slam_stages`. `OCTOSLAM_BENCH_SCANS=N`
 //! changes the number of scans (default 300), `OCTOSLAM_BENCH_WORLD=corridor` the world.
@@ -352,6 +352,9 @@ fn one_run(
     rows.add("map insertion (octree, constant mapping)", &s.mapping);
     rows.add("whole step (Slam::process, wall clock)", &s.step);
     rows.add_cpu("whole step, mean thread CPU", s.step_cpu, s.step.len());
+    if std::env::var("OCTOSLAM_BENCH_ONLY").as_deref() == Ok("3d") {
+        return (errors, maps);
+    }
     let (wall, cpu) = time_ours(clouds);
     rows.add("our OcTree::insert_point_cloud (same endpoints)", &wall);
     rows.add_cpu("our insert_point_cloud, mean thread CPU", cpu, wall.len());
