@@ -25,6 +25,7 @@ use super::options::{cut_at_range, InsertOptions};
 use super::point_cloud::InsertStats;
 use crate::octree::octomath::{Point3f, Vector3};
 use crate::octree::tree::OcTree;
+use crate::octree::update::BatchItem;
 use crate::{Error, Result};
 
 /// Default budget of a tree: 8 GiB (the whole process of an hour's 40 Hz flight through a
@@ -40,16 +41,17 @@ pub const TRACE_BYTES_PER_CELL: u64 = 48;
 /// Bytes of a brick's bitmap words (`[occupied, free]`).
 const WORD_BYTES: u64 = 16;
 
-/// A scan's key sets, checked against the budget ([`OcTree::try_prepare_insert`]).
+/// A scan's key sets, checked against the budget ([`OcTree::try_prepare_insert`]): the
+/// Morton-ordered batch itself, read out of the sets once for the check and the update.
 pub struct PreparedInsert {
-    codes: Collected,
-    skipped: usize,
+    items: Vec<BatchItem>,
+    stats: InsertStats,
 }
 
 impl std::fmt::Debug for PreparedInsert {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("PreparedInsert")
-            .field("skipped", &self.skipped)
+            .field("stats", &self.stats)
             .finish_non_exhaustive()
     }
 }
@@ -115,17 +117,24 @@ impl OcTree {
 
     /// Refuses a batch whose new nodes could take the tree past the budget (module docs,
     /// *growth*).
-    fn check_growth(&self, codes: &Collected) -> Result<()> {
+    fn check_growth(&self, items: &[BatchItem]) -> Result<()> {
         let (mut touched, mut previous) = (0u64, None::<u64>);
-        codes.for_each_sorted(|code, _| {
+        for &BatchItem { code, .. } in items {
             let common = previous.map_or(0, |p: u64| match p ^ code {
                 0 => 16,
                 x => (47 - (63 - u64::from(x.leading_zeros()))) / 3,
             });
             touched += 16 - common;
             previous = Some(code);
-        });
+        }
         self.check_new_nodes(touched)
+    }
+
+    /// The batch of `codes`, checked against the budget (*growth*).
+    fn prepare_codes(&self, codes: &Collected, skipped: usize) -> Result<PreparedInsert> {
+        let (items, stats) = self.batch_items(codes, skipped);
+        self.check_growth(&items)?;
+        Ok(PreparedInsert { items, stats })
     }
 
     /// Refuses `nodes` new nodes that could take the tree past the budget.
@@ -182,8 +191,7 @@ impl OcTree {
     ) -> Result<PreparedInsert> {
         self.check_trace(points, origin, opts)?;
         let (codes, skipped) = self.compute_codes(points, origin, opts, parallel);
-        self.check_growth(&codes)?;
-        Ok(PreparedInsert { codes, skipped })
+        self.prepare_codes(&codes, skipped)
     }
 
     /// [`OcTree::compute_update`] within the budget (*tracing*).
@@ -205,9 +213,7 @@ impl OcTree {
     /// # Errors
     /// [`Error::OverBudget`].
     pub fn try_prepare_update(&self, up: &KeyUpdate) -> Result<PreparedInsert> {
-        let codes = Collected::from_key_update(up);
-        self.check_growth(&codes)?;
-        Ok(PreparedInsert { codes, skipped: 0 })
+        self.prepare_codes(&Collected::from_key_update(up), 0)
     }
 
     /// [`OcTree::apply_update`] within the budget (*growth*).
@@ -224,7 +230,8 @@ impl OcTree {
     /// [`OcTree::try_prepare_update`]: a miss per free key, a hit per occupied key. The check
     /// holds for the tree it was made on: apply before any other insertion.
     pub fn apply_prepared(&mut self, prepared: &PreparedInsert, lazy: bool) -> InsertStats {
-        self.apply_collected(&prepared.codes, prepared.skipped, lazy)
+        self.update_batch(&prepared.items, lazy);
+        prepared.stats
     }
 
     /// [`OcTree::insert_point_cloud_rays`] within the budget: first every cell of every ray as a

@@ -65,6 +65,14 @@ impl Collected {
         Collected::Sorted(RawCodes { free, occupied })
     }
 
+    /// The number of keys [`Collected::for_each_sorted`] emits, when cheap to count.
+    pub(super) fn len(&self) -> Option<usize> {
+        match self {
+            Collected::Traced(t) => t.len(),
+            Collected::Sorted(raw) => Some(raw.free.len() + raw.occupied.len()),
+        }
+    }
+
     /// Calls `emit(code, occupied)` for every key of both sets in ascending Morton order.
     pub(super) fn for_each_sorted(&self, mut emit: impl FnMut(u64, bool)) {
         match self {

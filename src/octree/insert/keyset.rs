@@ -185,6 +185,24 @@ pub(crate) fn for_each_sorted(sets: &[ScanKeySets], mut emit: impl FnMut(u64, bo
     out_iter.for_each(|(c, o)| emit(c, o));
 }
 
+/// The number of keys [`for_each_sorted`] emits for one set (the set of a single-threaded
+/// trace), counted over its touched bricks; `None` for several sets.
+pub(crate) fn count_keys(sets: &[ScanKeySets]) -> Option<usize> {
+    let [set] = sets else { return None };
+    let inside: usize = set
+        .touched
+        .iter()
+        .map(|&b| {
+            let w = set
+                .locate(unmorton_fast(b))
+                .expect("touched bricks lie in the box");
+            let [occ, free] = set.words[w];
+            (occ | free).count_ones() as usize
+        })
+        .sum();
+    Some(inside + set.outside[0].len() + set.outside[1].len())
+}
+
 /// Sorts 48-bit codes ascending (LSD radix, three 16-bit digits).
 pub(crate) fn radix_sort48(v: &mut Vec<u64>) {
     if v.len() < 4096 {

@@ -55,12 +55,24 @@ impl OcTree {
         skipped: usize,
         lazy: bool,
     ) -> InsertStats {
+        let (items, stats) = self.batch_items(codes, skipped);
+        self.update_batch(&items, lazy);
+        stats
+    }
+
+    /// The batch of [`OcTree::apply_collected`] (a miss per free key, a hit per occupied key,
+    /// in Morton order) and its counts, read out of the sets once.
+    pub(super) fn batch_items(
+        &self,
+        codes: &Collected,
+        skipped: usize,
+    ) -> (Vec<BatchItem>, InsertStats) {
         let (hit, miss) = (self.params.prob_hit_log, self.params.prob_miss_log);
         let mut stats = InsertStats {
             skipped_non_finite: skipped,
             ..Default::default()
         };
-        let mut items = Vec::new();
+        let mut items = Vec::with_capacity(codes.len().unwrap_or(0));
         codes.for_each_sorted(|code, occupied| {
             let delta = if occupied {
                 stats.occupied += 1;
@@ -71,8 +83,7 @@ impl OcTree {
             };
             items.push(BatchItem { code, delta });
         });
-        self.update_batch(&items, lazy);
-        stats
+        (items, stats)
     }
 
     /// Applies a [`KeyUpdate`]: a miss per free key and a hit per occupied key, in one

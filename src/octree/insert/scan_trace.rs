@@ -10,7 +10,7 @@
 
 use rayon::prelude::*;
 
-use super::keyset::{for_each_sorted, ScanKeySets};
+use super::keyset::{count_keys, for_each_sorted, ScanKeySets};
 use super::options::cut_at_range;
 use crate::octree::key::OcTreeKey;
 use crate::octree::octomath::{Point3f, Vector3};
@@ -29,6 +29,11 @@ impl ScanTrace {
     /// Calls `emit(code, occupied)` for every key in ascending Morton order.
     pub fn for_each_sorted(&self, emit: impl FnMut(u64, bool)) {
         for_each_sorted(&self.sets, emit);
+    }
+
+    /// The number of keys [`ScanTrace::for_each_sorted`] emits, when cheap to count (one set).
+    pub fn len(&self) -> Option<usize> {
+        count_keys(&self.sets)
     }
 }
 
