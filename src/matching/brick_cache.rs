@@ -75,6 +75,9 @@ impl Default for BrickCache {
     }
 }
 
+/// Bricks reserved on the first read (a UTM-30LX match reads ≈ 750).
+const INITIAL_BRICKS: usize = 1024;
+
 /// A packed key no brick has (level bits beyond any level).
 const NO_BRICK: u64 = u64::MAX;
 
@@ -117,6 +120,10 @@ impl BrickCache {
             return b;
         }
         let cells = tree.read_brick(key, depth).expect("brick depth checked");
+        if self.bricks.is_empty() {
+            // A match reads several hundred bricks (768 bytes each): no regrowth copies.
+            self.bricks.reserve(INITIAL_BRICKS);
+        }
         let b = self.bricks.len() as u32;
         self.bricks.push(Brick {
             log_odds: cells.map(|c| c.unwrap_or(f32::NAN)),

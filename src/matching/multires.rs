@@ -142,15 +142,19 @@ fn finest_level<M: InterpolatedMap + ?Sized>(
             from_start: false,
         };
     }
+    // The prediction's own level-0 outcome, evaluated at most once (both checks may need it).
+    let stay_outcome = std::cell::OnceCell::new();
     let stay = || {
-        let equations = normal_equations(map, scan, initial, 0);
-        let cost = regularised_cost(&equations, initial, initial, config);
-        LevelOutcome {
-            pose: *initial,
-            steps: 0,
-            equations,
-            costs: (cost, cost),
-        }
+        *stay_outcome.get_or_init(|| {
+            let equations = normal_equations(map, scan, initial, 0);
+            let cost = regularised_cost(&equations, initial, initial, config);
+            LevelOutcome {
+                pose: *initial,
+                steps: 0,
+                equations,
+                costs: (cost, cost),
+            }
+        })
     };
     let mut best = Finest {
         outcome: out,

@@ -38,7 +38,9 @@ impl OccupancyFit {
     }
 }
 
-/// The fit of `scan` at `pose` on `level` (module docs).
+/// The fit of `scan` at `pose` on `level` (module docs). Reads through
+/// [`InterpolatedMap::sample_endpoint`] (the same values as `sample`), so a map that keeps
+/// per-endpoint state reuses the cells of the match's last evaluation at this pose.
 pub fn occupancy_fit<M: InterpolatedMap + ?Sized>(
     map: &M,
     scan: &StabilizedScan<'_>,
@@ -47,8 +49,8 @@ pub fn occupancy_fit<M: InterpolatedMap + ?Sized>(
 ) -> OccupancyFit {
     let t = pose.with_trig();
     let mut fit = OccupancyFit::default();
-    for d in scan.points_in_stabilized {
-        let Some(m) = map.sample(&t.apply(d, scan.z), level) else {
+    for (i, d) in scan.points_in_stabilized.iter().enumerate() {
+        let Some(m) = map.sample_endpoint(i, &t.apply(d, scan.z), level) else {
             continue;
         };
         if (m.value - 0.5).abs() > UNKNOWN_BAND {
