@@ -267,9 +267,13 @@ impl Maps {
     /// `readBinary` does). The 2D grid is not touched.
     pub(crate) fn load(&mut self, path: &Path) -> Result<()> {
         let format = map_format(path)?;
-        let size = std::fs::metadata(path)?.len();
+        // An I/O error names the file too (`map file F: No such file or directory`).
+        let io_named = |e: std::io::Error| {
+            std::io::Error::new(e.kind(), format!("map file {}: {e}", path.display()))
+        };
+        let size = std::fs::metadata(path).map_err(io_named)?.len();
         check_load_budget(&format!("map file {}", path.display()), size, &self.config)?;
-        let data = std::fs::read(path)?;
+        let data = std::fs::read(path).map_err(io_named)?;
         let named = |msg: String| format!("map file {}: {msg}", path.display());
         self.load_bytes(&data, format).map_err(|e| match e {
             Error::InvalidArgument(msg) => Error::InvalidArgument(named(msg)),

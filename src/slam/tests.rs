@@ -270,10 +270,12 @@ fn map_files_round_trip_and_bad_paths_are_errors() {
         s.save_map(dir.join("map.txt")),
         Err(Error::InvalidArgument(_))
     ));
-    assert!(matches!(
-        other.load_map(dir.join("none.bt")),
-        Err(Error::Io(_))
-    ));
+    let missing = other.load_map(dir.join("none.bt"));
+    assert!(matches!(missing, Err(Error::Io(_))));
+    assert!(
+        missing.unwrap_err().to_string().contains("none.bt"),
+        "the error names the file"
+    );
     let mut coarse = SlamConfig::default();
     coarse.map.map_resolution = 0.1;
     coarse.grid.map_resolution = 0.1;
