@@ -141,6 +141,7 @@ fn insert_workload(name: &str, res: f64, scans: &[(Point3f, Vec<Point3f>)]) -> (
             ours.insert_point_cloud(pts, *o, &opts);
         }
     });
+    #[cfg_attr(not(feature = "octomap-reference"), allow(unused_mut))] // filled in with liboctomap
     let mut row = Row {
         name: name.into(),
         ours_s,
@@ -183,6 +184,7 @@ fn query_workloads(label: &str, ours: &OcTree, scans: &[(Point3f, Vec<Point3f>)]
             .filter(|&&p| matches!(ours.search_point(p, 0), Ok(Some(_))))
             .count()
     });
+    #[cfg_attr(not(feature = "octomap-reference"), allow(unused_mut))] // filled in with liboctomap
     let mut search = Row {
         name: format!("{label}: 1M random search"),
         ours_s,
@@ -205,6 +207,7 @@ fn query_workloads(label: &str, ours: &OcTree, scans: &[(Point3f, Vec<Point3f>)]
             .filter(|(o, d)| ours.cast_ray(*o, *d, true, 30.0).is_ok_and(|c| c.hit))
             .count()
     });
+    #[cfg_attr(not(feature = "octomap-reference"), allow(unused_mut))] // filled in with liboctomap
     let mut cast = Row {
         name: format!("{label}: 20k castRay (30 m)"),
         ours_s,
