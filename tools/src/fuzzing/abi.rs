@@ -65,6 +65,23 @@ impl<'a> Reader<'a> {
         self.f64() as f32
     }
 
+    /// A point of a cloud: like [`Reader::f32`], but the plausible values within ±65 m (2 mm
+    /// steps). Rays of hundreds of metres are legal and take time in proportion (OctoMap's
+    /// semantics; memory stays within the budget), so a program of many such clouds would
+    /// only measure the fuzzer's patience.
+    fn cloud_point(&mut self) -> [f32; 3] {
+        let mut c = [0f32; 3];
+        for v in &mut c {
+            let mode = self.u8();
+            *v = if mode % 4 == 0 {
+                f32::from_le_bytes(pad::<4>(self.bytes(4)))
+            } else {
+                f32::from(self.u16() as i16) * 0.002
+            };
+        }
+        c
+    }
+
     fn point(&mut self) -> octoslam_point3f {
         octoslam_point3f {
             x: self.f32(),
@@ -399,7 +416,7 @@ unsafe fn map_round_trip(input: &mut Reader, h: &mut Handles) {
 /// `tree` is NULL or live.
 unsafe fn tree_insert(input: &mut Reader, tree: *mut octoslam_octree) {
     let count = usize::from(input.u8());
-    let xyz: Vec<f32> = (0..3 * count).map(|_| input.f32()).collect();
+    let xyz: Vec<f32> = (0..count).flat_map(|_| input.cloud_point()).collect();
     let cloud = octoslam_point_cloud {
         xyz: if count == 0 {
             ptr::null()
