@@ -23,6 +23,12 @@ const ABI_BUDGET: u64 = 64 << 20;
 /// more only slows the fuzzer down).
 const MAX_BEAMS: usize = 2048;
 
+/// Most points of one cloud. A ray may cross up to 2¹⁶·√3 cells of the tree whatever its
+/// resolution (OctoMap's semantics: the work of an insertion is proportional to its rays; the
+/// budget bounds its memory), so 64 operations of 255 far points each would only measure the
+/// fuzzer's patience (a timeout of 10 s under its instrumentation), not find a fault.
+const MAX_CLOUD: usize = 16;
+
 /// The fuzzer's bytes as a stream of values; past the end every read gives zero.
 struct Reader<'a> {
     data: &'a [u8],
@@ -66,9 +72,7 @@ impl<'a> Reader<'a> {
     }
 
     /// A point of a cloud: like [`Reader::f32`], but the plausible values within ±65 m (2 mm
-    /// steps). Rays of hundreds of metres are legal and take time in proportion (OctoMap's
-    /// semantics; memory stays within the budget), so a program of many such clouds would
-    /// only measure the fuzzer's patience.
+    /// steps), so that most rays are a scanner's (see [`MAX_CLOUD`]).
     fn cloud_point(&mut self) -> [f32; 3] {
         let mut c = [0f32; 3];
         for v in &mut c {
@@ -415,7 +419,7 @@ unsafe fn map_round_trip(input: &mut Reader, h: &mut Handles) {
 /// # Safety
 /// `tree` is NULL or live.
 unsafe fn tree_insert(input: &mut Reader, tree: *mut octoslam_octree) {
-    let count = usize::from(input.u8());
+    let count = usize::from(input.u8()) % (MAX_CLOUD + 1);
     let xyz: Vec<f32> = (0..count).flat_map(|_| input.cloud_point()).collect();
     let cloud = octoslam_point_cloud {
         xyz: if count == 0 {
