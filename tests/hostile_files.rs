@@ -133,3 +133,18 @@ fn other_tree_types_are_a_clear_error() {
         }
     }
 }
+
+/// A tree of an absurd resolution (6e151 m, which the key space accepts) and a ray to a point
+/// 7.6e28 m away: the walk's border parameters degenerate, and the ray walk's step bound ends
+/// it (OctoMap's own loop would not end). Found by the `abi` fuzz target.
+#[test]
+fn a_degenerate_ray_walk_ends() {
+    use octoslam::octree::{InsertOptions, OcTree};
+    let mut tree = OcTree::new(5.997510367034166e151).unwrap();
+    let origin = [282.7, -288.18, 282.7];
+    let far = [7.56344e28, 56.54, 56.54];
+    let stats = tree
+        .try_insert_point_cloud(&[far], origin, &InsertOptions::default())
+        .unwrap();
+    assert_eq!(stats.occupied, 1);
+}

@@ -98,6 +98,10 @@ pub(crate) fn trace_ray(
     }
 }
 
+/// The most steps of one ray: each of the three axes crosses at most the 2¹⁶ keys of the key
+/// space once.
+pub(crate) const MAX_RAY_STEPS: usize = 3 << 16;
+
 /// computeRayKeys' DDA state between two steps, so that a specialised tracer (the scan key sets'
 /// brick walk) can run the same arithmetic itself and hand the rest of a ray back to
 /// [`RayWalk::run`].
@@ -145,8 +149,14 @@ impl RayWalk {
 
     /// The rest of the ray: steps, emitting every cell up to the end cell (excluded) or the
     /// overshoot guard (the smallest border parameter beyond the length).
+    ///
+    /// At most [`MAX_RAY_STEPS`] steps: a ray between two keys of the 2¹⁶-cell key space
+    /// changes one axis by one cell per step, monotonically, so no ray needs more; only
+    /// arithmetic that degenerated (NaN border parameters, e.g. from a resolution of 1e151 m
+    /// in f32 coordinates) would walk on, forever, where OctoMap's loop would grow its key ray
+    /// until memory runs out.
     pub fn run(&mut self, mut emit: impl FnMut(OcTreeKey)) {
-        loop {
+        for _ in 0..MAX_RAY_STEPS {
             let dim = self.next_dim();
             self.cur[dim] = self.cur[dim].wrapping_add(self.step[dim] as u16);
             self.t_max[dim] += self.t_delta[dim];

@@ -29,6 +29,10 @@ const MAX_BEAMS: usize = 2048;
 /// fuzzer's patience (a timeout of 10 s under its instrumentation), not find a fault.
 const MAX_CLOUD: usize = 16;
 
+/// Most cloud insertions of one program (later ones become queries), for the same reason as
+/// [`MAX_CLOUD`]: 4 × 16 rays of at most 2¹⁶·√3 cells stay well within the 10 s per input.
+const MAX_INSERTS: usize = 4;
+
 /// The fuzzer's bytes as a stream of values; past the end every read gives zero.
 struct Reader<'a> {
     data: &'a [u8],
@@ -164,7 +168,8 @@ const OPS: [Op; 15] = [
     Op::Sync,
 ];
 
-/// Runs the program in `data` (see the module docs); at most 64 operations.
+/// Runs the program in `data` (see the module docs); at most 64 operations, of them at most
+/// [`MAX_INSERTS`] cloud insertions.
 pub fn abi(data: &[u8]) {
     let mut input = Reader { data };
     let mut h = Handles {
@@ -173,11 +178,18 @@ pub fn abi(data: &[u8]) {
         reader: ptr::null_mut(),
         sync: ptr::null_mut(),
     };
+    let mut inserts = 0;
     for _ in 0..64 {
         if input.finished() {
             break;
         }
-        let op = OPS[usize::from(input.u8()) % OPS.len()];
+        let mut op = OPS[usize::from(input.u8()) % OPS.len()];
+        if matches!(op, Op::TreeInsert) {
+            inserts += 1;
+            if inserts > MAX_INSERTS {
+                op = Op::TreeQuery;
+            }
+        }
         // SAFETY: every handle in `h` is NULL or live, and each operation passes pointers valid
         // for the lengths it passes (see `run`).
         unsafe { run(op, &mut input, &mut h) };
