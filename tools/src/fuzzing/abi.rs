@@ -169,7 +169,7 @@ const OPS: [Op; 15] = [
 ];
 
 /// Runs the program in `data` (see the module docs); at most 64 operations, of them at most
-/// [`MAX_INSERTS`] cloud insertions.
+/// four cloud insertions (`MAX_INSERTS`).
 pub fn abi(data: &[u8]) {
     let mut input = Reader { data };
     let mut h = Handles {
