@@ -9,7 +9,7 @@
 //!   the maps of `a`/`b`, so they run with them);
 //! - `OCTOSLAM_BENCH_NO_REF=1`: skip OctoMap's column (for profiling ours alone).
 //!
-//! Workloads (issue #3): (a) `scan.dat` at 0.2/0.1/0.05 m; (b) 1,000 simulated UTM-30LX scans
+//! Workloads: (a) `scan.dat` at 0.2/0.1/0.05 m; (b) 1,000 simulated UTM-30LX scans
 //! (1081 beams, 270°) of a flight through the office world at 0.05/0.025 m; (c) random `search`
 //! and `castRay` on those maps; (d) `.bt`/`.ot` write and read of the largest map (by nodes);
 //! (p) the parallel insertion path on 1 and 2 threads (same trees as the serial path).
