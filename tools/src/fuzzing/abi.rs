@@ -260,6 +260,22 @@ fn data_ptr(bytes: &[u8]) -> *const u8 {
     }
 }
 
+/// A write's format (valid or not) and its output buffer, of an input-given capacity.
+fn write_target(input: &mut Reader) -> (u32, Vec<u8>) {
+    let format = u32::from(input.u8() % 3);
+    let capacity = usize::from(input.u16()) << (input.u8() % 8);
+    (format, vec![0u8; capacity])
+}
+
+/// `buf` as a C output pointer: NULL for an empty buffer, as [`data_ptr`].
+fn data_ptr_mut(buf: &mut [u8]) -> *mut u8 {
+    if buf.is_empty() {
+        ptr::null_mut()
+    } else {
+        buf.as_mut_ptr()
+    }
+}
+
 /// Replaces the program's tree by the one `make` returns through its out-pointer, bounded by
 /// the budget.
 ///
@@ -403,14 +419,9 @@ unsafe fn process(input: &mut Reader, slam: *mut octoslam_slam) {
 /// # Safety
 /// The handles in `h` are NULL or live.
 unsafe fn map_round_trip(input: &mut Reader, h: &mut Handles) {
-    let format = u32::from(input.u8() % 3);
-    let mut capacity = usize::from(input.u16()) << (input.u8() % 8);
-    let mut buf = vec![0u8; capacity];
-    let buf_ptr = if capacity == 0 {
-        ptr::null_mut()
-    } else {
-        buf.as_mut_ptr()
-    };
+    let (format, mut buf) = write_target(input);
+    let mut capacity = buf.len();
+    let buf_ptr = data_ptr_mut(&mut buf);
     // SAFETY: `buf` holds `capacity` bytes; the handles are NULL or live.
     unsafe {
         if octoslam_slam_map_write_buffer(h.slam, format, buf_ptr, &mut capacity)
@@ -490,14 +501,9 @@ unsafe fn tree_query(input: &mut Reader, tree: *mut octoslam_octree) {
 /// # Safety
 /// `tree` is NULL or live.
 unsafe fn tree_write(input: &mut Reader, tree: *mut octoslam_octree) {
-    let format = u32::from(input.u8() % 3);
-    let mut capacity = usize::from(input.u16()) << (input.u8() % 8);
-    let mut buf = vec![0u8; capacity];
-    let buf_ptr = if capacity == 0 {
-        ptr::null_mut()
-    } else {
-        buf.as_mut_ptr()
-    };
+    let (format, mut buf) = write_target(input);
+    let mut capacity = buf.len();
+    let buf_ptr = data_ptr_mut(&mut buf);
     let mut memory = octoslam_memory_figures::default();
     // SAFETY: `buf` holds `capacity` bytes; `tree` NULL or live.
     unsafe {
