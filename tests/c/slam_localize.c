@@ -12,24 +12,6 @@
  */
 #include "slam_room.h"
 
-/* A pipeline that mapped the room along the first SCANS true poses. */
-static octoslam_slam *mapped_room(void) {
-    octoslam_slam_config c = default_config();
-    octoslam_slam *s = NULL;
-    octoslam_estimate e;
-    float ranges[BEAMS];
-    int k;
-    c.mapping = OCTOSLAM_MAPPING_CONSTANT;
-    CHECK_OK(octoslam_slam_new(&c, &s));
-    for (k = 0; s != NULL && k < SCANS; k++) {
-        octoslam_slam_input in;
-        room_scan(truth(k), ranges);
-        in = make_input(0.05 * k, ranges, BEAMS);
-        CHECK_OK(octoslam_slam_process(s, &in, &e));
-    }
-    return s;
-}
-
 /* Mode 2d cannot localize in a loaded octree: the configuration is refused. */
 static void test_refusals(void) {
     octoslam_slam_config c = default_config();
@@ -97,7 +79,7 @@ int main(int argc, char **argv) {
     (void)argc;
     (void)argv;
     test_refusals();
-    s = mapped_room();
+    s = room_driven(SCANS);
     if (s == NULL)
         return 1;
     bt = map_bytes(s, OCTOSLAM_FORMAT_BT, &bt_len);

@@ -1,7 +1,7 @@
 /*
- * Shared by the SLAM C API tests (slam_api.c, slam_threads.c, sync_api.c): the check macros
- * (check.h) and the synthetic box room, whose ranges are computed analytically from the true
- * pose.
+ * Shared by the SLAM C API tests (slam_api.c, slam_threads.c, slam_localize.c, sync_api.c, …):
+ * the check macros (check.h), the synthetic box room, whose ranges are computed analytically from
+ * the true pose, and a pipeline that has mapped it.
  * Functions are `static inline` so that a test using only some of them builds warning-free.
  */
 #ifndef OCTOSLAM_TEST_SLAM_ROOM_H
@@ -84,6 +84,25 @@ static inline octoslam_slam_config default_config(void) {
     CHECK(c.mapping == OCTOSLAM_MAPPING_AUTO && c.map_resolution == 0.05);
     CHECK(c.map_multi_res_levels == 3 && !c.widen_unknown_space);
     return c;
+}
+
+/* A pipeline that has mapped the room (constant mapping) along the first `scans` true poses
+ * (stamps 0, 0.05, ...). */
+static inline octoslam_slam *room_driven(int scans) {
+    octoslam_slam_config c = default_config();
+    octoslam_slam *s = NULL;
+    octoslam_estimate e;
+    float ranges[BEAMS];
+    int k;
+    c.mapping = OCTOSLAM_MAPPING_CONSTANT;
+    CHECK_OK(octoslam_slam_new(&c, &s));
+    for (k = 0; s != NULL && k < scans; k++) {
+        octoslam_slam_input in;
+        room_scan(truth(k), ranges);
+        in = make_input(0.05 * k, ranges, BEAMS);
+        CHECK_OK(octoslam_slam_process(s, &in, &e));
+    }
+    return s;
 }
 
 /* Serialises the pipeline's map; the caller frees it. Exercises the size query and a short buffer. */

@@ -15,24 +15,6 @@
 
 #include "slam_room.h"
 
-/* A pipeline that has driven `scans` scans through the room (stamps 0, 0.05, ...). */
-static octoslam_slam *driven(int scans) {
-    octoslam_slam_config c = default_config();
-    octoslam_slam *s = NULL;
-    octoslam_estimate e;
-    float ranges[BEAMS];
-    int k;
-    c.mapping = OCTOSLAM_MAPPING_CONSTANT;
-    CHECK_OK(octoslam_slam_new(&c, &s));
-    for (k = 0; s != NULL && k < scans; k++) {
-        octoslam_slam_input in;
-        room_scan(truth(k), ranges);
-        in = make_input(0.05 * k, ranges, BEAMS);
-        CHECK_OK(octoslam_slam_process(s, &in, &e));
-    }
-    return s;
-}
-
 typedef struct {
     const octoslam_octree *tree;
     size_t expected_nodes;
@@ -98,7 +80,7 @@ static void *call_const(void *arg) {
 }
 
 static void test_threads(void) {
-    octoslam_slam *s = driven(SCANS);
+    octoslam_slam *s = room_driven(SCANS);
     double last = 0.05 * (SCANS - 1);
     pthread_t th[2];
     copy_reader r;
@@ -132,7 +114,7 @@ static void test_threads(void) {
     CHECK(counts.nodes == r.expected_nodes);
     octoslam_octree_free(copy);
 
-    s = driven(3);
+    s = room_driven(3);
     if (s == NULL)
         return;
     bt = map_bytes(s, OCTOSLAM_FORMAT_BT, &bt_len);
