@@ -451,6 +451,8 @@ fn moved_in_3d(here: &MappedAt, last: &MappedAt, map: &MapConfig) -> bool {
 }
 
 #[cfg(test)]
+mod localization_tests;
+#[cfg(test)]
 mod quality_tests;
 #[cfg(test)]
 mod tests;
