@@ -66,6 +66,13 @@ pub struct MapConfig {
     /// that also triggers one; 0 = off. Default 0.01: at 2.5 m range a tilt of 0.01 rad moves
     /// the scan plane by 2.5 cm, half a cell, as `map_update_height_thresh` does.
     pub map_update_tilt_thresh: f64,
+    /// Evidence by novelty (mode "3d" octree, docs/design.md §4.6, eq. (55)): a mapped scan's
+    /// hit and miss log-odds are scaled by δ / `evidence_distance`, δ how far its endpoints
+    /// moved since the last mapped scan, between `evidence_min_fraction` and 1. 0 = off: every
+    /// mapped scan adds OctoMap's full `prob_hit` / `prob_miss`.
+    pub evidence_distance: f64,
+    /// The smallest share of the log-odds a mapped scan adds (evidence by novelty), in (0, 1].
+    pub evidence_min_fraction: f64,
     /// Finest cell edge (m): the octree's leaf and the 2D grid's finest cell. Default 0.05,
     /// hector's.
     pub map_resolution: f64,
@@ -138,6 +145,8 @@ impl Default for MapConfig {
             map_update_angle_thresh: 0.9,
             map_update_height_thresh: 0.025,
             map_update_tilt_thresh: 0.01,
+            evidence_distance: 0.0,
+            evidence_min_fraction: 1.0 / 32.0,
             map_resolution: 0.05,
             map_multi_res_levels: 3,
             prob_hit: 0.7,
@@ -182,6 +191,13 @@ impl MapConfig {
         }
         if !nonneg(self.map_update_height_thresh) || !nonneg(self.map_update_tilt_thresh) {
             return bad("map_update_height_thresh/_tilt_thresh must be finite and >= 0");
+        }
+        if !nonneg(self.evidence_distance) {
+            return bad("evidence_distance must be finite and >= 0");
+        }
+        let fraction = self.evidence_min_fraction;
+        if !(fraction > 0.0 && fraction <= 1.0) {
+            return bad("evidence_min_fraction must be in (0, 1]");
         }
         if !(self.map_resolution.is_finite() && self.map_resolution > 0.0) {
             return bad("map_resolution must be finite and > 0");

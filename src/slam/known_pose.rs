@@ -43,18 +43,18 @@ impl Slam {
             .bounds
             .check_pose("given", pose.x, pose.y, pose.yaw)?;
         let (prepared, floor) = self.prepare(scan, attitude, altitude)?;
-        self.maps
-            .insert(&prepared.beams, pose, prepared.z, &self.config)?;
-        self.track.floor = floor;
-        self.track.pose = *pose;
-        self.track.stamp = Some(scan.stamp);
-        self.track.kinematics = Default::default();
-        self.track.last_mapped = Some(MappedAt {
+        let here = MappedAt {
             pose: *pose,
             z: prepared.z,
             roll: attitude.roll,
             pitch: attitude.pitch,
-        });
+        };
+        self.insert_mapped(&prepared, &here)?;
+        self.track.floor = floor;
+        self.track.pose = *pose;
+        self.track.stamp = Some(scan.stamp);
+        self.track.kinematics = Default::default();
+        self.track.last_mapped = Some(here);
         self.track.scans_mapped += 1;
         Ok(())
     }

@@ -17,6 +17,7 @@
 //! Budget: the octree's key sets are computed and checked against `[map] max_memory_bytes`
 //! before any map changes (docs/design.md §17.6), so a scan over the budget changes nothing.
 
+use super::evidence::scaled_params;
 use super::projection::StabilizedBeams;
 use super::sdf_maps::SdfMaps;
 use crate::config::{MapConfig, MapMode, SlamConfig};
@@ -180,7 +181,8 @@ impl Maps {
 
     /// Inserts the scan at `pose`, base height `z`: the octree's key sets are computed and
     /// checked against its budget first, then the grid takes the scan (it may refuse, all or
-    /// nothing), then the octree.
+    /// nothing), then the octree, adding `fraction` of its sensor model's log-odds
+    /// (docs/design.md §4.6, eq. (55); 1 = OctoMap's update).
     ///
     /// # Errors
     /// The octree's [`Error::OverBudget`], [`Error::Poisoned`]; the grid's
@@ -191,7 +193,9 @@ impl Maps {
         pose: &PlanarPose,
         z: f64,
         config: &SlamConfig,
+        fraction: f64,
     ) -> Result<()> {
+        let scaled = scaled_params(self.octree.read()?.params(), fraction)?;
         let octree = match self.grid.is_none() || self.config.octree_in_2d_mode {
             true => Some(prepare_octree(
                 &*self.octree.read()?,
@@ -232,7 +236,10 @@ impl Maps {
             if PANIC_IN_INSERT.with(|p| p.replace(false)) {
                 panic!("injected panic during insertion");
             }
+            let params = *tree.params();
+            *tree.params_mut() = scaled;
             tree.apply_prepared(&prepared, false);
+            *tree.params_mut() = params;
         }
         Ok(())
     }

@@ -31,6 +31,7 @@
 //! ```
 
 mod estimate;
+mod evidence;
 mod floor;
 mod known_pose;
 mod localization;
@@ -189,8 +190,7 @@ impl Slam {
         };
         let mapped = !rejected && self.wants_map(&here);
         if mapped {
-            let (beams, z) = (&prepared.beams, prepared.z);
-            self.maps.insert(beams, &matched.pose, z, &self.config)?;
+            self.insert_mapped(&prepared, &here)?;
         }
         let times = StageTimes {
             filter,
@@ -249,6 +249,16 @@ impl Slam {
             )));
         }
         Ok((prepared, floor))
+    }
+
+    /// Inserts the prepared scan at `here`, adding the share of the sensor model's log-odds
+    /// that its motion since the last mapped scan gives (evidence by novelty, eq. (55)).
+    fn insert_mapped(&mut self, prepared: &PreparedScan, here: &MappedAt) -> Result<()> {
+        let last = self.track.last_mapped.as_ref();
+        let beams = &prepared.beams;
+        let fraction = evidence::evidence_fraction(here, last, &beams.points, &self.config.map);
+        self.maps
+            .insert(beams, &here.pose, prepared.z, &self.config, fraction)
     }
 
     /// The motion model's horizontal acceleration at this scan (docs/design.md §8.1, eq. (47)):
