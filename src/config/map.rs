@@ -66,13 +66,15 @@ pub struct MapConfig {
     /// that also triggers one; 0 = off. Default 0.01: at 2.5 m range a tilt of 0.01 rad moves
     /// the scan plane by 2.5 cm, half a cell, as `map_update_height_thresh` does.
     pub map_update_tilt_thresh: f64,
-    /// Evidence by novelty (mode "3d" octree, docs/design.md §4.6, eq. (55)): a mapped scan's
+    /// Evidence by novelty (mode "3d" octree, docs/design.md §4.6, eq. (57)): a mapped scan's
     /// hit and miss log-odds are scaled by δ / `evidence_distance`, δ how far its endpoints
     /// moved since the last mapped scan, between `evidence_min_fraction` and 1. 0 = off: every
     /// mapped scan adds OctoMap's full `prob_hit` / `prob_miss`.
     pub evidence_distance: f64,
     /// The smallest share of the log-odds a mapped scan adds (evidence by novelty), in (0, 1].
     pub evidence_min_fraction: f64,
+    /// Evidence by novelty scales the hits too (true) or only the misses (false).
+    pub evidence_scales_hits: bool,
     /// Finest cell edge (m): the octree's leaf and the 2D grid's finest cell. Default 0.05,
     /// hector's.
     pub map_resolution: f64,
@@ -147,6 +149,7 @@ impl Default for MapConfig {
             map_update_tilt_thresh: 0.01,
             evidence_distance: 0.0,
             evidence_min_fraction: 1.0 / 32.0,
+            evidence_scales_hits: true,
             map_resolution: 0.05,
             map_multi_res_levels: 3,
             prob_hit: 0.7,

@@ -1,4 +1,4 @@
-//! Evidence by novelty (docs/design.md §4.6, eq. (55)): how much of OctoMap's per-scan
+//! Evidence by novelty (docs/design.md §4.6, eq. (57)): how much of OctoMap's per-scan
 //! log-odds a mapped scan adds, from how far its endpoints moved since the last mapped scan.
 //!
 //! OctoMap's update treats every scan as an independent observation of the cells it hits. A
@@ -57,13 +57,19 @@ fn mean_horizontal_range(points: &[Vec3]) -> f64 {
     sum / points.len() as f64
 }
 
-/// `params` with the hit and miss log-odds scaled by `fraction` (eq. (55)), set through their
+/// `params` with the hit and miss log-odds scaled by `fraction` (eq. (57)), set through their
 /// probabilities as OctoMap's `setProbHit` / `setProbMiss` take them, so that liboctomap
 /// given the same probabilities builds the same tree. `fraction` = 1 returns `params`.
-pub(super) fn scaled_params(params: &OccupancyParams, fraction: f64) -> Result<OccupancyParams> {
+pub(super) fn scaled_params(
+    params: &OccupancyParams,
+    fraction: f64,
+    config: &MapConfig,
+) -> Result<OccupancyParams> {
     let mut scaled = *params;
     if fraction < 1.0 {
-        scaled.set_prob_hit(probability(fraction * params.prob_hit_log as f64))?;
+        if config.evidence_scales_hits {
+            scaled.set_prob_hit(probability(fraction * params.prob_hit_log as f64))?;
+        }
         scaled.set_prob_miss(probability(fraction * params.prob_miss_log as f64))?;
     }
     Ok(scaled)
@@ -119,11 +125,11 @@ mod tests {
     fn scaled_parameters_scale_the_log_odds_and_keep_the_rest() {
         let mut params = OccupancyParams::default();
         params.set_prob_miss(0.45).unwrap();
-        let scaled = scaled_params(&params, 0.25).unwrap();
+        let scaled = scaled_params(&params, 0.25, &MapConfig::default()).unwrap();
         assert!((scaled.prob_hit_log as f64 - 0.25 * log(0.7)).abs() < 1e-6);
         assert!((scaled.prob_miss_log as f64 - 0.25 * log(0.45)).abs() < 1e-6);
         assert_eq!(scaled.clamping_thres_max, params.clamping_thres_max);
         assert_eq!(scaled.occ_thres_log, params.occ_thres_log);
-        assert_eq!(scaled_params(&params, 1.0).unwrap(), params);
+        assert_eq!(scaled_params(&params, 1.0, &MapConfig::default()).unwrap(), params);
     }
 }

@@ -182,7 +182,7 @@ impl Maps {
     /// Inserts the scan at `pose`, base height `z`: the octree's key sets are computed and
     /// checked against its budget first, then the grid takes the scan (it may refuse, all or
     /// nothing), then the octree, adding `fraction` of its sensor model's log-odds
-    /// (docs/design.md §4.6, eq. (55); 1 = OctoMap's update).
+    /// (docs/design.md §4.6, eq. (57); 1 = OctoMap's update).
     ///
     /// # Errors
     /// The octree's [`Error::OverBudget`], [`Error::Poisoned`]; the grid's
@@ -195,7 +195,7 @@ impl Maps {
         config: &SlamConfig,
         fraction: f64,
     ) -> Result<()> {
-        let scaled = scaled_params(self.octree.read()?.params(), fraction)?;
+        let scaled = scaled_params(self.octree.read()?.params(), fraction, &self.config)?;
         let octree = match self.grid.is_none() || self.config.octree_in_2d_mode {
             true => Some(prepare_octree(
                 &*self.octree.read()?,
@@ -230,16 +230,16 @@ impl Maps {
         if let (Some(sdf), None) = (&mut self.sdf, &self.grid) {
             sdf.insert(beams, pose, z)?;
         }
-        if let Some(prepared) = octree {
+        if let Some(mut prepared) = octree {
+            if fraction < 1.0 {
+                prepared.set_log_odds(scaled.prob_hit_log, scaled.prob_miss_log);
+            }
             let mut tree = self.octree.write()?;
             #[cfg(test)]
             if PANIC_IN_INSERT.with(|p| p.replace(false)) {
                 panic!("injected panic during insertion");
             }
-            let params = *tree.params();
-            *tree.params_mut() = scaled;
             tree.apply_prepared(&prepared, false);
-            *tree.params_mut() = params;
         }
         Ok(())
     }

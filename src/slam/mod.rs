@@ -252,7 +252,7 @@ impl Slam {
     }
 
     /// Inserts the prepared scan at `here`, adding the share of the sensor model's log-odds
-    /// that its motion since the last mapped scan gives (evidence by novelty, eq. (55)).
+    /// that its motion since the last mapped scan gives (evidence by novelty, eq. (57)).
     fn insert_mapped(&mut self, prepared: &PreparedScan, here: &MappedAt) -> Result<()> {
         let last = self.track.last_mapped.as_ref();
         let beams = &prepared.beams;

@@ -48,6 +48,19 @@ pub struct PreparedInsert {
     stats: InsertStats,
 }
 
+impl PreparedInsert {
+    /// Re-weights the batch: every occupied key adds `hit` and every free key `miss` instead of
+    /// the log-odds the tree had when the batch was prepared — the same update as setting
+    /// `prob_hit` / `prob_miss` to those log-odds' probabilities before preparing it (a
+    /// per-scan sensor model, docs/design.md §4.6). `hit` must be > 0 and `miss` < 0, as the
+    /// tree's own are.
+    pub fn set_log_odds(&mut self, hit: f32, miss: f32) {
+        for item in &mut self.items {
+            item.delta = if item.delta > 0.0 { hit } else { miss };
+        }
+    }
+}
+
 impl std::fmt::Debug for PreparedInsert {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("PreparedInsert")
