@@ -48,7 +48,7 @@ pub use map::{MapConfig, MapMode, MappingPolicy};
 pub use map_kind::MapKind;
 
 use crate::grid2d::GridConfig;
-use crate::matching::MatcherConfig;
+use crate::matching::{CorrelativeStart, MatcherConfig};
 use crate::math::Iso3;
 use crate::scan::{FilterConfig, PlanarPose};
 use crate::{Error, Result};
@@ -101,6 +101,8 @@ impl SlamConfig {
     /// the last 20 mapped scans (`grid.window_scans`); together they lowered the keyframe error
     /// on the Intel, ACES and FR079 logs (docs/experiments.md §5). A ground robot does not
     /// accelerate by tilting: the multirotor model is off (`matcher.tilt_acceleration`).
+    /// Without odometry (`--odometry none`) the match starts with the correlative search
+    /// (`matcher.unaided_correlative_start`, docs/design.md §8.6).
     pub fn for_planar_logs() -> Self {
         let mut config = Self::default();
         config.map.mode = MapMode::TwoD;
@@ -112,6 +114,14 @@ impl SlamConfig {
         config.matcher.prior_weight_rotation = 200.0;
         config.matcher.tilt_acceleration = false;
         config.grid.window_scans = 20;
+        // Without odometry (docs/design.md §8.6): the correlative start over the keyframes'
+        // ~1 m / 35°, a weak pull towards the constant-velocity prediction, which is carried
+        // over at most 1 s. With odometry these keys are not used.
+        config.matcher.unaided_correlative_start = CorrelativeStart::Both;
+        config.matcher.correlative_window_translation = 1.0;
+        config.matcher.correlative_window_rotation = 35f64.to_radians();
+        config.matcher.unaided_prior_weight_translation = 0.6;
+        config.matcher.constant_velocity_horizon = 1.0;
         config
     }
 

@@ -157,6 +157,24 @@ pub struct MatcherConfig {
     /// [`MatcherConfig::correlative_poor_fraction`] judges it (fewer: never poor); 20, so that
     /// the first scans on a nearly empty map are not judged on a handful of cells.
     pub quality_min_known: usize,
+
+    // The prediction without odometry and gyro (docs/design.md §8.6, eqs. (55)–(56)).
+    /// Used by [`crate::slam::Slam`] in place of `correlative_start` when the prediction has no
+    /// prior behind it (no odometry increment, no yaw rate: the last pose moved by the
+    /// constant-velocity model), whose error between a planar log's keyframes is ~1 m / 35°.
+    /// `Off` by default (the flights have a gyro and fly at 10–40 Hz); the planar-log preset
+    /// uses `Both` (docs/experiments.md §8).
+    pub unaided_correlative_start: CorrelativeStart,
+    /// Used by [`crate::slam::Slam`]: λₜ (1/m²) in place of `prior_weight_translation` for such
+    /// a prediction, where set (> 0), eq. (51). Default 0 (the general weight); the planar-log
+    /// preset uses 0.6: σₑ² ≈ 0.15 over a prediction good to ~0.5 m.
+    pub unaided_prior_weight_translation: f64,
+    /// Used by [`crate::slam::Slam`] with `constant_velocity`: the velocity is extrapolated over
+    /// at most this time (s) since the last scan, eq. (55); 0 = no limit, the default (a
+    /// flight's scans are 25–100 ms apart). The planar-log preset uses 1 s: a corrected log's
+    /// keyframes are up to 38 s apart (the robot waited), and a velocity carried over such a
+    /// gap throws the prediction metres off.
+    pub constant_velocity_horizon: f64,
 }
 
 /// When [`match_scan`] runs the correlative search ([`correlative`]).
@@ -225,6 +243,9 @@ impl MatcherConfig {
             correlative_poor_fraction: 0.5,
             reject_below_fraction: 0.0,
             quality_min_known: 20,
+            unaided_correlative_start: CorrelativeStart::Off,
+            unaided_prior_weight_translation: 0.0,
+            constant_velocity_horizon: 0.0,
         }
     }
 }
@@ -232,14 +253,23 @@ impl MatcherConfig {
 impl MatcherConfig {
     /// The settings for one match (eq. (51)): the prior weights of the prediction's sources —
     /// `yaw_rate_prior_weight` for a yaw integrated from a gyro, `tilt_prior_weight` for the
-    /// multirotor model's translation — where they are set (> 0), the general ones otherwise.
-    pub fn for_prediction(&self, yaw_from_gyro: bool, tilt_model: bool) -> MatcherConfig {
+    /// multirotor model's translation, `unaided_prior_weight_translation` for a prediction
+    /// without a prior — where they are set (> 0), the general ones otherwise; and for a
+    /// prediction without a prior, `unaided_correlative_start` in place of `correlative_start`
+    /// (eq. (56)).
+    pub fn for_prediction(&self, source: PredictionSource) -> MatcherConfig {
         let mut m = self.clone();
-        if yaw_from_gyro && self.yaw_rate_prior_weight > 0.0 {
+        if source.yaw_from_gyro && self.yaw_rate_prior_weight > 0.0 {
             m.prior_weight_rotation = self.yaw_rate_prior_weight;
         }
-        if tilt_model && self.tilt_prior_weight > 0.0 {
+        if source.tilt_model && self.tilt_prior_weight > 0.0 {
             m.prior_weight_translation = self.tilt_prior_weight;
+        }
+        if source.unaided {
+            if self.unaided_prior_weight_translation > 0.0 {
+                m.prior_weight_translation = self.unaided_prior_weight_translation;
+            }
+            m.correlative_start = self.unaided_correlative_start;
         }
         m
     }
@@ -290,8 +320,26 @@ impl MatcherConfig {
         if !fraction(self.correlative_poor_fraction) || !fraction(self.reject_below_fraction) {
             return bad("correlative_poor_fraction and reject_below_fraction must be in [0, 1]");
         }
+        if !nonneg(self.unaided_prior_weight_translation) || !nonneg(self.constant_velocity_horizon)
+        {
+            return bad(
+                "unaided_prior_weight_translation and constant_velocity_horizon must be finite and >= 0",
+            );
+        }
         Ok(())
     }
+}
+
+/// What a match's prediction is made of ([`MatcherConfig::for_prediction`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct PredictionSource {
+    /// The yaw integrates a gyro's yaw rate.
+    pub yaw_from_gyro: bool,
+    /// The translation applies the multirotor model (`tilt_acceleration`).
+    pub tilt_model: bool,
+    /// No prior at all (no odometry increment, no yaw rate): the last pose, moved by the
+    /// constant-velocity model when it is on.
+    pub unaided: bool,
 }
 
 /// The outcome of [`match_scan`].

@@ -50,7 +50,7 @@ pub use sdf_access::SdfMapRef;
 
 use crate::config::{MapConfig, MapKind, MapMode, MappingPolicy, SlamConfig};
 use crate::grid2d::GridPyramid;
-use crate::matching::MatchResult;
+use crate::matching::{MatchResult, PredictionSource};
 use crate::math::{wrap_angle, Iso3};
 use crate::scan::{
     filter_scan, Altitude, AltitudeKind, Attitude, LaserScan, MotionPrior, PlanarPose,
@@ -154,13 +154,21 @@ impl Slam {
         let acceleration = self.acceleration(attitude, predicted.yaw);
         let velocity_model = self.config.matcher.constant_velocity && !odometry;
         if velocity_model {
-            let moved = self.track.kinematics.predict(acceleration, dt);
+            let horizon = self.config.matcher.constant_velocity_horizon;
+            let moved = self
+                .track
+                .kinematics
+                .predict(acceleration, motion::extrapolated(dt, horizon));
             predicted = displaced(&predicted, moved);
         }
         // The pull towards the prediction weighs each source by how good it is (eq. (51)).
         let gyro = matches!(prior, Some(MotionPrior::YawRate(_)));
         let tilt_model = velocity_model && self.config.matcher.tilt_acceleration;
-        let matcher = self.config.matcher.for_prediction(gyro, tilt_model);
+        let matcher = self.config.matcher.for_prediction(PredictionSource {
+            yaw_from_gyro: gyro,
+            tilt_model,
+            unaided: prior.is_none(),
+        });
         // After a map load or a pose set in a prior map: the localization start (eq. (54)).
         let matcher = self.start.matcher(matcher, &self.config.localization);
         bounds.check_pose("predicted", predicted.x, predicted.y, predicted.yaw)?;

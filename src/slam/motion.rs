@@ -8,7 +8,8 @@
 //! robot, a handheld box) `a = 0` and the prediction is the constant-velocity one.
 //!
 //! Entry points: [`tilt_acceleration`], [`Kinematics`] (the velocity and the last
-//! acceleration, [`Kinematics::predict`], [`Kinematics::update`]).
+//! acceleration, [`Kinematics::predict`], [`Kinematics::update`]), [`extrapolated`] (the
+//! horizon of the constant-velocity model, eq. (55)).
 
 use crate::scan::{Attitude, PlanarPose};
 
@@ -85,6 +86,16 @@ impl Kinematics {
     }
 }
 
+/// Eq. (55): the time (s) over which the velocity is extrapolated, `dt` capped at `horizon`
+/// (s; 0 = no cap).
+pub fn extrapolated(dt: f64, horizon: f64) -> f64 {
+    if horizon > 0.0 {
+        dt.min(horizon)
+    } else {
+        dt
+    }
+}
+
 /// The pose `moved` (m) from `pose`, yaw unchanged.
 pub fn displaced(pose: &PlanarPose, moved: (f64, f64)) -> PlanarPose {
     PlanarPose::new(pose.x + moved.0, pose.y + moved.1, pose.yaw)
@@ -124,6 +135,15 @@ mod tests {
         // The old blend: v = ½ (v_last + moved / dt).
         let k2 = k.update((0.4, 0.0), (0.0, 0.0), 0.1);
         assert_eq!(k2.velocity, Some((0.5 * (2.0 + 4.0), 0.5 * (-1.0 + 0.0))));
+    }
+
+    #[test]
+    fn the_velocity_is_extrapolated_up_to_the_horizon() {
+        let k = Kinematics::default().update((0.5, 0.0), (0.0, 0.0), 1.0);
+        let (dx, _) = k.predict((0.0, 0.0), extrapolated(38.0, 1.0));
+        assert!((dx - 0.5).abs() < 1e-12, "{dx}");
+        assert_eq!(extrapolated(0.1, 1.0), 0.1);
+        assert_eq!(extrapolated(38.0, 0.0), 38.0);
     }
 
     #[test]
