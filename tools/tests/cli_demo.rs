@@ -357,6 +357,42 @@ fn carmen_replay_without_odometry() {
     std::fs::remove_dir_all(dir).unwrap();
 }
 
+/// The keyframe error's means (m, °) from a `run` / `eval` summary line
+/// "keyframe relative error over N pairs: T ± t m, R ± r°".
+fn keyframe_error(stdout: &str) -> (f64, f64) {
+    let line = stdout
+        .lines()
+        .find(|l| l.contains("keyframe relative error over"))
+        .unwrap_or_else(|| panic!("no keyframe error in\n{stdout}"));
+    let figures = line.split("pairs: ").nth(1).unwrap();
+    let (translation, rotation) = figures.split_once(", ").unwrap();
+    let mean = |part: &str| -> f64 { part.split(' ').next().unwrap().parse().unwrap() };
+    (mean(translation), mean(rotation.trim_end_matches('°')))
+}
+
+#[test]
+fn carmen_without_odometry_keeps_the_turns() {
+    // The fixture's 11 keyframes turn in place by ~30° between keyframes and move up to 1 m;
+    // from the constant-velocity prediction alone Gauss–Newton loses every turn (30° per pair
+    // without the correlative start); the preset's start for an unaided prediction keeps them.
+    let log = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/data/intel-corrected-head300.log.gz"
+    );
+    let (translation, rotation) =
+        keyframe_error(&ok(&["run", "--carmen", log, "--odometry", "none"]));
+    assert!(
+        translation < 0.3 && rotation < 1.0,
+        "keyframe error {translation} m, {rotation}°"
+    );
+    // With odometry the search is off: the error stays at the odometry-aided figure.
+    let (translation, rotation) = keyframe_error(&ok(&["run", "--carmen", log]));
+    assert!(
+        translation < 0.04 && rotation < 0.5,
+        "keyframe error {translation} m, {rotation}°"
+    );
+}
+
 #[test]
 fn scan_rate_keeps_every_nth_scan_and_refuses_more_than_the_laser_gives() {
     let dir = scratch("scan_rate");
