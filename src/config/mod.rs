@@ -278,6 +278,18 @@ mod tests {
         );
         let d = SlamConfig::default();
         assert_eq!((c.filter, c.frames), (d.filter, d.frames));
+        // Without odometry: the correlative start; the default leaves every such key off.
+        assert_eq!(c.matcher.unaided_correlative_start, CorrelativeStart::Both);
+        assert_eq!(c.matcher.correlative_start, CorrelativeStart::Off);
+        assert_eq!(c.matcher.constant_velocity_horizon, 1.0);
+        assert_eq!(d.matcher.unaided_correlative_start, CorrelativeStart::Off);
+        assert_eq!(
+            (
+                d.matcher.unaided_prior_weight_translation,
+                d.matcher.constant_velocity_horizon
+            ),
+            (0.0, 0.0)
+        );
     }
 
     #[test]

@@ -371,6 +371,37 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_settings_follow_the_prediction_source() {
+        let mut c = MatcherConfig {
+            unaided_correlative_start: CorrelativeStart::Both,
+            unaided_prior_weight_translation: 0.6,
+            ..MatcherConfig::default()
+        };
+        let unaided = PredictionSource {
+            unaided: true,
+            ..PredictionSource::default()
+        };
+        let m = c.for_prediction(unaided);
+        assert_eq!(m.correlative_start, CorrelativeStart::Both);
+        assert_eq!(m.prior_weight_translation, 0.6);
+        // With a prior (odometry: no flag set; a gyro) the general settings stay.
+        assert_eq!(c.for_prediction(PredictionSource::default()), c);
+        let gyro = PredictionSource {
+            yaw_from_gyro: true,
+            ..PredictionSource::default()
+        };
+        let g = c.for_prediction(gyro);
+        assert_eq!(
+            (g.correlative_start, g.prior_weight_translation),
+            (CorrelativeStart::Off, 40.0)
+        );
+        assert_eq!(g.prior_weight_rotation, c.yaw_rate_prior_weight);
+        // Unset (0), the unaided weight leaves the general one.
+        c.unaided_prior_weight_translation = 0.0;
+        assert_eq!(c.for_prediction(unaided).prior_weight_translation, 40.0);
+    }
+
+    #[test]
     fn config_defaults_and_validation() {
         let (c, h) = (MatcherConfig::default(), MatcherConfig::hector());
         assert!(c.validate().is_ok() && h.validate().is_ok());
@@ -399,6 +430,8 @@ mod tests {
         assert!(with(|c| c.correlative_candidates = 0).is_err());
         assert!(with(|c| c.reject_below_fraction = 1.5).is_err());
         assert!(with(|c| c.correlative_poor_fraction = f64::NAN).is_err());
+        assert!(with(|c| c.constant_velocity_horizon = -1.0).is_err());
+        assert!(with(|c| c.unaided_prior_weight_translation = f64::INFINITY).is_err());
         let cs: MatcherConfig =
             toml::from_str("correlative_start = \"when_poor\"\nreject_below_fraction = 0.3")
                 .unwrap();
@@ -411,6 +444,7 @@ mod tests {
             CorrelativeStart::Off
         );
         let t: MatcherConfig = toml::from_str("max_translation_step = 0.3").unwrap();
+        assert_eq!(t.constant_velocity_horizon, 0.0);
         assert_eq!(t.max_translation_step, Some(0.3));
         assert_eq!(
             toml::from_str::<MatcherConfig>(&toml::to_string(&t).unwrap()).unwrap(),
