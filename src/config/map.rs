@@ -66,15 +66,17 @@ pub struct MapConfig {
     /// that also triggers one; 0 = off. Default 0.01: at 2.5 m range a tilt of 0.01 rad moves
     /// the scan plane by 2.5 cm, half a cell, as `map_update_height_thresh` does.
     pub map_update_tilt_thresh: f64,
-    /// Evidence by novelty (mode "3d" octree, docs/design.md §4.6, eq. (57)): a mapped scan's
-    /// hit and miss log-odds are scaled by δ / `evidence_distance`, δ how far its endpoints
-    /// moved since the last mapped scan, between `evidence_min_fraction` and 1. 0 = off: every
-    /// mapped scan adds OctoMap's full `prob_hit` / `prob_miss`.
+    /// Evidence by novelty (the octree, docs/design.md §4.6, eq. (57)): a mapped scan's hit and
+    /// miss log-odds are scaled by δ / `evidence_distance`, δ how far its endpoints moved since
+    /// the last mapped scan, between `evidence_min_fraction` and 1. Default 0.5 m, about
+    /// hector's `map_update_distance_thresh`: a scan that has moved that far counts as a new
+    /// observation and adds OctoMap's full update; one from nearly the same place adds a share,
+    /// so the log-odds do not grow with the scan rate (docs/experiments.md §11). 0 = off: every
+    /// mapped scan adds the full `prob_hit` / `prob_miss`, as OctoMap's `insertPointCloud`.
     pub evidence_distance: f64,
     /// The smallest share of the log-odds a mapped scan adds (evidence by novelty), in (0, 1].
+    /// Default 1/32: a hovering 40 Hz scanner adds one full update in 0.8 s.
     pub evidence_min_fraction: f64,
-    /// Evidence by novelty scales the hits too (true) or only the misses (false).
-    pub evidence_scales_hits: bool,
     /// Finest cell edge (m): the octree's leaf and the 2D grid's finest cell. Default 0.05,
     /// hector's.
     pub map_resolution: f64,
@@ -147,9 +149,8 @@ impl Default for MapConfig {
             map_update_angle_thresh: 0.9,
             map_update_height_thresh: 0.025,
             map_update_tilt_thresh: 0.01,
-            evidence_distance: 0.0,
+            evidence_distance: 0.5,
             evidence_min_fraction: 1.0 / 32.0,
-            evidence_scales_hits: true,
             map_resolution: 0.05,
             map_multi_res_levels: 3,
             prob_hit: 0.7,

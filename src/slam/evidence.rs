@@ -16,7 +16,7 @@ use crate::math::{wrap_angle, Vec3};
 use crate::octree::{probability, OccupancyParams};
 use crate::Result;
 
-/// Eq. (55): the share k ∈ [`MapConfig::evidence_min_fraction`], 1] of the log-odds a scan
+/// Eq. (57): the share k ∈ [`MapConfig::evidence_min_fraction`], 1] of the log-odds a scan
 /// mapped `here` adds, after the scan mapped at `last` (`None`: the first, k = 1).
 /// `points_in_stabilized` are the scan's endpoints relative to the base (m); their mean
 /// horizontal range r̄ is the lever arm of a turn or tilt:
@@ -60,16 +60,10 @@ fn mean_horizontal_range(points: &[Vec3]) -> f64 {
 /// `params` with the hit and miss log-odds scaled by `fraction` (eq. (57)), set through their
 /// probabilities as OctoMap's `setProbHit` / `setProbMiss` take them, so that liboctomap
 /// given the same probabilities builds the same tree. `fraction` = 1 returns `params`.
-pub(super) fn scaled_params(
-    params: &OccupancyParams,
-    fraction: f64,
-    config: &MapConfig,
-) -> Result<OccupancyParams> {
+pub(super) fn scaled_params(params: &OccupancyParams, fraction: f64) -> Result<OccupancyParams> {
     let mut scaled = *params;
     if fraction < 1.0 {
-        if config.evidence_scales_hits {
-            scaled.set_prob_hit(probability(fraction * params.prob_hit_log as f64))?;
-        }
+        scaled.set_prob_hit(probability(fraction * params.prob_hit_log as f64))?;
         scaled.set_prob_miss(probability(fraction * params.prob_miss_log as f64))?;
     }
     Ok(scaled)
@@ -125,11 +119,11 @@ mod tests {
     fn scaled_parameters_scale_the_log_odds_and_keep_the_rest() {
         let mut params = OccupancyParams::default();
         params.set_prob_miss(0.45).unwrap();
-        let scaled = scaled_params(&params, 0.25, &MapConfig::default()).unwrap();
+        let scaled = scaled_params(&params, 0.25).unwrap();
         assert!((scaled.prob_hit_log as f64 - 0.25 * log(0.7)).abs() < 1e-6);
         assert!((scaled.prob_miss_log as f64 - 0.25 * log(0.45)).abs() < 1e-6);
         assert_eq!(scaled.clamping_thres_max, params.clamping_thres_max);
         assert_eq!(scaled.occ_thres_log, params.occ_thres_log);
-        assert_eq!(scaled_params(&params, 1.0, &MapConfig::default()).unwrap(), params);
+        assert_eq!(scaled_params(&params, 1.0).unwrap(), params);
     }
 }

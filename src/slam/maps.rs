@@ -195,7 +195,7 @@ impl Maps {
         config: &SlamConfig,
         fraction: f64,
     ) -> Result<()> {
-        let scaled = scaled_params(self.octree.read()?.params(), fraction, &self.config)?;
+        let scaled = scaled_params(self.octree.read()?.params(), fraction)?;
         let octree = match self.grid.is_none() || self.config.octree_in_2d_mode {
             true => Some(prepare_octree(
                 &*self.octree.read()?,

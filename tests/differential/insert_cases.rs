@@ -2,7 +2,7 @@
 //! and insertRay on random clouds.
 
 use octomap_ref::RefOcTree;
-use octoslam::octree::{InsertOptions, OcTree, Point3f};
+use octoslam::octree::{probability, InsertOptions, OcTree, Point3f};
 use rand::rngs::StdRng;
 use rand::Rng;
 
@@ -242,4 +242,42 @@ fn far_points_match_octomap() {
     let n = 200 * crate::scale();
     (0..n).for_each(far_case);
     crate::report("insertPointCloud far points", n);
+}
+
+/// A per-scan sensor model (docs/design.md §4.6, eq. (57)): each scan's batch prepared with
+/// the tree's own log-odds and re-weighted to a share of them (`PreparedInsert::set_log_odds`)
+/// builds liboctomap's tree when liboctomap is given those shares' probabilities
+/// (`setProbHit` / `setProbMiss`) before each `insertPointCloud`.
+fn per_scan_model_case(case: usize) {
+    let mut r = gen::rng(12, case);
+    let res = gen::resolution(&mut r);
+    let mut ours = OcTree::new(res).unwrap();
+    let mut theirs = RefOcTree::new(res);
+    let p = *ours.params();
+    let opts = InsertOptions::default();
+    for scan in 0..r.random_range(2..8) {
+        let origin = gen::point(&mut r, res, 1.0);
+        let n = r.random_range(1..40);
+        let cloud: Vec<Point3f> = (0..n).map(|_| gen::point(&mut r, res, 1.0)).collect();
+        let share = r.random_range(1.0 / 32.0..=1.0);
+        let hit = probability(share * p.prob_hit_log as f64);
+        let miss = probability(share * p.prob_miss_log as f64);
+        let mut scaled = p;
+        scaled.set_prob_hit(hit).unwrap();
+        scaled.set_prob_miss(miss).unwrap();
+        let mut prepared = ours.try_prepare_insert(&cloud, origin, &opts, false).unwrap();
+        prepared.set_log_odds(scaled.prob_hit_log, scaled.prob_miss_log);
+        ours.apply_prepared(&prepared, false);
+        theirs.set_prob_hit(hit);
+        theirs.set_prob_miss(miss);
+        theirs.insert_point_cloud(&cloud, origin, -1.0, false, false);
+        assert_same(&ours, &theirs, &format!("per-scan model case {case} scan {scan}"));
+    }
+}
+
+#[test]
+fn a_per_scan_sensor_model_matches_octomap() {
+    let n = 300 * crate::scale();
+    (0..n).for_each(per_scan_model_case);
+    crate::report("insertPointCloud, per-scan prob_hit / prob_miss", n);
 }
