@@ -48,23 +48,60 @@ pub struct OctreeMap<'a> {
     vertical_search: u16,
     interpolate_z: bool,
     cache: RefCell<Cache>,
-    endpoints: RefCell<Vec<Option<EndpointCells>>>,
+    endpoints: RefCell<EndpointMemo>,
 }
 
-/// The four blended cells of one endpoint's last sample, and where they were read: a sample
-/// on the same level, lower-left cell and height reuses them (the values are the same). The
-/// slice reads before blending (`columns`: below, above per cell, NaN = unknown or beyond the
-/// tree) let the next endpoint in the scan reuse them when it falls between the same cells and
-/// slices, blending them with its own height.
-#[derive(Debug, Clone, Copy)]
-struct EndpointCells {
+/// Where an endpoint's four blended cells were last read: the level, the lower-left cell and the
+/// height's bits. A sample at the same place reuses the cells (the values are the same).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Place {
     level: usize,
     ix: i64,
     iy: i64,
-    z: f64,
+    z_bits: u64,
+}
+
+/// A [`Place`] no sample has (no level is this coarse).
+const NO_PLACE: Place = Place {
+    level: usize::MAX,
+    ix: 0,
+    iy: 0,
+    z_bits: 0,
+};
+
+/// The slice reads of one endpoint's four columns before blending (below, above per column,
+/// NaN = unknown or beyond the tree) and the slices' z keys: a later sample between the same
+/// slices takes over every column it shares with them, blending it at its own height.
+#[derive(Debug, Clone, Copy)]
+struct ColumnReads {
     slice_keys: Option<(Option<u16>, Option<u16>)>,
     columns: [[f64; 2]; 4],
-    cells: [f64; 4],
+}
+
+/// The per-endpoint memo, one entry per endpoint in three arrays, so that the check every
+/// sample makes reads only the places: where each endpoint's cells were read, the cells, and
+/// the column reads behind them.
+#[derive(Debug, Clone, Default)]
+struct EndpointMemo {
+    places: Vec<Place>,
+    cells: Vec<[f64; 4]>,
+    reads: Vec<ColumnReads>,
+}
+
+impl EndpointMemo {
+    /// Makes room for endpoint `index` (new entries have no place).
+    fn reserve_for(&mut self, index: usize) {
+        if self.places.len() <= index {
+            let n = index + 1;
+            self.places.resize(n, NO_PLACE);
+            self.cells.resize(n, [f64::NAN; 4]);
+            let none = ColumnReads {
+                slice_keys: None,
+                columns: [[f64::NAN; 2]; 4],
+            };
+            self.reads.resize(n, none);
+        }
+    }
 }
 
 /// Cell probabilities by level and key (read a brick at a time) and deepest existing depths by
@@ -153,6 +190,7 @@ impl<'a> OctreeMap<'a> {
     /// The lattice level an endpoint is sampled on: `level`, or with widening the level of the
     /// deepest existing node containing the endpoint when that is coarser (up to the cap).
     /// `None` for a point outside the tree's extent (or non-finite).
+    #[inline]
     fn sampling_level(&self, point_in_map: &Vec3, level: usize) -> Option<usize> {
         let keys = self.tree.key_space();
         let Some(cap) = self.widen_to else {
@@ -239,49 +277,63 @@ impl OctreeMap<'_> {
 impl OctreeMap<'_> {
     /// The four blended cells around `(ix, iy)` (bilinear order) at `level` and height `z`,
     /// from endpoint `index`'s last sample when it was read at the same place.
+    #[inline]
     fn endpoint_cells(&self, index: usize, ix: i64, iy: i64, level: usize, z: f64) -> [f64; 4] {
-        let mut memo = self.endpoints.borrow_mut();
-        if memo.len() <= index {
-            memo.resize(index + 1, None);
-        }
-        if let Some(e) = memo[index] {
-            if (e.level, e.ix, e.iy) == (level, ix, iy) && e.z.to_bits() == z.to_bits() {
-                return e.cells;
-            }
-        }
-        let slices = ZSlices::around(z, self.cell_spacing(level), level);
-        let slice_keys = slices.as_ref().map(|s| (s.below, s.above));
-        let neighbour = index
-            .checked_sub(1)
-            .and_then(|j| memo[j])
-            .filter(|e| (e.level, e.ix, e.iy) == (level, ix, iy) && e.slice_keys == slice_keys);
-        let columns = match neighbour {
-            Some(e) => e.columns,
-            None => {
-                let mut cache = self.cache.borrow_mut();
-                let mut column = |ix, iy| {
-                    read_column(ix, iy, level, slices.as_ref(), |key| {
-                        cache.cells.probability(self.tree, key, level)
-                    })
-                };
-                [
-                    column(ix, iy),
-                    column(ix + 1, iy),
-                    column(ix, iy + 1),
-                    column(ix + 1, iy + 1),
-                ]
-            }
-        };
-        let cells = columns.map(|column| blend_read(slices.as_ref(), column));
-        memo[index] = Some(EndpointCells {
+        let place = Place {
             level,
             ix,
             iy,
-            z,
+            z_bits: z.to_bits(),
+        };
+        let mut memo = self.endpoints.borrow_mut();
+        if memo.places.get(index) == Some(&place) {
+            return memo.cells[index];
+        }
+        self.read_endpoint_cells(&mut memo, index, place, z)
+    }
+
+    /// [`OctreeMap::endpoint_cells`] for a sample at a new place: each of the four columns is
+    /// taken from the endpoint's own last reads or the previous endpoint's where those lie
+    /// between the same slices and include it, else read through the brick cache.
+    #[inline(never)]
+    fn read_endpoint_cells(
+        &self,
+        memo: &mut EndpointMemo,
+        index: usize,
+        place: Place,
+        z: f64,
+    ) -> [f64; 4] {
+        memo.reserve_for(index);
+        let Place { level, ix, iy, .. } = place;
+        let slices = ZSlices::around(z, self.cell_spacing(level), level);
+        let slice_keys = slices.as_ref().map(|s| (s.below, s.above));
+        let same_slices = |j: usize| {
+            let p = memo.places[j];
+            (p.level == level && memo.reads[j].slice_keys == slice_keys).then_some((p.ix, p.iy, j))
+        };
+        let sources = [Some(index), index.checked_sub(1)].map(|j| j.and_then(same_slices));
+        let mut cache = self.cache.borrow_mut();
+        let corners = [(0, 0), (1, 0), (0, 1), (1, 1)];
+        let columns = corners.map(|(dx, dy)| {
+            let (cx, cy) = (ix + dx, iy + dy);
+            let shared = sources.iter().flatten().find_map(|&(ox, oy, j)| {
+                let (ax, ay) = (cx - ox, cy - oy);
+                ((0..2).contains(&ax) && (0..2).contains(&ay))
+                    .then(|| memo.reads[j].columns[(ax + 2 * ay) as usize])
+            });
+            shared.unwrap_or_else(|| {
+                read_column(cx, cy, level, slices.as_ref(), |key| {
+                    cache.cells.probability(self.tree, key, level)
+                })
+            })
+        });
+        let cells = columns.map(|column| blend_read(slices.as_ref(), column));
+        memo.places[index] = place;
+        memo.cells[index] = cells;
+        memo.reads[index] = ColumnReads {
             slice_keys,
             columns,
-            cells,
-        });
+        };
         cells
     }
 }
@@ -427,6 +479,7 @@ impl InterpolatedMap for OctreeMap<'_> {
     /// [`OctreeMap::sample`]; on the default path (z interpolation, no vertical search) the
     /// four cells are kept per endpoint and reused while the endpoint stays between the same
     /// cell centres: same values, without the cell reads.
+    #[inline]
     fn sample_endpoint(
         &self,
         index: usize,
