@@ -102,6 +102,43 @@ impl EndpointMemo {
             self.reads.resize(n, none);
         }
     }
+
+    /// Copies into `columns` (bilinear order around `place`) those of endpoint `j`'s column
+    /// reads that `place` shares, if `j`'s were read on the same level between the same slices;
+    /// returns the bit mask of the columns copied.
+    #[inline]
+    fn take_shared_columns(
+        &self,
+        j: usize,
+        place: Place,
+        slice_keys: Option<(Option<u16>, Option<u16>)>,
+        columns: &mut [[f64; 2]; 4],
+    ) -> u8 {
+        let (from, reads) = (self.places[j], &self.reads[j]);
+        if from.level != place.level || reads.slice_keys != slice_keys {
+            return 0;
+        }
+        let (dx, dy) = (place.ix - from.ix, place.iy - from.iy);
+        if dx.abs() > 1 || dy.abs() > 1 {
+            return 0;
+        }
+        let mut taken = 0;
+        for (k, column) in columns.iter_mut().enumerate() {
+            let (cx, cy) = corner(dx, dy, k);
+            if (0..2).contains(&cx) && (0..2).contains(&cy) {
+                *column = reads.columns[(cx + 2 * cy) as usize];
+                taken |= 1 << k;
+            }
+        }
+        taken
+    }
+}
+
+/// Corner `k` (bilinear order: 0 = (0, 0), 1 = (1, 0), 2 = (0, 1), 3 = (1, 1)) of the four
+/// cells whose lower-left is `(ix, iy)`.
+#[inline]
+fn corner(ix: i64, iy: i64, k: usize) -> (i64, i64) {
+    (ix + (k & 1) as i64, iy + (k >> 1) as i64)
 }
 
 /// Cell probabilities by level and key (read a brick at a time) and deepest existing depths by
@@ -294,7 +331,8 @@ impl OctreeMap<'_> {
 
     /// [`OctreeMap::endpoint_cells`] for a sample at a new place: each of the four columns is
     /// taken from the endpoint's own last reads or the previous endpoint's where those lie
-    /// between the same slices and include it, else read through the brick cache.
+    /// between the same slices and include it (same key, same value), else read through the
+    /// brick cache.
     #[inline(never)]
     fn read_endpoint_cells(
         &self,
@@ -307,26 +345,22 @@ impl OctreeMap<'_> {
         let Place { level, ix, iy, .. } = place;
         let slices = ZSlices::around(z, self.cell_spacing(level), level);
         let slice_keys = slices.as_ref().map(|s| (s.below, s.above));
-        let same_slices = |j: usize| {
-            let p = memo.places[j];
-            (p.level == level && memo.reads[j].slice_keys == slice_keys).then_some((p.ix, p.iy, j))
-        };
-        let sources = [Some(index), index.checked_sub(1)].map(|j| j.and_then(same_slices));
-        let mut cache = self.cache.borrow_mut();
-        let corners = [(0, 0), (1, 0), (0, 1), (1, 1)];
-        let columns = corners.map(|(dx, dy)| {
-            let (cx, cy) = (ix + dx, iy + dy);
-            let shared = sources.iter().flatten().find_map(|&(ox, oy, j)| {
-                let (ax, ay) = (cx - ox, cy - oy);
-                ((0..2).contains(&ax) && (0..2).contains(&ay))
-                    .then(|| memo.reads[j].columns[(ax + 2 * ay) as usize])
-            });
-            shared.unwrap_or_else(|| {
-                read_column(cx, cy, level, slices.as_ref(), |key| {
-                    cache.cells.probability(self.tree, key, level)
-                })
-            })
-        });
+        let mut columns = [[f64::NAN; 2]; 4];
+        let mut missing = 0b1111u8;
+        for j in [Some(index), index.checked_sub(1)].into_iter().flatten() {
+            missing &= !memo.take_shared_columns(j, place, slice_keys, &mut columns);
+        }
+        if missing != 0 {
+            let mut cache = self.cache.borrow_mut();
+            for (k, column) in columns.iter_mut().enumerate() {
+                if missing & (1 << k) != 0 {
+                    let (cx, cy) = corner(ix, iy, k);
+                    *column = read_column(cx, cy, level, slices.as_ref(), |key| {
+                        cache.cells.probability(self.tree, key, level)
+                    });
+                }
+            }
+        }
         let cells = columns.map(|column| blend_read(slices.as_ref(), column));
         memo.places[index] = place;
         memo.cells[index] = cells;
