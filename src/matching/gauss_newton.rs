@@ -46,10 +46,12 @@ pub fn normal_equations<M: InterpolatedMap + ?Sized>(
     pose: &PlanarPose,
     level: usize,
 ) -> NormalEquations {
-    let mut eq = NormalEquations {
-        points_total: scan.points_in_stabilized.len(),
-        ..Default::default()
-    };
+    // H is symmetric: its six distinct sums (xx, xy, xψ, yy, yψ, ψψ), each over the same terms
+    // in the same order as the full 3×3 sum (jₐ·j_b = j_b·jₐ bit for bit), mirrored at the end.
+    let mut h = [0.0f64; 6];
+    let mut g = [0.0f64; 3];
+    let mut sum_squared_residual = 0.0;
+    let (mut points_sampled, mut points_informative) = (0, 0);
     // T ⊗ dᵢ and ∂(T ⊗ dᵢ)/∂T with sin ψ, cos ψ taken once for the scan.
     let t = pose.with_trig();
     for (i, d) in scan.points_in_stabilized.iter().enumerate() {
@@ -60,16 +62,30 @@ pub fn normal_equations<M: InterpolatedMap + ?Sized>(
         // Jᵢ = ∇Mᵀ · ∂(T ⊗ dᵢ)/∂T  (1×3): (∂M/∂x, ∂M/∂y, ∇M · ∂(T ⊗ dᵢ)/∂ψ).
         let (gx, gy) = (m.gradient.x, m.gradient.y);
         let (dx_dyaw, dy_dyaw) = t.yaw_partials(d);
-        let j = Vec3::new(gx, gy, gx * dx_dyaw + gy * dy_dyaw);
-        eq.hessian += j * j.transpose();
-        eq.gradient += j * e;
-        eq.sum_squared_residual += e * e;
-        eq.points_sampled += 1;
+        let j = [gx, gy, gx * dx_dyaw + gy * dy_dyaw];
+        h[0] += j[0] * j[0];
+        h[1] += j[0] * j[1];
+        h[2] += j[0] * j[2];
+        h[3] += j[1] * j[1];
+        h[4] += j[1] * j[2];
+        h[5] += j[2] * j[2];
+        g[0] += j[0] * e;
+        g[1] += j[1] * e;
+        g[2] += j[2] * e;
+        sum_squared_residual += e * e;
+        points_sampled += 1;
         if m.gradient.x != 0.0 || m.gradient.y != 0.0 {
-            eq.points_informative += 1;
+            points_informative += 1;
         }
     }
-    eq
+    NormalEquations {
+        hessian: Mat3::new(h[0], h[1], h[2], h[1], h[3], h[4], h[2], h[4], h[5]),
+        gradient: Vec3::new(g[0], g[1], g[2]),
+        sum_squared_residual,
+        points_sampled,
+        points_informative,
+        points_total: scan.points_in_stabilized.len(),
+    }
 }
 
 /// The prior's diagonal weights (λₜ, λₜ, λ_ψ) from the config.
