@@ -103,9 +103,9 @@ impl EndpointMemo {
         }
     }
 
-    /// Copies into `columns` (bilinear order around `place`) those of endpoint `j`'s column
-    /// reads that `place` shares, if `j`'s were read on the same level between the same slices;
-    /// returns the bit mask of the columns copied.
+    /// Copies into `columns` (bilinear order around `place`) those of the columns in `missing`
+    /// (a bit mask) that endpoint `j`'s column reads share with `place`, if `j`'s were read on
+    /// the same level between the same slices; returns the mask of the columns still missing.
     #[inline]
     fn take_shared_columns(
         &self,
@@ -113,24 +113,24 @@ impl EndpointMemo {
         place: Place,
         slice_keys: Option<(Option<u16>, Option<u16>)>,
         columns: &mut [[f64; 2]; 4],
+        mut missing: u8,
     ) -> u8 {
         let (from, reads) = (self.places[j], &self.reads[j]);
         if from.level != place.level || reads.slice_keys != slice_keys {
-            return 0;
+            return missing;
         }
         let (dx, dy) = (place.ix - from.ix, place.iy - from.iy);
         if dx.abs() > 1 || dy.abs() > 1 {
-            return 0;
+            return missing;
         }
-        let mut taken = 0;
         for (k, column) in columns.iter_mut().enumerate() {
             let (cx, cy) = corner(dx, dy, k);
-            if (0..2).contains(&cx) && (0..2).contains(&cy) {
+            if missing & (1 << k) != 0 && (0..2).contains(&cx) && (0..2).contains(&cy) {
                 *column = reads.columns[(cx + 2 * cy) as usize];
-                taken |= 1 << k;
+                missing &= !(1 << k);
             }
         }
-        taken
+        missing
     }
 }
 
@@ -346,18 +346,30 @@ impl OctreeMap<'_> {
         let slices = ZSlices::around(z, self.cell_spacing(level), level);
         let slice_keys = slices.as_ref().map(|s| (s.below, s.above));
         let mut columns = [[f64::NAN; 2]; 4];
-        let mut missing = 0b1111u8;
-        for j in [Some(index), index.checked_sub(1)].into_iter().flatten() {
-            missing &= !memo.take_shared_columns(j, place, slice_keys, &mut columns);
+        let mut missing = memo.take_shared_columns(index, place, slice_keys, &mut columns, 0b1111);
+        if missing != 0 && index > 0 {
+            missing = memo.take_shared_columns(index - 1, place, slice_keys, &mut columns, missing);
         }
-        if missing != 0 {
+        if let (Some(slices), true) = (&slices, missing != 0) {
+            // read_column's reads, with the four cells' keys found once.
+            let kx = [cell_key(ix, level), cell_key(ix + 1, level)];
+            let ky = [cell_key(iy, level), cell_key(iy + 1, level)];
             let mut cache = self.cache.borrow_mut();
             for (k, column) in columns.iter_mut().enumerate() {
+                let (Some(x), Some(y)) = (kx[k & 1], ky[k >> 1]) else {
+                    continue;
+                };
                 if missing & (1 << k) != 0 {
-                    let (cx, cy) = corner(ix, iy, k);
-                    *column = read_column(cx, cy, level, slices.as_ref(), |key| {
-                        cache.cells.probability(self.tree, key, level)
-                    });
+                    let mut slice = |kz: Option<u16>| {
+                        kz.and_then(|z| {
+                            cache
+                                .cells
+                                .probability(self.tree, OcTreeKey([x, y, z]), level)
+                        })
+                        .unwrap_or(f64::NAN)
+                    };
+                    let below = slice(slices.below);
+                    *column = [below, slice(slices.above)];
                 }
             }
         }
