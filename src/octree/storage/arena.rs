@@ -132,11 +132,22 @@ impl Storage {
         }
     }
 
+    /// True when child `i` of the block `b` (children at `child_depth`) exists: one bit or one
+    /// child code, without building the block's whole mask.
+    #[inline]
+    fn child_exists(&self, b: u32, child_depth: u8, i: usize) -> bool {
+        if child_depth == 16 {
+            self.leaf[b as usize].mask & (1 << i) != 0
+        } else {
+            self.inner[b as usize].exists(i)
+        }
+    }
+
     /// Child `i` of `n` if it exists.
     #[inline]
     pub fn child(&self, n: NodeRef, i: usize) -> Option<NodeRef> {
         let b = self.children(n);
-        if b == NONE || self.mask(b, n.depth + 1) & (1 << i) == 0 {
+        if b == NONE || !self.child_exists(b, n.depth + 1, i) {
             return None;
         }
         Some(NodeRef {
@@ -266,17 +277,21 @@ impl Storage {
         if b == NONE {
             return f32::MIN;
         }
-        let (vals, mask) = if n.depth + 1 == 16 {
-            let blk = &self.leaf[b as usize];
-            (&blk.value, blk.mask)
-        } else {
-            let blk = &self.inner[b as usize];
-            (&blk.value, blk.mask())
-        };
         let mut m = f32::MIN;
-        for (i, &v) in vals.iter().enumerate() {
-            if mask & (1 << i) != 0 && v > m {
-                m = v;
+        if n.depth + 1 == 16 {
+            let blk = &self.leaf[b as usize];
+            for (i, &v) in blk.value.iter().enumerate() {
+                if blk.mask & (1 << i) != 0 && v > m {
+                    m = v;
+                }
+            }
+        } else {
+            // The children in the same order, existence read from the child codes directly.
+            let blk = &self.inner[b as usize];
+            for (&v, &c) in blk.value.iter().zip(&blk.child) {
+                if c != ABSENT && v > m {
+                    m = v;
+                }
             }
         }
         m
