@@ -248,26 +248,13 @@ impl Storage {
             return false;
         }
         let cd = n.depth + 1;
-        let v0 = if cd == 16 {
-            let blk = &self.leaf[b as usize];
-            if blk.mask != 0xFF || blk.value.iter().any(|&v| v != blk.value[0]) {
-                return false;
+        match self.collapsible_value(b, cd) {
+            Some(v0) => {
+                self.collapse(n, b, cd, v0);
+                true
             }
-            blk.value[0]
-        } else {
-            let blk = &self.inner[b as usize];
-            // every child exists and is childless
-            let equal = blk.value.iter().all(|&v| v == blk.value[0]);
-            if !equal || blk.child.iter().any(|&c| c != NONE) {
-                return false;
-            }
-            blk.value[0]
-        };
-        self.set_value(n, v0);
-        self.free_block(b, cd);
-        self.set_children(n, NONE);
-        self.size -= 8;
-        true
+            None => false,
+        }
     }
 
     /// OctoMap `getMaxChildLogOdds` (−FLT_MAX for a childless node).
@@ -277,8 +264,59 @@ impl Storage {
         if b == NONE {
             return f32::MIN;
         }
+        self.max_in_block(b, n.depth + 1)
+    }
+
+    /// [`Storage::prune_node`], and where it does not prune, the node's value set to
+    /// [`Storage::max_child_value`] (`updateNodeRecurs` on the way up), with the child block
+    /// looked up once.
+    #[inline]
+    pub fn prune_or_max(&mut self, n: NodeRef) {
+        let b = self.children(n);
+        if b == NONE {
+            self.set_value(n, f32::MIN);
+            return;
+        }
+        let cd = n.depth + 1;
+        match self.collapsible_value(b, cd) {
+            Some(v0) => self.collapse(n, b, cd, v0),
+            None => {
+                let m = self.max_in_block(b, cd);
+                self.set_value(n, m);
+            }
+        }
+    }
+
+    /// The common value of block `b`'s children (at `child_depth`) if the block can be pruned:
+    /// all eight exist, none has children, all values equal (OctoMap `isNodeCollapsible`).
+    #[inline]
+    fn collapsible_value(&self, b: u32, child_depth: u8) -> Option<f32> {
+        if child_depth == 16 {
+            let blk = &self.leaf[b as usize];
+            let equal = blk.value.iter().all(|&v| v == blk.value[0]);
+            (blk.mask == 0xFF && equal).then_some(blk.value[0])
+        } else {
+            let blk = &self.inner[b as usize];
+            // every child exists and is childless
+            let equal = blk.value.iter().all(|&v| v == blk.value[0]);
+            (equal && blk.child.iter().all(|&c| c == NONE)).then_some(blk.value[0])
+        }
+    }
+
+    /// `pruneNode`'s merge: `n` takes value `v0` and loses its child block `b`.
+    fn collapse(&mut self, n: NodeRef, b: u32, child_depth: u8, v0: f32) {
+        self.set_value(n, v0);
+        self.free_block(b, child_depth);
+        self.set_children(n, NONE);
+        self.size -= 8;
+    }
+
+    /// The largest value among the existing children of block `b` (at `child_depth`), in child
+    /// order; −FLT_MAX if none exists.
+    #[inline]
+    fn max_in_block(&self, b: u32, child_depth: u8) -> f32 {
         let mut m = f32::MIN;
-        if n.depth + 1 == 16 {
+        if child_depth == 16 {
             let blk = &self.leaf[b as usize];
             for (i, &v) in blk.value.iter().enumerate() {
                 if blk.mask & (1 << i) != 0 && v > m {

@@ -134,9 +134,8 @@ impl OcTree {
     /// else take the children's maximum (nothing with `lazy`).
     #[inline]
     fn finalize(&mut self, node: NodeRef, lazy: bool) {
-        if !lazy && !self.store.prune_node(node) {
-            let m = self.store.max_child_value(node);
-            self.store.set_value(node, m);
+        if !lazy {
+            self.store.prune_or_max(node);
         }
     }
 
