@@ -265,13 +265,19 @@ fn per_scan_model_case(case: usize) {
         let mut scaled = p;
         scaled.set_prob_hit(hit).unwrap();
         scaled.set_prob_miss(miss).unwrap();
-        let mut prepared = ours.try_prepare_insert(&cloud, origin, &opts, false).unwrap();
+        let mut prepared = ours
+            .try_prepare_insert(&cloud, origin, &opts, false)
+            .unwrap();
         prepared.set_log_odds(scaled.prob_hit_log, scaled.prob_miss_log);
         ours.apply_prepared(&prepared, false);
         theirs.set_prob_hit(hit);
         theirs.set_prob_miss(miss);
         theirs.insert_point_cloud(&cloud, origin, -1.0, false, false);
-        assert_same(&ours, &theirs, &format!("per-scan model case {case} scan {scan}"));
+        assert_same(
+            &ours,
+            &theirs,
+            &format!("per-scan model case {case} scan {scan}"),
+        );
     }
 }
 
