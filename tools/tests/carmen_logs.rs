@@ -12,6 +12,10 @@
 use std::path::Path;
 use std::process::Command;
 
+#[path = "tools/keyframe_error.rs"]
+mod keyframe_error;
+use keyframe_error::keyframe_error;
+
 /// The bounds each replay must meet (mean keyframe error, m and °): the figures of
 /// docs/results.md §7 with a margin, so that a divergence fails and a small change does not.
 const BOUNDS: [(&str, &str, f64, f64); 6] = [
@@ -22,18 +26,6 @@ const BOUNDS: [(&str, &str, f64, f64); 6] = [
     ("aces-corrected.log.gz", "none", 0.55, 3.5),
     ("freiburg-079-corrected.log.gz", "none", 0.03, 0.6),
 ];
-
-/// The keyframe error's means (m, °) from `run`'s summary.
-fn keyframe_error(stdout: &str) -> (f64, f64) {
-    let line = stdout
-        .lines()
-        .find(|l| l.contains("keyframe relative error over"))
-        .unwrap_or_else(|| panic!("no keyframe error in\n{stdout}"));
-    let figures = line.split("pairs: ").nth(1).unwrap();
-    let (translation, rotation) = figures.split_once(", ").unwrap();
-    let mean = |part: &str| -> f64 { part.split(' ').next().unwrap().parse().unwrap() };
-    (mean(translation), mean(rotation.trim_end_matches('°')))
-}
 
 #[test]
 #[ignore = "replays the whole CARMEN logs named by OCTOSLAM_CARMEN_DIR (minutes)"]

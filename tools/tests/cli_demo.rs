@@ -10,6 +10,10 @@ use octoslam::octree::OcTree;
 use octoslam_tools::io::read_tum_file;
 use octoslam_tools::report::check_png;
 
+#[path = "tools/keyframe_error.rs"]
+mod keyframe_error;
+use keyframe_error::keyframe_error;
+
 fn octoslam(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_octoslam"))
         .args(args)
@@ -355,19 +359,6 @@ fn carmen_replay_without_odometry() {
     );
     assert!(!stdout.contains("keyframe relative error"), "{stdout}");
     std::fs::remove_dir_all(dir).unwrap();
-}
-
-/// The keyframe error's means (m, °) from a `run` / `eval` summary line
-/// "keyframe relative error over N pairs: T ± t m, R ± r°".
-fn keyframe_error(stdout: &str) -> (f64, f64) {
-    let line = stdout
-        .lines()
-        .find(|l| l.contains("keyframe relative error over"))
-        .unwrap_or_else(|| panic!("no keyframe error in\n{stdout}"));
-    let figures = line.split("pairs: ").nth(1).unwrap();
-    let (translation, rotation) = figures.split_once(", ").unwrap();
-    let mean = |part: &str| -> f64 { part.split(' ').next().unwrap().parse().unwrap() };
-    (mean(translation), mean(rotation.trim_end_matches('°')))
 }
 
 #[test]
