@@ -3,9 +3,10 @@
 //! pilot in the tilted-wall room and the long hall, with bounds on the position RMSE and the
 //! largest position error of OctoSLAM's 3D map (constant mapping) that a divergence would break.
 //!
-//! The bounds come from the values measured at the commit that added this test (in the comments,
-//! RMSE / max error in m), with margin: RMSE ≤ 1.5 × measured + 0.03 m, max error ≤ 0.5 m (the
-//! matrix's divergence threshold; every measured max error here is ≤ 0.34 m).
+//! The bounds come from the values measured with the defaults' evidence by novelty
+//! (docs/design.md §4.6; the reference pairs below, RMSE / max error in m), with margin: RMSE ≤
+//! 1.5 × measured + 0.03 m, max error ≤ 0.5 m (the matrix's divergence threshold; every measured
+//! max error here is ≤ 0.33 m).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -94,12 +95,12 @@ fn normal_pilot_both_lasers_three_worlds() {
         ],
     );
     assert_eq!(rows.len(), 4 * 2 + 2 * 2 + 2 * 2);
-    check(&rows, "tilted_wall", "urg04lx-10hz", (0.1303, 0.2145));
-    check(&rows, "tilted_wall", "utm30lx-10hz", (0.0275, 0.0610));
-    check(&rows, "long_hall", "urg04lx-10hz", (0.1964, 0.2663));
-    check(&rows, "long_hall", "utm30lx-10hz", (0.1202, 0.1562));
-    check(&rows, "mezzanine", "urg04lx-10hz", (0.0713, 0.1031));
-    check(&rows, "mezzanine", "utm30lx-10hz", (0.0367, 0.0522));
+    check(&rows, "tilted_wall", "urg04lx-10hz", (0.1111, 0.1636));
+    check(&rows, "tilted_wall", "utm30lx-10hz", (0.0395, 0.0877));
+    check(&rows, "long_hall", "urg04lx-10hz", (0.1622, 0.2220));
+    check(&rows, "long_hall", "utm30lx-10hz", (0.1054, 0.1432));
+    check(&rows, "mezzanine", "urg04lx-10hz", (0.1080, 0.1458));
+    check(&rows, "mezzanine", "utm30lx-10hz", (0.0310, 0.0440));
 }
 
 #[test]
@@ -115,7 +116,7 @@ fn brisk_pilot_utm_tilted_wall() {
             "brisk",
         ],
     );
-    check(&rows, "tilted_wall", "utm30lx-10hz", (0.0589, 0.2159));
+    check(&rows, "tilted_wall", "utm30lx-10hz", (0.0550, 0.2139));
 }
 
 #[test]
@@ -131,7 +132,7 @@ fn brisk_pilot_urg_tilted_wall() {
             "brisk",
         ],
     );
-    check(&rows, "tilted_wall", "urg04lx-10hz", (0.1571, 0.2864));
+    check(&rows, "tilted_wall", "urg04lx-10hz", (0.1417, 0.2660));
 }
 
 #[test]
@@ -147,6 +148,6 @@ fn brisk_pilot_long_hall() {
             "brisk",
         ],
     );
-    check(&rows, "long_hall", "urg04lx-10hz", (0.2746, 0.3344));
-    check(&rows, "long_hall", "utm30lx-10hz", (0.1517, 0.1947));
+    check(&rows, "long_hall", "urg04lx-10hz", (0.2700, 0.3215));
+    check(&rows, "long_hall", "utm30lx-10hz", (0.1527, 0.2000));
 }
