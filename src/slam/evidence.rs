@@ -8,12 +8,12 @@
 //! scan by how much of it is new keeps the cells' log-odds a measure of how often a surface
 //! was hit, over a stretch of the flight long enough to average the poses.
 //!
-//! Entry points: [`evidence_fraction`], [`scaled_params`].
+//! Entry points: [`evidence_fraction`], [`weigh`].
 
 use super::MappedAt;
 use crate::config::MapConfig;
 use crate::math::{wrap_angle, Vec3};
-use crate::octree::{probability, OccupancyParams};
+use crate::octree::{probability, OccupancyParams, PreparedInsert};
 use crate::Result;
 
 /// Eq. (57): the share k ∈ [`MapConfig::evidence_min_fraction`], 1] of the log-odds a scan
@@ -27,12 +27,10 @@ pub(super) fn evidence_fraction(
     points_in_stabilized: &[Vec3],
     config: &MapConfig,
 ) -> f64 {
-    let (Some(last), reference) = (last, config.evidence_distance) else {
+    let reference = config.evidence_distance;
+    let Some(last) = last.filter(|_| reference > 0.0) else {
         return 1.0;
     };
-    if reference <= 0.0 {
-        return 1.0;
-    }
     let lever = mean_horizontal_range(points_in_stabilized);
     let turned = wrap_angle(here.pose.yaw - last.pose.yaw).abs()
         + wrap_angle(here.roll - last.roll).abs()
@@ -57,10 +55,24 @@ fn mean_horizontal_range(points: &[Vec3]) -> f64 {
     sum / points.len() as f64
 }
 
+/// `prepared`, a batch made with the tree's `params`, re-weighted to add `fraction` of their
+/// log-odds (eq. (57)); `fraction` = 1 returns it as it is.
+pub(super) fn weigh(
+    mut prepared: PreparedInsert,
+    params: &OccupancyParams,
+    fraction: f64,
+) -> Result<PreparedInsert> {
+    if fraction < 1.0 {
+        let scaled = scaled_params(params, fraction)?;
+        prepared.set_log_odds(scaled.prob_hit_log, scaled.prob_miss_log);
+    }
+    Ok(prepared)
+}
+
 /// `params` with the hit and miss log-odds scaled by `fraction` (eq. (57)), set through their
 /// probabilities as OctoMap's `setProbHit` / `setProbMiss` take them, so that liboctomap
 /// given the same probabilities builds the same tree. `fraction` = 1 returns `params`.
-pub(super) fn scaled_params(params: &OccupancyParams, fraction: f64) -> Result<OccupancyParams> {
+fn scaled_params(params: &OccupancyParams, fraction: f64) -> Result<OccupancyParams> {
     let mut scaled = *params;
     if fraction < 1.0 {
         scaled.set_prob_hit(probability(fraction * params.prob_hit_log as f64))?;

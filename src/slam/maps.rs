@@ -17,7 +17,7 @@
 //! Budget: the octree's key sets are computed and checked against `[map] max_memory_bytes`
 //! before any map changes (docs/design.md §17.6), so a scan over the budget changes nothing.
 
-use super::evidence::scaled_params;
+use super::evidence::weigh;
 use super::projection::StabilizedBeams;
 use super::sdf_maps::SdfMaps;
 use crate::config::{MapConfig, MapMode, SlamConfig};
@@ -195,15 +195,12 @@ impl Maps {
         config: &SlamConfig,
         fraction: f64,
     ) -> Result<()> {
-        let scaled = scaled_params(self.octree.read()?.params(), fraction)?;
         let octree = match self.grid.is_none() || self.config.octree_in_2d_mode {
-            true => Some(prepare_octree(
-                &*self.octree.read()?,
-                beams,
-                pose,
-                z,
-                &self.config,
-            )?),
+            true => {
+                let tree = self.octree.read()?;
+                let prepared = prepare_octree(&tree, beams, pose, z, &self.config)?;
+                Some(weigh(prepared, tree.params(), fraction)?)
+            }
             false => None,
         };
         if let Some(grid) = &mut self.grid {
@@ -230,10 +227,7 @@ impl Maps {
         if let (Some(sdf), None) = (&mut self.sdf, &self.grid) {
             sdf.insert(beams, pose, z)?;
         }
-        if let Some(mut prepared) = octree {
-            if fraction < 1.0 {
-                prepared.set_log_odds(scaled.prob_hit_log, scaled.prob_miss_log);
-            }
+        if let Some(prepared) = octree {
             let mut tree = self.octree.write()?;
             #[cfg(test)]
             if PANIC_IN_INSERT.with(|p| p.replace(false)) {
