@@ -8,6 +8,7 @@
 #include <string>
 
 #include "check.h"
+#include "ray_cast_scan.h"
 #include "octoslam.hpp"
 
 namespace {
@@ -15,8 +16,6 @@ namespace {
 // The room: walls at x = -3, 6 and y = -2.5, 3.5 (m), a 0.8 m notch in the wall y = 3.5 at
 // x in [2, 2.8], so that no two poses see the same ranges.
 constexpr double kXMin = -3.0, kXMax = 6.0, kYMin = -2.5, kYMax = 3.5, kNotch = 0.8;
-constexpr double kPi = 3.14159265358979323846;
-
 double range(double x, double y, double c, double s) {
   double t = std::numeric_limits<double>::infinity();
   if (c > 0) t = std::min(t, (kXMax - x) / c);
@@ -31,17 +30,7 @@ double range(double x, double y, double c, double s) {
 }
 
 octoslam::LaserScan scanAt(double stamp, double x, double y, double yaw) {
-  octoslam::LaserScan scan;
-  scan.stamp = stamp;
-  scan.angle_min = -0.75 * kPi;
-  scan.angle_increment = 0.25 * kPi / 180.0;
-  scan.range_min = 0.1;
-  scan.range_max = 30.0;
-  for (int i = 0; i < 1081; ++i) {
-    const double a = yaw + scan.angle_min + i * scan.angle_increment;
-    scan.ranges.push_back(static_cast<float>(range(x, y, std::cos(a), std::sin(a))));
-  }
-  return scan;
+  return ray_cast::scan(stamp, x, y, yaw, range);
 }
 
 const octoslam::Attitude kLevel{};

@@ -14,32 +14,24 @@
 #include <vector>
 
 #include "check.h"
+#include "ray_cast_scan.h"
 #include "octoslam.hpp"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-// A 270° scan of 1081 beams from (x, 0, 0) in the box room x in [-3, 5], y in [-2.5, 3.5].
-octoslam::LaserScan scanAt(double stamp, double x) {
-  octoslam::LaserScan scan;
-  scan.stamp = stamp;
-  scan.angle_min = -0.75 * kPi;
-  scan.angle_increment = 0.25 * kPi / 180.0;
-  scan.range_min = 0.1;
-  scan.range_max = 30.0;
-  for (int i = 0; i < 1081; ++i) {
-    const double a = scan.angle_min + i * scan.angle_increment;
-    const double c = std::cos(a), s = std::sin(a);
-    double t = 1e9;
-    if (c > 0) t = std::min(t, (5.0 - x) / c);
-    if (c < 0) t = std::min(t, (-3.0 - x) / c);
-    if (s > 0) t = std::min(t, 3.5 / s);
-    if (s < 0) t = std::min(t, -2.5 / s);
-    scan.ranges.push_back(static_cast<float>(t));
-  }
-  return scan;
+// Range from (x, y) along (c, s) to the walls of the box room x in [-3, 5], y in [-2.5, 3.5]
+// (m).
+double range(double x, double y, double c, double s) {
+  double t = 1e9;
+  if (c > 0) t = std::min(t, (5.0 - x) / c);
+  if (c < 0) t = std::min(t, (-3.0 - x) / c);
+  if (s > 0) t = std::min(t, (3.5 - y) / s);
+  if (s < 0) t = std::min(t, (-2.5 - y) / s);
+  return t;
 }
+
+// A 270° scan of 1081 beams from (x, 0, 0).
+octoslam::LaserScan scanAt(double stamp, double x) { return ray_cast::scan(stamp, x, 0.0, 0.0, range); }
 
 void readersWhileMapping() {
   octoslam::Slam slam;

@@ -8,11 +8,10 @@
 #include <string>
 
 #include "check.h"
+#include "ray_cast_scan.h"
 #include "octoslam.hpp"
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Range from (x, y) along (c, s) to the walls x = -3, 5 and y = -2.5, 3.5 (m).
 double range(double x, double y, double c, double s) {
@@ -26,17 +25,7 @@ double range(double x, double y, double c, double s) {
 
 // A 270° scan of 0.25° beams from the laser at (x, y), yaw 0, level.
 octoslam::LaserScan scanAt(double stamp, double x, double y) {
-  octoslam::LaserScan scan;
-  scan.stamp = stamp;
-  scan.angle_min = -0.75 * kPi;
-  scan.angle_increment = 0.25 * kPi / 180.0;
-  scan.range_min = 0.1;
-  scan.range_max = 30.0;
-  for (int i = 0; i < 1081; ++i) {
-    const double a = scan.angle_min + i * scan.angle_increment;
-    scan.ranges.push_back(static_cast<float>(range(x, y, std::cos(a), std::sin(a))));
-  }
-  return scan;
+  return ray_cast::scan(stamp, x, y, 0.0, range);
 }
 
 octoslam::Slam driven(const std::string& toml) {

@@ -8,14 +8,13 @@
 #include <utility>
 
 #include "check.h"
+#include "ray_cast_scan.h"
 #include "octoslam.hpp"
 
 namespace {
 
 // The room: walls at x = -3, 5 and y = -2.5, 3.5 (m), a box pillar at x, y in [1.5, 2.0].
 constexpr double kXMin = -3.0, kXMax = 5.0, kYMin = -2.5, kYMax = 3.5;
-constexpr double kPi = 3.14159265358979323846;
-
 // Distance from (x, y) along (c, s) to the axis-aligned box [x0, x1] x [y0, y1] seen from
 // outside (infinity when missed).
 double toBox(double x, double y, double c, double s, double x0, double x1, double y0,
@@ -48,17 +47,7 @@ double range(double x, double y, double c, double s) {
 
 // A 270° scan of 0.25° beams from the laser at (x, y, yaw), level.
 octoslam::LaserScan scanAt(double stamp, double x, double y, double yaw) {
-  octoslam::LaserScan scan;
-  scan.stamp = stamp;
-  scan.angle_min = -0.75 * kPi;
-  scan.angle_increment = 0.25 * kPi / 180.0;
-  scan.range_min = 0.1;
-  scan.range_max = 30.0;
-  for (int i = 0; i < 1081; ++i) {
-    const double a = yaw + scan.angle_min + i * scan.angle_increment;
-    scan.ranges.push_back(static_cast<float>(range(x, y, std::cos(a), std::sin(a))));
-  }
-  return scan;
+  return ray_cast::scan(stamp, x, y, yaw, range);
 }
 
 const octoslam::Attitude kLevel{};
