@@ -15,6 +15,7 @@ mod brick_cache;
 pub mod correlative;
 pub mod covariance;
 pub mod degeneracy;
+mod endpoint_memo;
 pub mod gauss_newton;
 pub mod map_access;
 mod multires;
