@@ -122,6 +122,9 @@ impl SlamConfig {
         config.matcher.correlative_window_rotation = 35f64.to_radians();
         config.matcher.unaided_prior_weight_translation = 0.6;
         config.matcher.constant_velocity_horizon = 1.0;
+        // Keyframes seconds apart: each registered move is a fresh velocity measurement, so
+        // the fixed half of eq. (49) rather than a time constant (eq. (58)).
+        config.matcher.velocity_time_constant = 0.0;
         config
     }
 
@@ -282,6 +285,8 @@ mod tests {
         assert_eq!(c.matcher.unaided_correlative_start, CorrelativeStart::Both);
         assert_eq!(c.matcher.correlative_start, CorrelativeStart::Off);
         assert_eq!(c.matcher.constant_velocity_horizon, 1.0);
+        assert_eq!(c.matcher.velocity_time_constant, 0.0);
+        assert_eq!(d.matcher.velocity_time_constant, 0.2);
         assert_eq!(d.matcher.unaided_correlative_start, CorrelativeStart::Off);
         assert_eq!(
             (

@@ -176,6 +176,13 @@ pub struct MatcherConfig {
     /// keyframes are up to 38 s apart (the robot waited), and a velocity carried over such a
     /// gap throws the prediction metres off.
     pub constant_velocity_horizon: f64,
+    /// Used by [`crate::slam::Slam`] with `constant_velocity`: τ (s), how fast a registered
+    /// move corrects the carried velocity, eq. (58): each scan takes the share min(1, Δt/τ) of
+    /// the difference between the measured and the modelled velocity; 0 = the fixed half of
+    /// eq. (49) at any scan rate. Default 0.2 s: that half at 10 Hz, an eighth per scan at
+    /// 40 Hz, so the velocity follows the registered moves at the same rate in time whatever
+    /// the scanner's rate (docs/experiments.md §12). The planar-log preset uses 0.
+    pub velocity_time_constant: f64,
 }
 
 /// When [`match_scan`] runs the correlative search ([`correlative`]).
@@ -247,6 +254,7 @@ impl MatcherConfig {
             unaided_correlative_start: CorrelativeStart::Off,
             unaided_prior_weight_translation: 0.0,
             constant_velocity_horizon: 0.0,
+            velocity_time_constant: 0.2,
         }
     }
 }
@@ -321,10 +329,12 @@ impl MatcherConfig {
         if !fraction(self.correlative_poor_fraction) || !fraction(self.reject_below_fraction) {
             return bad("correlative_poor_fraction and reject_below_fraction must be in [0, 1]");
         }
-        if !nonneg(self.unaided_prior_weight_translation) || !nonneg(self.constant_velocity_horizon)
+        if !nonneg(self.unaided_prior_weight_translation)
+            || !nonneg(self.constant_velocity_horizon)
+            || !nonneg(self.velocity_time_constant)
         {
             return bad(
-                "unaided_prior_weight_translation and constant_velocity_horizon must be finite and >= 0",
+                "unaided_prior_weight_translation, constant_velocity_horizon and velocity_time_constant must be finite and >= 0",
             );
         }
         Ok(())

@@ -320,7 +320,8 @@ impl Slam {
         if dt > 0.0 && self.track.stamp.is_some() {
             let last = self.track.pose;
             let moved = (matched.pose.x - last.x, matched.pose.y - last.y);
-            self.track.kinematics = self.track.kinematics.update(moved, acceleration, dt);
+            let gain = motion::velocity_gain(dt, self.config.matcher.velocity_time_constant);
+            self.track.kinematics = self.track.kinematics.update(moved, acceleration, dt, gain);
         }
         self.track.pose = matched.pose;
         self.track.stamp = Some(stamp);

@@ -59,17 +59,25 @@ impl Kinematics {
         (vx * dt + 0.5 * ax * dt * dt, vy * dt + 0.5 * ay * dt * dt)
     }
 
-    /// Eq. (49): the velocity after a registered move `moved` (m) over `dt` (s): the mean of
-    /// the model's `v + ā·dt` and the measured `moved / dt + ā·dt/2` (the measured mean
-    /// velocity carried to the interval's end); the first move is taken as measured.
-    pub fn update(&self, moved: (f64, f64), acceleration: (f64, f64), dt: f64) -> Self {
+    /// Eqs. (49), (58): the velocity after a registered move `moved` (m) over `dt` (s): the
+    /// model's `v + ā·dt` moved by the share `gain` of its difference to the measured
+    /// `moved / dt + ā·dt/2` (the measured mean velocity carried to the interval's end);
+    /// `gain` = ½ is eq. (49)'s mean of the two. The first move is taken as measured.
+    pub fn update(&self, moved: (f64, f64), acceleration: (f64, f64), dt: f64, gain: f64) -> Self {
         let (ax, ay) = self.mean_acceleration(acceleration);
         let measured = (moved.0 / dt + 0.5 * ax * dt, moved.1 / dt + 0.5 * ay * dt);
+        // A share of ½ to within the stamps' rounding (10 Hz with τ = 0.2 s) is evaluated as
+        // eq. (49)'s mean, bit for bit.
+        let half = (gain - 0.5).abs() < 1e-9;
+        let blend = |model: f64, measured: f64| {
+            if half {
+                0.5 * (model + measured)
+            } else {
+                model + gain * (measured - model)
+            }
+        };
         let velocity = match self.velocity {
-            Some((vx, vy)) => (
-                0.5 * (vx + ax * dt + measured.0),
-                0.5 * (vy + ay * dt + measured.1),
-            ),
+            Some((vx, vy)) => (blend(vx + ax * dt, measured.0), blend(vy + ay * dt, measured.1)),
             None => measured,
         };
         Self {
@@ -83,6 +91,16 @@ impl Kinematics {
             0.5 * (self.acceleration.0 + now.0),
             0.5 * (self.acceleration.1 + now.1),
         )
+    }
+}
+
+/// Eq. (58): the share of a registered move's velocity error the carried velocity takes
+/// after `dt` (s) with time constant `tau` (s): min(1, dt/τ); τ = 0 gives eq. (49)'s ½.
+pub fn velocity_gain(dt: f64, tau: f64) -> f64 {
+    if tau > 0.0 {
+        (dt / tau).min(1.0)
+    } else {
+        0.5
     }
 }
 
@@ -128,18 +146,18 @@ mod tests {
 
     #[test]
     fn without_acceleration_the_model_is_constant_velocity() {
-        let k = Kinematics::default().update((0.2, -0.1), (0.0, 0.0), 0.1);
+        let k = Kinematics::default().update((0.2, -0.1), (0.0, 0.0), 0.1, 0.5);
         assert_eq!(k.velocity, Some((2.0, -1.0)));
         let (dx, dy) = k.predict((0.0, 0.0), 0.1);
         assert!((dx - 0.2).abs() < 1e-12 && (dy + 0.1).abs() < 1e-12);
         // The old blend: v = ½ (v_last + moved / dt).
-        let k2 = k.update((0.4, 0.0), (0.0, 0.0), 0.1);
+        let k2 = k.update((0.4, 0.0), (0.0, 0.0), 0.1, 0.5);
         assert_eq!(k2.velocity, Some((0.5 * (2.0 + 4.0), 0.5 * (-1.0 + 0.0))));
     }
 
     #[test]
     fn the_velocity_is_extrapolated_up_to_the_horizon() {
-        let k = Kinematics::default().update((0.5, 0.0), (0.0, 0.0), 1.0);
+        let k = Kinematics::default().update((0.5, 0.0), (0.0, 0.0), 1.0, 0.5);
         let (dx, _) = k.predict((0.0, 0.0), extrapolated(38.0, 1.0));
         assert!((dx - 0.5).abs() < 1e-12, "{dx}");
         assert_eq!(extrapolated(0.1, 1.0), 0.1);
@@ -159,7 +177,7 @@ mod tests {
             let (dx, _) = state.predict((a, 0.0), dt);
             let truth = x(k as f64) - x(k as f64 - 1.0);
             assert!((dx - truth).abs() < 1e-12, "scan {k}: {dx} vs {truth}");
-            state = state.update((truth, 0.0), (a, 0.0), dt);
+            state = state.update((truth, 0.0), (a, 0.0), dt, 0.5);
         }
     }
 }
