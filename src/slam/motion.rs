@@ -77,7 +77,10 @@ impl Kinematics {
             }
         };
         let velocity = match self.velocity {
-            Some((vx, vy)) => (blend(vx + ax * dt, measured.0), blend(vy + ay * dt, measured.1)),
+            Some((vx, vy)) => (
+                blend(vx + ax * dt, measured.0),
+                blend(vy + ay * dt, measured.1),
+            ),
             None => measured,
         };
         Self {
@@ -153,6 +156,29 @@ mod tests {
         // The old blend: v = ½ (v_last + moved / dt).
         let k2 = k.update((0.4, 0.0), (0.0, 0.0), 0.1, 0.5);
         assert_eq!(k2.velocity, Some((0.5 * (2.0 + 4.0), 0.5 * (-1.0 + 0.0))));
+    }
+
+    #[test]
+    fn the_velocity_follows_the_moves_at_a_rate_in_time() {
+        // Eq. (58): at 10 Hz with τ = 0.2 s the share is eq. (49)'s half, bit for bit.
+        let k = Kinematics::default().update((0.2, 0.0), (0.0, 0.0), 0.1, 0.5);
+        let dt = 0.30000000000000004 - 0.2;
+        let gain = velocity_gain(dt, 0.2);
+        assert_ne!(gain, 0.5);
+        let half = k.update((0.3, 0.1), (0.0, 0.0), dt, 0.5);
+        assert_eq!(k.update((0.3, 0.1), (0.0, 0.0), dt, gain), half);
+        // At 40 Hz an eighth of the difference between the measured and the model's velocity.
+        assert_eq!(velocity_gain(0.025, 0.2), 0.125);
+        let k = Kinematics::default().update((0.05, 0.0), (0.0, 0.0), 0.025, 0.5);
+        let next = k.update((0.075, 0.0), (0.0, 0.0), 0.025, 0.125);
+        let (vx, vy) = next.velocity.unwrap();
+        assert!(
+            (vx - (2.0 + 0.125 * (3.0 - 2.0))).abs() < 1e-12 && vy == 0.0,
+            "{vx}"
+        );
+        // τ = 0 is eq. (49) at every rate; a long gap takes the measured velocity.
+        assert_eq!(velocity_gain(0.025, 0.0), 0.5);
+        assert_eq!(velocity_gain(3.0, 0.2), 1.0);
     }
 
     #[test]
