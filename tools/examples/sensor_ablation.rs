@@ -70,6 +70,11 @@ struct Args {
     /// Start from this configuration (TOML) instead of the defaults.
     #[arg(long)]
     config: Option<std::path::PathBuf>,
+    /// Shift of the map frame against the world (m, x and y): the SLAM starts at the true pose
+    /// plus this, so the octree's cell lattice no longer lines up with the worlds'
+    /// axis-aligned walls; errors are scored with the shift taken off.
+    #[arg(long, value_delimiter = ',', default_value = "0,0")]
+    map_offset: Vec<f64>,
     /// Print every N-th scan's error (0 = none).
     #[arg(long, default_value_t = 0)]
     print_every: usize,
@@ -126,8 +131,15 @@ fn slam_config(args: &Args, start: &Iso3) -> octoslam::Result<SlamConfig> {
         MappingPolicy::Constant
     };
     let (_, _, yaw) = start.rotation.euler_angles();
-    config.initial_pose = PlanarPose::new(start.translation.x, start.translation.y, yaw);
+    let (dx, dy) = map_offset(args);
+    config.initial_pose = PlanarPose::new(start.translation.x + dx, start.translation.y + dy, yaw);
     Ok(config)
+}
+
+/// `--map-offset` as (dx, dy) (m).
+fn map_offset(args: &Args) -> (f64, f64) {
+    let at = |i: usize| args.map_offset.get(i).copied().unwrap_or(0.0);
+    (at(0), at(1))
 }
 
 /// The reading of `stream` last at or before `stamp` (the first one before any).
@@ -168,7 +180,8 @@ fn run(args: &Args, f: &Flight) -> octoslam::Result<(f64, f64)> {
             continue;
         };
         let t = truth.translation;
-        let (ex, ey) = (e.pose.x - t.x, e.pose.y - t.y);
+        let (dx, dy) = map_offset(args);
+        let (ex, ey) = (e.pose.x - dx - t.x, e.pose.y - dy - t.y);
         let d = ex.hypot(ey);
         (sum_sq, n, worst) = (sum_sq + d * d, n + 1, worst.max(d));
         if args.print_every > 0 && k % args.print_every == 0 {
