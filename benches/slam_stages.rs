@@ -19,7 +19,8 @@
 //! skips it, and `OCTOSLAM_BENCH_ONLY=3d` runs only the 3D pipeline (for profiling).
 //!
 //! `cargo bench --features octomap-reference --bench slam_stages`. `OCTOSLAM_BENCH_SCANS=N`
-//! changes the number of scans (default 300), `OCTOSLAM_BENCH_WORLD=corridor` the world.
+//! changes the number of scans (default 300), `OCTOSLAM_BENCH_WORLD=corridor` the world,
+//! `OCTOSLAM_BENCH_THREADS=1` the matcher's threads (`[matcher] threads`, default 2).
 
 use std::time::{Duration, Instant};
 
@@ -143,6 +144,7 @@ fn run_slam_in(flight: &Flight, kind: MapKind, mode: MapMode) -> (Samples, Vec<f
     config.map.octree_in_2d_mode = mode == MapMode::ThreeD;
     config.map.mapping = MappingPolicy::Constant;
     config.map.map_resolution = 0.05;
+    config.matcher.threads = env_usize("OCTOSLAM_BENCH_THREADS", config.matcher.threads);
     config.frames.base_from_laser = mount_pose(&flight.base_from_laser);
     let mut slam = Slam::new(config).expect("default config");
     slam.set_initial_pose(planar(&flight.ground_truth[0].1))

@@ -7,6 +7,7 @@
 
 use super::covariance::hessian_eigenvalues;
 use super::degeneracy::remap_step;
+use super::endpoint_sampler::{with_sampler, EndpointSampler};
 use super::{InterpolatedMap, MatcherConfig, PlanarPose, StabilizedScan};
 use crate::math::{wrap_angle, Mat3, Vec3};
 
@@ -46,6 +47,17 @@ pub fn normal_equations<M: InterpolatedMap + ?Sized>(
     pose: &PlanarPose,
     level: usize,
 ) -> NormalEquations {
+    with_sampler(map, scan, 1, |sampler| {
+        sampled_normal_equations(sampler, pose, level)
+    })
+}
+
+/// [`normal_equations`] over the samples of `sampler` (one thread or two: the same sums).
+pub(super) fn sampled_normal_equations<M: InterpolatedMap + ?Sized>(
+    sampler: &EndpointSampler<'_, M>,
+    pose: &PlanarPose,
+    level: usize,
+) -> NormalEquations {
     // H is symmetric: its six distinct sums (xx, xy, xψ, yy, yψ, ψψ), each over the same terms
     // in the same order as the full 3×3 sum (jₐ·j_b = j_b·jₐ bit for bit), mirrored at the end.
     let mut h = [0.0f64; 6];
@@ -54,9 +66,9 @@ pub fn normal_equations<M: InterpolatedMap + ?Sized>(
     let (mut points_sampled, mut points_informative) = (0, 0);
     // T ⊗ dᵢ and ∂(T ⊗ dᵢ)/∂T with sin ψ, cos ψ taken once for the scan.
     let t = pose.with_trig();
-    for (i, d) in scan.points_in_stabilized.iter().enumerate() {
-        let Some(m) = map.sample_endpoint(i, &t.apply(d, scan.z), level) else {
-            continue;
+    sampler.for_each(pose, level, |d, m| {
+        let Some(m) = m else {
+            return;
         };
         let e = 1.0 - m.value;
         // Jᵢ = ∇Mᵀ · ∂(T ⊗ dᵢ)/∂T  (1×3): (∂M/∂x, ∂M/∂y, ∇M · ∂(T ⊗ dᵢ)/∂ψ).
@@ -77,14 +89,14 @@ pub fn normal_equations<M: InterpolatedMap + ?Sized>(
         if m.gradient.x != 0.0 || m.gradient.y != 0.0 {
             points_informative += 1;
         }
-    }
+    });
     NormalEquations {
         hessian: Mat3::new(h[0], h[1], h[2], h[1], h[3], h[4], h[2], h[4], h[5]),
         gradient: Vec3::new(g[0], g[1], g[2]),
         sum_squared_residual,
         points_sampled,
         points_informative,
-        points_total: scan.points_in_stabilized.len(),
+        points_total: sampler.scan().points_in_stabilized.len(),
     }
 }
 
@@ -180,13 +192,25 @@ pub fn refine_on_level<M: InterpolatedMap + ?Sized>(
     level: usize,
     config: &MatcherConfig,
 ) -> LevelOutcome {
+    with_sampler(map, scan, 1, |sampler| {
+        sampled_refine_on_level(sampler, (start, prior), level, config)
+    })
+}
+
+/// [`refine_on_level`] over the samples of `sampler` (one thread or two: the same outcome).
+pub(super) fn sampled_refine_on_level<M: InterpolatedMap + ?Sized>(
+    sampler: &EndpointSampler<'_, M>,
+    (start, prior): (PlanarPose, &PlanarPose),
+    level: usize,
+    config: &MatcherConfig,
+) -> LevelOutcome {
     let iterations = if level == 0 {
         config.fine_iterations
     } else {
         config.coarse_iterations
     };
     let cost = |eq: &NormalEquations, pose: &PlanarPose| regularised_cost(eq, pose, prior, config);
-    let equations = normal_equations(map, scan, &start, level);
+    let equations = sampled_normal_equations(sampler, &start, level);
     let start_cost = cost(&equations, &start);
     let mut now = LevelOutcome {
         pose: start,
@@ -200,14 +224,14 @@ pub fn refine_on_level<M: InterpolatedMap + ?Sized>(
             break;
         };
         let mut next = apply(&now.pose, &step);
-        let mut next_eq = normal_equations(map, scan, &next, level);
+        let mut next_eq = sampled_normal_equations(sampler, &next, level);
         if config.backtracking {
             let start_cost = cost(&now.equations, &now.pose);
             let mut halvings = 0;
             while cost(&next_eq, &next) >= start_cost && halvings < MAX_HALVINGS {
                 step *= 0.5;
                 next = apply(&now.pose, &step);
-                next_eq = normal_equations(map, scan, &next, level);
+                next_eq = sampled_normal_equations(sampler, &next, level);
                 halvings += 1;
             }
             if cost(&next_eq, &next) >= start_cost {

@@ -59,6 +59,14 @@ pub trait InterpolatedMap {
         let _ = index;
         self.sample(point_in_map, level)
     }
+
+    /// A second view of the same map for a helper thread: the same values from
+    /// [`InterpolatedMap::sample`] and [`InterpolatedMap::sample_endpoint`], with its own
+    /// per-match state. `None` (the default) when the map has none to offer; the matcher then
+    /// samples on one thread.
+    fn fork(&self) -> Option<Box<dyn InterpolatedMap + Send + '_>> {
+        None
+    }
 }
 
 /// A map made of square cells on the shared lattice (module docs): enough to implement

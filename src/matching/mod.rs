@@ -16,6 +16,7 @@ pub mod correlative;
 pub mod covariance;
 pub mod degeneracy;
 mod endpoint_memo;
+mod endpoint_sampler;
 pub mod gauss_newton;
 pub mod map_access;
 mod multires;
@@ -183,6 +184,13 @@ pub struct MatcherConfig {
     /// 40 Hz, so the velocity follows the registered moves at the same rate in time whatever
     /// the scanner's rate (docs/experiments.md §12). The planar-log preset uses 0.
     pub velocity_time_constant: f64,
+    /// Threads that sample the endpoints in each Gauss–Newton evaluation: 1, or 2 for a helper
+    /// thread that samples half of them for the match's duration (maps that offer
+    /// [`InterpolatedMap::fork`]: the octree; the 2D grid and the signed-distance maps stay on
+    /// one thread). The sums, and so the poses, are the same bit for bit either way
+    /// (docs/design.md §6). Default 2: the wall clock of a step on two cores (docs/performance.md
+    /// §4.4); hector's matcher 1.
+    pub threads: usize,
 }
 
 /// When [`match_scan`] runs the correlative search ([`correlative`]).
@@ -215,6 +223,7 @@ impl Default for MatcherConfig {
             tilt_acceleration: true,
             yaw_rate_prior_weight: 1e6,
             tilt_prior_weight: 4000.0,
+            threads: 2,
             ..Self::hector()
         }
     }
@@ -255,6 +264,7 @@ impl MatcherConfig {
             unaided_prior_weight_translation: 0.0,
             constant_velocity_horizon: 0.0,
             velocity_time_constant: 0.2,
+            threads: 1,
         }
     }
 }
@@ -336,6 +346,9 @@ impl MatcherConfig {
             return bad(
                 "unaided_prior_weight_translation, constant_velocity_horizon and velocity_time_constant must be finite and >= 0",
             );
+        }
+        if !(1..=2).contains(&self.threads) {
+            return bad("threads must be 1 or 2");
         }
         Ok(())
     }

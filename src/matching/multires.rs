@@ -6,8 +6,10 @@
 
 use super::correlative::{correlative_search, SearchWindow};
 use super::covariance::{covariance_from_hessian, hessian_eigenvalues, residual_variance};
-use super::gauss_newton::{normal_equations, refine_on_level, regularised_cost, LevelOutcome};
-use super::quality::occupancy_fit;
+use super::endpoint_sampler::{with_sampler, EndpointSampler};
+use super::gauss_newton::{regularised_cost, sampled_normal_equations};
+use super::gauss_newton::{sampled_refine_on_level, LevelOutcome};
+use super::quality::sampled_occupancy_fit;
 use super::CorrelativeStart;
 use super::{InterpolatedMap, MatchResult, MatcherConfig, PlanarPose, StabilizedScan};
 use crate::math::wrap_angle;
@@ -75,17 +77,28 @@ fn gauss_newton_match<M: InterpolatedMap + ?Sized>(
     initial: &PlanarPose,
     config: &MatcherConfig,
 ) -> MatchResult {
-    let levels = map.levels();
+    with_sampler(map, scan, config.threads, |sampler| {
+        sampled_match(sampler, initial, config)
+    })
+}
+
+/// [`gauss_newton_match`] over the samples of `sampler`.
+fn sampled_match<M: InterpolatedMap + ?Sized>(
+    sampler: &EndpointSampler<'_, M>,
+    initial: &PlanarPose,
+    config: &MatcherConfig,
+) -> MatchResult {
+    let levels = sampler.map().levels();
     let mut iterations_per_level = vec![0; levels];
     let mut pose = *initial;
     for level in (1..levels).rev() {
-        let out = refine_on_level(map, scan, (pose, initial), level, config);
+        let out = sampled_refine_on_level(sampler, (pose, initial), level, config);
         if accepted(&out, config) {
             pose = out.pose;
             iterations_per_level[level] = out.steps;
         }
     }
-    let fine = finest_level(map, scan, (pose, initial), config);
+    let fine = finest_level(sampler, (pose, initial), config);
     if fine.from_start {
         iterations_per_level.iter_mut().for_each(|n| *n = 0);
     }
@@ -108,7 +121,7 @@ fn gauss_newton_match<M: InterpolatedMap + ?Sized>(
         final_residual,
         eigenvalues: hessian_eigenvalues(&eq.hessian),
         points_used: eq.points_informative,
-        fit: occupancy_fit(map, scan, &pose, 0),
+        fit: sampled_occupancy_fit(sampler, &pose, 0),
         started_from_search: false,
     }
 }
@@ -130,12 +143,11 @@ struct Finest {
 /// when the coarse result ends worse there (the coarse levels slid the pose), and the
 /// prediction itself when neither has enough support.
 fn finest_level<M: InterpolatedMap + ?Sized>(
-    map: &M,
-    scan: &StabilizedScan<'_>,
+    sampler: &EndpointSampler<'_, M>,
     (coarse, initial): (PlanarPose, &PlanarPose),
     config: &MatcherConfig,
 ) -> Finest {
-    let out = refine_on_level(map, scan, (coarse, initial), 0, config);
+    let out = sampled_refine_on_level(sampler, (coarse, initial), 0, config);
     if !config.level_checks {
         return Finest {
             outcome: out,
@@ -146,7 +158,7 @@ fn finest_level<M: InterpolatedMap + ?Sized>(
     let stay_outcome = std::cell::OnceCell::new();
     let stay = || {
         *stay_outcome.get_or_init(|| {
-            let equations = normal_equations(map, scan, initial, 0);
+            let equations = sampled_normal_equations(sampler, initial, 0);
             let cost = regularised_cost(&equations, initial, initial, config);
             LevelOutcome {
                 pose: *initial,
@@ -162,7 +174,7 @@ fn finest_level<M: InterpolatedMap + ?Sized>(
     };
     if coarse != *initial && best.outcome.costs.1 > stay().costs.0 {
         best = Finest {
-            outcome: refine_on_level(map, scan, (*initial, initial), 0, config),
+            outcome: sampled_refine_on_level(sampler, (*initial, initial), 0, config),
             from_start: true,
         };
     }

@@ -458,6 +458,19 @@ impl InterpolatedMap for OctreeMap<'_> {
         let cells = self.endpoint_cells(index, ix, iy, used, point_in_map.z);
         Some(bilinear(fx, fy, cells, s))
     }
+
+    /// The same view of the same tree with empty caches (they only save reads).
+    fn fork(&self) -> Option<Box<dyn InterpolatedMap + Send + '_>> {
+        Some(Box::new(OctreeMap {
+            tree: self.tree,
+            levels: self.levels,
+            widen_to: self.widen_to,
+            vertical_search: self.vertical_search,
+            interpolate_z: self.interpolate_z,
+            cache: RefCell::default(),
+            endpoints: RefCell::default(),
+        }))
+    }
 }
 
 #[cfg(test)]

@@ -7,6 +7,7 @@
 //! occupied ones; a diverged match puts them in free space. Endpoints in unknown space (0.5,
 //! newly seen parts of the world) are left out, so exploring does not read as a bad match.
 
+use super::endpoint_sampler::{with_sampler, EndpointSampler};
 use super::{InterpolatedMap, PlanarPose, StabilizedScan};
 
 /// |M − 0.5| at or below this reads as unknown.
@@ -47,16 +48,26 @@ pub fn occupancy_fit<M: InterpolatedMap + ?Sized>(
     pose: &PlanarPose,
     level: usize,
 ) -> OccupancyFit {
-    let t = pose.with_trig();
+    with_sampler(map, scan, 1, |sampler| {
+        sampled_occupancy_fit(sampler, pose, level)
+    })
+}
+
+/// [`occupancy_fit`] over the samples of `sampler` (one thread or two: the same counts).
+pub(super) fn sampled_occupancy_fit<M: InterpolatedMap + ?Sized>(
+    sampler: &EndpointSampler<'_, M>,
+    pose: &PlanarPose,
+    level: usize,
+) -> OccupancyFit {
     let mut fit = OccupancyFit::default();
-    for (i, d) in scan.points_in_stabilized.iter().enumerate() {
-        let Some(m) = map.sample_endpoint(i, &t.apply(d, scan.z), level) else {
-            continue;
+    sampler.for_each(pose, level, |_, m| {
+        let Some(m) = m else {
+            return;
         };
         if (m.value - 0.5).abs() > UNKNOWN_BAND {
             fit.known += 1;
             fit.occupied += usize::from(m.value > 0.5);
         }
-    }
+    });
     fit
 }
