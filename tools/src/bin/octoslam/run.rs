@@ -104,6 +104,10 @@ pub struct Args {
     /// Registration map kind (overrides the config file's `map.kind`).
     #[arg(long, value_enum)]
     map_kind: Option<Kind>,
+    /// Threads of each registration's sampling (overrides the config file's
+    /// `matcher.threads`): 1, or 2 for a helper thread (the same trajectory bit for bit).
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=2))]
+    threads: Option<u8>,
     /// TOML configuration (see `octoslam::config`).
     #[arg(long)]
     config: Option<PathBuf>,
@@ -266,6 +270,9 @@ fn configure(a: &Args, input: &mut Input) -> Result<SlamConfig> {
         Some(Kind::Occupancy) => config.map.kind = MapKind::Occupancy,
         Some(Kind::Sdf) => config.map.kind = MapKind::Sdf,
         None => {}
+    }
+    if let Some(threads) = a.threads {
+        config.matcher.threads = usize::from(threads);
     }
     let configured = config.frames.base_from_laser != MountPose::default();
     match (&input.log.base_from_laser, configured) {
