@@ -139,23 +139,37 @@ impl<M: InterpolatedMap + ?Sized> EndpointSampler<'_, M> {
     }
 
     /// Calls `f(dᵢ, M(T ⊗ dᵢ))` for every endpoint `dᵢ` in order, the sample `None` where the
-    /// map cannot sample the endpoint ([`InterpolatedMap::sample_endpoint`]).
-    #[inline]
+    /// map cannot sample the endpoint ([`InterpolatedMap::sample_endpoint`]). On one thread
+    /// this is the plain loop, inlined into the consumer (its sums stay in registers).
+    #[inline(always)]
     pub(super) fn for_each(
         &self,
         pose: &PlanarPose,
         level: usize,
         mut f: impl FnMut(&Vec3, Option<MapSample>),
     ) {
+        if let Some(helper) = self.helper.filter(|_| !self.retired.get()) {
+            return self.for_each_split(helper, pose, level, &mut f);
+        }
+        let t = pose.with_trig();
+        let (map, z) = (self.map, self.scan.z);
+        for (i, d) in self.scan.points_in_stabilized.iter().enumerate() {
+            f(d, map.sample_endpoint(i, &t.apply(d, z), level));
+        }
+    }
+
+    /// [`EndpointSampler::for_each`] with the helper (module docs).
+    #[inline(never)]
+    fn for_each_split(
+        &self,
+        helper: &Helper,
+        pose: &PlanarPose,
+        level: usize,
+        f: &mut impl FnMut(&Vec3, Option<MapSample>),
+    ) {
         let t = pose.with_trig();
         let (map, z) = (self.map, self.scan.z);
         let points = self.scan.points_in_stabilized;
-        let Some(helper) = self.helper.filter(|_| !self.retired.get()) else {
-            for (i, d) in points.iter().enumerate() {
-                f(d, map.sample_endpoint(i, &t.apply(d, z), level));
-            }
-            return;
-        };
         let job = helper.post(*pose, level);
         while let Some((from, to)) = helper.claim_front(job) {
             for (i, d) in points[from..to].iter().enumerate() {
