@@ -40,11 +40,13 @@ const SPIN_TIME: Duration = Duration::from_micros(100);
 const SPINS: u32 = 64;
 
 /// A helper that took less than this share of the endpoints …
-const LOW_SHARE: f64 = 0.25;
+const LOW_SHARE: f64 = 0.15;
 
-/// … in this many evaluations in a row has no core of its own (the machine is busy): it is
-/// stopped for the rest of the match, and the next matches run on one thread …
+/// … in this many evaluations in a row, after the first [`WARM_UP`] of its match (the thread
+/// is starting), has no core of its own (the machine is busy): it is stopped for the rest of
+/// the match, and the next matches run on one thread …
 const LOW_SHARE_STREAK: u32 = 3;
+const WARM_UP: u32 = 2;
 
 /// … the first this many of them, doubling while helpers keep failing (up to
 /// [`MAX_BACKOFF`] matches), so a busy machine pays for a helper only once in a while.
@@ -61,7 +63,9 @@ pub(super) struct EndpointSampler<'a, M: ?Sized> {
     map: &'a M,
     scan: StabilizedScan<'a>,
     helper: Option<&'a Helper>,
-    /// Evaluations in a row in which the helper took less than [`LOW_SHARE`].
+    /// Evaluations with the helper so far, and those in a row in which it took less than
+    /// [`LOW_SHARE`].
+    evaluations: Cell<u32>,
     low_share: Cell<u32>,
     /// The helper was stopped for lack of a core: the rest of the match runs on one thread.
     retired: Cell<bool>,
@@ -73,6 +77,7 @@ impl<'a, M: ?Sized> EndpointSampler<'a, M> {
             map,
             scan,
             helper,
+            evaluations: Cell::new(0),
             low_share: Cell::new(0),
             retired: Cell::new(false),
         }
@@ -191,8 +196,10 @@ impl<M: ?Sized> EndpointSampler<'_, M> {
     /// Counts an evaluation in which the helper took endpoints `meet..` and stops a helper
     /// that keeps taking too few (it has no core of its own).
     fn note_share(&self, helper: &Helper, meet: usize) {
+        let evaluations = self.evaluations.get() + 1;
+        self.evaluations.set(evaluations);
         let share = (helper.n - meet) as f64 / helper.n as f64;
-        let streak = if share < LOW_SHARE {
+        let streak = if share < LOW_SHARE && evaluations > WARM_UP {
             self.low_share.get() + 1
         } else {
             0
