@@ -84,6 +84,12 @@ impl<'a, M: ?Sized> EndpointSampler<'a, M> {
     }
 }
 
+/// The logical cores the process may use (1 when unknown), looked up once.
+fn cores() -> usize {
+    static CORES: OnceLock<usize> = OnceLock::new();
+    *CORES.get_or_init(|| thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
 /// Whether this match may start a helper (see [`SKIP_MATCHES`]).
 fn helper_wanted() -> bool {
     SKIP_MATCHES
@@ -102,8 +108,9 @@ fn helper_outcome(retired: bool) {
     }
 }
 
-/// Runs `body` with the sampler of one match over `scan` on `map`: with `threads` ≥ 2, a map
-/// that forks and enough endpoints, a helper thread samples for the match's duration.
+/// Runs `body` with the sampler of one match over `scan` on `map`: with `threads` ≥ 2, two
+/// cores, a map that forks and enough endpoints, a helper thread samples for the match's
+/// duration.
 pub(super) fn with_sampler<M: InterpolatedMap + ?Sized, R>(
     map: &M,
     scan: &StabilizedScan<'_>,
@@ -111,7 +118,7 @@ pub(super) fn with_sampler<M: InterpolatedMap + ?Sized, R>(
     body: impl FnOnce(&EndpointSampler<'_, M>) -> R,
 ) -> R {
     let n = scan.points_in_stabilized.len();
-    let wanted = threads >= 2 && (MIN_ENDPOINTS..MAX_ENDPOINTS).contains(&n);
+    let wanted = threads >= 2 && (MIN_ENDPOINTS..MAX_ENDPOINTS).contains(&n) && cores() >= 2;
     let fork = match wanted && helper_wanted() {
         true => map.fork(),
         false => None,
@@ -122,7 +129,13 @@ pub(super) fn with_sampler<M: InterpolatedMap + ?Sized, R>(
     let helper = Helper::new(n);
     thread::scope(|s| {
         let shared = &helper;
-        let worker = s.spawn(move || shared.serve(fork.as_ref(), scan));
+        let spawned = thread::Builder::new()
+            .name("octoslam-sampler".into())
+            .spawn_scoped(s, move || shared.serve(fork.as_ref(), scan));
+        // No thread to be had (a process limit): this match runs on one thread.
+        let Ok(worker) = spawned else {
+            return body(&EndpointSampler::new(map, *scan, None));
+        };
         helper.worker.get_or_init(|| worker.thread().clone());
         let _stop = StopOnDrop(&helper);
         let sampler = EndpointSampler::new(map, *scan, Some(&helper));
