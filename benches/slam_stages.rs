@@ -20,7 +20,7 @@
 //!
 //! `cargo bench --features octomap-reference --bench slam_stages`. `OCTOSLAM_BENCH_SCANS=N`
 //! changes the number of scans (default 300), `OCTOSLAM_BENCH_WORLD=corridor` the world,
-//! `OCTOSLAM_BENCH_THREADS=1` the matcher's threads (`[matcher] threads`, default 2).
+//! `OCTOSLAM_BENCH_THREADS=2` the matcher's threads (`[matcher] threads`, default 1).
 
 use std::time::{Duration, Instant};
 

@@ -188,8 +188,10 @@ pub struct MatcherConfig {
     /// thread that samples half of them for the match's duration (maps that offer
     /// [`InterpolatedMap::fork`]: the octree; the 2D grid and the signed-distance maps stay on
     /// one thread). The sums, and so the poses, are the same bit for bit either way
-    /// (docs/design.md §6). Default 2: the wall clock of a step on two cores (docs/performance.md
-    /// §4.4); hector's matcher 1.
+    /// (docs/design.md §6). Default 1: the helper buys 9–15 % of a step's wall clock only
+    /// while the process has a second core to itself, for 16–46 % more CPU, and a robot's
+    /// process should not get a thread it did not ask for (docs/performance.md §4.4); 2 with
+    /// `octoslam run --threads 2` or `[matcher] threads = 2`.
     pub threads: usize,
 }
 
@@ -223,7 +225,6 @@ impl Default for MatcherConfig {
             tilt_acceleration: true,
             yaw_rate_prior_weight: 1e6,
             tilt_prior_weight: 4000.0,
-            threads: 2,
             ..Self::hector()
         }
     }
