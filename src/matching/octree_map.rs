@@ -462,13 +462,9 @@ impl InterpolatedMap for OctreeMap<'_> {
     /// The same view of the same tree with empty caches (they only save reads).
     fn fork(&self) -> Option<Box<dyn InterpolatedMap + Send + '_>> {
         Some(Box::new(OctreeMap {
-            tree: self.tree,
-            levels: self.levels,
-            widen_to: self.widen_to,
-            vertical_search: self.vertical_search,
-            interpolate_z: self.interpolate_z,
             cache: RefCell::default(),
             endpoints: RefCell::default(),
+            ..*self
         }))
     }
 }
